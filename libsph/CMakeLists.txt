@@ -1,0 +1,22 @@
+add_library(sph
+  case/CaseReader.cpp
+  case/Dictionary.cpp
+  core/TimeName.cpp
+  geometry/Shapes.cpp
+  io/CsvPoints.cpp
+  io/Log.cpp
+  io/SeriesFile.cpp
+  io/VtkParticleIO.cpp
+  kernels/Kernels.cpp
+  neighbors/CellList.cpp
+  particles/ParticleSet.cpp
+  physics/EquationOfState.cpp
+  physics/FluidEquations.cpp
+  boundary/AdamiWall.cpp
+  simulation/Simulation.cpp
+  simulation/TimeLoop.cpp
+  time/Integrator.cpp
+)
+target_include_directories(sph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sph PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS sph MODULES ${VTK_LIBRARIES})

@@ -1,0 +1,54 @@
+#include "boundary/AdamiWall.hpp"
+
+namespace sph {
+
+void extrapolateWallState(ParticleSet& wall, const std::vector<Interaction>& fluids,
+                          const Kernel& kernel, const EquationOfState& eos, const Vec3& g) {
+    std::visit(
+        [&](const auto& W) {
+            const std::size_t n = wall.size();
+#pragma omp parallel for schedule(static)
+            for (std::size_t w = 0; w < n; ++w) {
+                double sumW = 0.0, sumPW = 0.0;
+                double sumRx = 0.0, sumRy = 0.0, sumRz = 0.0; // sum_f rho_f r_wf W_wf
+                double sumVx = 0.0, sumVy = 0.0, sumVz = 0.0; // sum_f v_f W_wf
+                for (const Interaction& t : fluids) {
+                    const ParticleSet& f = t.target;
+                    t.neighbours.forEach(w, [&](std::uint32_t j, double dx, double dy, double dz,
+                                                double r) {
+                        const double Wwf = W.W(r);
+                        sumW += Wwf;
+                        sumPW += f.p[j] * Wwf;
+                        const double rhoW = f.rho[j] * Wwf;
+                        sumRx += rhoW * dx;
+                        sumRy += rhoW * dy;
+                        sumRz += rhoW * dz;
+                        sumVx += f.vx[j] * Wwf;
+                        sumVy += f.vy[j] * Wwf;
+                        sumVz += f.vz[j] * Wwf;
+                    });
+                }
+                if (sumW > 0.0) {
+                    // eq. 27, with (g - a_w): the wall's own acceleration a_w is stored in ax.
+                    const double hydrostatic = (g.x() - wall.ax[w]) * sumRx +
+                                               (g.y() - wall.ay[w]) * sumRy +
+                                               (g.z() - wall.az[w]) * sumRz;
+                    const double pw = eos.clampPressure((sumPW + hydrostatic) / sumW);
+                    wall.p[w] = pw;
+                    wall.rho[w] = eos.density(pw); // eq. 28
+                    wall.gx[w] = 2.0 * wall.vx[w] - sumVx / sumW; // eqs. 22-23
+                    wall.gy[w] = 2.0 * wall.vy[w] - sumVy / sumW;
+                    wall.gz[w] = 2.0 * wall.vz[w] - sumVz / sumW;
+                } else {
+                    wall.p[w] = 0.0;
+                    wall.rho[w] = eos.rho0();
+                    wall.gx[w] = wall.vx[w];
+                    wall.gy[w] = wall.vy[w];
+                    wall.gz[w] = wall.vz[w];
+                }
+            }
+        },
+        kernel);
+}
+
+} // namespace sph

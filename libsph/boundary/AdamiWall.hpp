@@ -1,0 +1,29 @@
+#pragma once
+// The generalized wall boundary of Adami, Hu & Adams (2012), J. Comput. Phys. 231:7057-7075.
+// Wall particles are fixed (or moving) layers as deep as the kernel's support. Each evaluation,
+// after the fluid's pressure is known, every wall particle w takes from its fluid neighbours f:
+//   p_w   = [ sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf ] / sum_f W_wf    (eq. 27)
+//   rho_w = rho(p_w), the inverted equation of state                              (eq. 28)
+//   u_w   = 2 v_w - sum_f v_f W_wf / sum_f W_wf, the no-slip ghost velocity       (eqs. 22-23)
+// with r_wf = x_w - x_f, v_w and a_w the wall's own velocity and acceleration. A wall particle
+// without fluid neighbours has p_w = 0. The wall then enters the fluid's density sum and
+// momentum equation like fluid.
+
+#include "kernels/Kernels.hpp"
+#include "physics/EquationOfState.hpp"
+#include "physics/Interaction.hpp"
+
+#include <vector>
+
+namespace sph {
+
+/// How a wall acts on the fluid's velocity: noSlip (mirrored ghost velocity) or slip (left out
+/// of the viscous term). The names are OpenFOAM's.
+enum class WallCondition { noSlip, slip };
+
+/// Extrapolate pressure, density and ghost velocity onto every particle of a wall set from the
+/// fluid sets in `fluids` (interactions from the wall into each fluid set).
+void extrapolateWallState(ParticleSet& wall, const std::vector<Interaction>& fluids,
+                          const Kernel& kernel, const EquationOfState& eos, const Vec3& g);
+
+} // namespace sph

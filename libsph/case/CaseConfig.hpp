@@ -1,0 +1,94 @@
+#pragma once
+// The validated contents of a case directory, one struct per file. Every key, its unit, its
+// default and its allowed values are documented in docs/caseFormat.md.
+
+#include "boundary/AdamiWall.hpp"
+#include "core/Vector.hpp"
+#include "io/VtkParticleIO.hpp"
+#include "particles/ParticleSet.hpp"
+#include "physics/EquationOfState.hpp"
+#include "physics/Viscosity.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+enum class StartFrom { startTime, latestTime };
+enum class WriteControl { timeStep, runTime, adjustableRunTime };
+
+/// system/controlDict.yaml
+struct ControlDict {
+    StartFrom startFrom = StartFrom::startTime;
+    double startTime = 0.0;         ///< [s]
+    double endTime = 0.0;           ///< [s], required
+    double deltaT = 0.0;            ///< [s], required: the first (or fixed) time step
+    bool adjustTimeStep = true;
+    double maxCo = 0.25;            ///< Courant number bound, on the smoothing length
+    double maxDeltaT = 1.0;         ///< [s]
+    WriteControl writeControl = WriteControl::adjustableRunTime;
+    double writeInterval = 0.0;     ///< [s], or steps for timeStep; required
+    WriteFormat writeFormat = WriteFormat::binary;
+    int timePrecision = 6;
+};
+
+/// system/sphSchemes.yaml
+struct SphSchemes {
+    std::string kernel = "cubicSpline";
+    std::string integrator = "symplecticEuler";
+    std::string wallModel = "adami";
+    ViscosityConfig viscosity;
+};
+
+/// constant/physicalProperties.yaml and constant/g.yaml
+struct PhysicalProperties {
+    double rho0 = 1000.0; ///< [kg/m^3]
+    double nu = 0.0;      ///< kinematic viscosity [m^2/s]
+    EquationOfStateConfig eos;
+    Vec3 g = Vec3::Zero(); ///< [m/s^2]
+};
+
+/// constant/particleProperties.yaml
+struct ParticleProperties {
+    int dimension = 2;
+    double spacing = 0.0;       ///< dp [m]
+    double supportRadius = 0.0; ///< h [m], the kernel's support (the seed's h)
+    /// Particles outside the domain box are removed; by default the box around every initial
+    /// particle, grown by half its size on each side.
+    std::optional<Vec3> domainMin, domainMax;
+    double smoothingLength() const { return 0.5 * supportRadius; }
+};
+
+/// One particle set of 0/particles.yaml, its particles already generated or read.
+struct ParticleSetSpec {
+    std::string name;
+    ParticleKind kind = ParticleKind::fluid;
+    Vec3 velocity = Vec3::Zero(); ///< fluid: initial velocity; wall: the wall's own velocity
+    WallCondition condition = WallCondition::noSlip;
+    std::vector<Vec3> positions;
+};
+
+struct CaseConfig {
+    std::filesystem::path caseDir;
+    ControlDict control;
+    SphSchemes schemes;
+    PhysicalProperties physics;
+    ParticleProperties particles;
+    std::vector<ParticleSetSpec> sets;
+};
+
+/// Read and validate every file of a case directory. Throws InputError on the first problem.
+CaseConfig readCase(const std::filesystem::path& caseDir);
+
+// The readers of the single files, for tests and for tools that need one file.
+ControlDict readControlDict(const std::filesystem::path& file);
+SphSchemes readSphSchemes(const std::filesystem::path& file);
+PhysicalProperties readPhysicalProperties(const std::filesystem::path& file,
+                                          const std::filesystem::path& gFile, int dim);
+ParticleProperties readParticleProperties(const std::filesystem::path& file);
+std::vector<ParticleSetSpec> readParticleSets(const std::filesystem::path& file,
+                                              const ParticleProperties& particles);
+
+} // namespace sph

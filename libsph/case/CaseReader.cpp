@@ -1,0 +1,241 @@
+#include "case/CaseConfig.hpp"
+#include "case/Dictionary.hpp"
+#include "core/Error.hpp"
+#include "geometry/Shapes.hpp"
+#include "io/CsvPoints.hpp"
+#include "kernels/Kernels.hpp"
+#include "time/Integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace sph {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::vector<std::string> words(const std::string& s) {
+    std::vector<std::string> out;
+    std::istringstream in(s);
+    for (std::string w; in >> w;) out.push_back(w);
+    return out;
+}
+} // namespace
+
+ControlDict readControlDict(const fs::path& file) {
+    Dictionary d = Dictionary::load(file);
+    ControlDict c;
+    d.getChoice("application", {"sphFoam"}, "sphFoam");
+    c.startFrom = d.getChoice("startFrom", {"startTime", "latestTime"}, "startTime") == "latestTime"
+                      ? StartFrom::latestTime
+                      : StartFrom::startTime;
+    c.startTime = d.requireNonNegative("startTime", d.getScalar("startTime", 0.0));
+    c.endTime = d.getScalar("endTime");
+    if (!(c.endTime > c.startTime))
+        d.fail("endTime", "must be after startTime (" + std::to_string(c.startTime) + " s)");
+    c.deltaT = d.requirePositive("deltaT", d.getScalar("deltaT"));
+    c.adjustTimeStep = d.getBool("adjustTimeStep", true);
+    c.maxCo = d.requirePositive("maxCo", d.getScalar("maxCo", 0.25));
+    if (c.maxCo > 1.0) d.fail("maxCo", "must be at most 1 for an explicit scheme");
+    c.maxDeltaT = d.requirePositive("maxDeltaT", d.getScalar("maxDeltaT", 1.0));
+    const std::string wc = d.getChoice("writeControl", {"timeStep", "runTime", "adjustableRunTime"},
+                                       "adjustableRunTime");
+    c.writeControl = wc == "timeStep"  ? WriteControl::timeStep
+                     : wc == "runTime" ? WriteControl::runTime
+                                       : WriteControl::adjustableRunTime;
+    c.writeInterval = d.requirePositive("writeInterval", d.getScalar("writeInterval"));
+    if (c.writeControl == WriteControl::timeStep && c.writeInterval != std::floor(c.writeInterval))
+        d.fail("writeInterval", "must be a whole number of steps with writeControl timeStep");
+    c.writeFormat = d.getChoice("writeFormat", {"ascii", "binary"}, "binary") == "ascii"
+                        ? WriteFormat::ascii
+                        : WriteFormat::binary;
+    c.timePrecision = d.getInt("timePrecision", 6);
+    if (c.timePrecision < 1 || c.timePrecision > 17)
+        d.fail("timePrecision", "must be between 1 and 17 significant digits");
+    d.finish();
+    return c;
+}
+
+SphSchemes readSphSchemes(const fs::path& file) {
+    Dictionary d = Dictionary::load(file);
+    SphSchemes s;
+    s.kernel = d.getChoice("kernel", words(kernelNames()), s.kernel);
+    s.integrator = d.getChoice("integrator", words(integratorNames()), s.integrator);
+    s.wallModel = d.getChoice("wallModel", {"adami"}, s.wallModel);
+    if (auto v = d.optionalSubDict("viscosity")) {
+        s.viscosity.model = v->getChoice("model", words(ViscosityModel::validModels()));
+        if (s.viscosity.model == "artificial")
+            s.viscosity.alpha = v->requireNonNegative("alpha", v->getScalar("alpha", 0.02));
+        v->finish();
+    }
+    d.finish();
+    return s;
+}
+
+ParticleProperties readParticleProperties(const fs::path& file) {
+    Dictionary d = Dictionary::load(file);
+    ParticleProperties p;
+    p.dimension = d.getInt("dimension");
+    if (p.dimension != 2 && p.dimension != 3) d.fail("dimension", "must be 2 or 3");
+    p.spacing = d.requirePositive("spacing", d.getScalar("spacing"));
+    if (d.has("supportRadius") && d.has("supportRadiusRatio"))
+        d.fail("supportRadiusRatio", "give either supportRadius or supportRadiusRatio, not both");
+    if (d.has("supportRadius")) {
+        p.supportRadius = d.requirePositive("supportRadius", d.getScalar("supportRadius"));
+        if (p.supportRadius <= p.spacing)
+            d.fail("supportRadius", "must be larger than the spacing (" +
+                                        std::to_string(p.spacing) + " m)");
+    } else {
+        const double ratio = d.getScalar("supportRadiusRatio", 2.0);
+        if (!(ratio > 1.0)) d.fail("supportRadiusRatio", "must be larger than 1");
+        p.supportRadius = ratio * p.spacing;
+    }
+    if (auto dom = d.optionalSubDict("domain")) {
+        p.domainMin = dom->getVector("min", p.dimension);
+        p.domainMax = dom->getVector("max", p.dimension);
+        for (int k = 0; k < p.dimension; ++k)
+            if (!((*p.domainMax)[k] > (*p.domainMin)[k]))
+                dom->fail("max", "must be above min in every component");
+        dom->finish();
+    }
+    d.finish();
+    return p;
+}
+
+PhysicalProperties readPhysicalProperties(const fs::path& file, const fs::path& gFile, int dim) {
+    Dictionary d = Dictionary::load(file);
+    PhysicalProperties p;
+    p.rho0 = d.requirePositive("rho0", d.getScalar("rho0"));
+    p.nu = d.requireNonNegative("nu", d.getScalar("nu", 0.0));
+    Dictionary e = d.subDict("equationOfState");
+    EquationOfStateConfig& eos = p.eos;
+    eos.rho0 = p.rho0;
+    eos.model = e.getChoice("model", words(EquationOfState::validModels()), "tait");
+    if (eos.model == "tait") eos.exponent = e.requirePositive("exponent", e.getScalar("exponent", 7.0));
+    if (e.has("c0") == e.has("stiffness"))
+        e.fail("c0", "give either c0 (speed of sound, m/s) or stiffness (k1, Pa), one of the two");
+    if (e.has("c0")) {
+        const double c0 = e.requirePositive("c0", e.getScalar("c0"));
+        eos.stiffness = EquationOfState::stiffnessFor(eos.model, p.rho0, c0, eos.exponent);
+    } else {
+        eos.stiffness = e.requirePositive("stiffness", e.getScalar("stiffness"));
+    }
+    eos.clampNegativePressure = e.getBool("clampNegativePressure", true);
+    e.finish();
+    d.finish();
+
+    Dictionary g = Dictionary::load(gFile);
+    p.g = g.getVector("value", dim);
+    g.finish();
+    return p;
+}
+
+namespace {
+BoxFaces readFaces(Dictionary& d, int dim) {
+    const std::vector<std::string> all = {"xMin", "xMax", "yMin", "yMax", "zMin", "zMax"};
+    const std::vector<std::string> valid(all.begin(), all.begin() + 2 * dim);
+    BoxFaces faces{};
+    for (const std::string& f : d.getChoiceList("faces", valid, valid))
+        faces[std::find(all.begin(), all.end(), f) - all.begin()] = true;
+    return faces;
+}
+
+void readBoxCorners(Dictionary& box, int dim, Vec3& min, Vec3& max) {
+    min = box.getVector("min", dim);
+    max = box.getVector("max", dim);
+    for (int k = 0; k < dim; ++k)
+        if (!(max[k] > min[k])) box.fail("max", "must be above min in every component");
+}
+
+/// One entry of a set's `shapes` list: exactly one of box, boxWalls, file.
+std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
+                            const fs::path& caseDir) {
+    const int dim = pp.dimension;
+    const double dp = pp.spacing;
+    const std::vector<std::string> keys = entry.keys();
+    const std::vector<std::string> shapes = {"box", "boxWalls", "file"};
+    if (keys.size() != 1 || std::find(shapes.begin(), shapes.end(), keys[0]) == shapes.end()) {
+        const std::string key = keys.empty() ? "" : keys[0];
+        const std::string hint = closestMatch(key, shapes);
+        entry.fail(key, "each shape is one of: box, boxWalls, file" +
+                            (hint.empty() || hint == key ? std::string()
+                                                         : " (did you mean '" + hint + "'?)"));
+    }
+    std::vector<Vec3> points;
+    if (keys[0] == "file") {
+        const fs::path name = entry.getWord("file");
+        const fs::path file = name.is_absolute() ? name : caseDir / name;
+        if (file.extension() == ".vtp") {
+            points = readVtp(file).points;
+            for (auto& p : points)
+                for (int k = dim; k < 3; ++k) p[k] = 0.0;
+        } else {
+            points = readCsvPoints(file, dim);
+        }
+    } else {
+        Dictionary box = entry.subDict(keys[0]);
+        Vec3 min, max;
+        readBoxCorners(box, dim, min, max);
+        if (keys[0] == "box") {
+            points = fillBox(min, max, dp, dim);
+        } else {
+            // Enough layers to cover the kernel's support by default.
+            const int cover = static_cast<int>(std::ceil(pp.supportRadius / dp - 1e-9));
+            const int layers = box.getInt("layers", cover);
+            if (layers < 1) box.fail("layers", "must be at least 1");
+            points = boxWalls(min, max, dp, layers, readFaces(box, dim), dim);
+        }
+        box.finish();
+        if (points.empty()) entry.fail(keys[0], "the shape holds no particle at this spacing");
+    }
+    entry.finish();
+    return points;
+}
+} // namespace
+
+std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const ParticleProperties& pp) {
+    Dictionary d = Dictionary::load(file);
+    const fs::path caseDir = file.parent_path().parent_path();
+    std::vector<ParticleSetSpec> sets;
+    for (const std::string& name : d.keys()) {
+        Dictionary s = d.subDict(name);
+        ParticleSetSpec spec;
+        spec.name = name;
+        spec.kind = s.getChoice("type", {"fluid", "wall"}) == "wall" ? ParticleKind::wall
+                                                                      : ParticleKind::fluid;
+        spec.velocity = s.getVector("velocity", pp.dimension, Vec3::Zero());
+        if (spec.kind == ParticleKind::wall)
+            spec.condition = s.getChoice("condition", {"noSlip", "slip"}, "noSlip") == "slip"
+                                 ? WallCondition::slip
+                                 : WallCondition::noSlip;
+        for (Dictionary& entry : s.subDictList("shapes")) {
+            std::vector<Vec3> pts = readShape(entry, pp, caseDir);
+            spec.positions.insert(spec.positions.end(), pts.begin(), pts.end());
+        }
+        s.finish();
+        sets.push_back(std::move(spec));
+    }
+    const bool anyFluid = std::any_of(sets.begin(), sets.end(), [](const ParticleSetSpec& s) {
+        return s.kind == ParticleKind::fluid && !s.positions.empty();
+    });
+    if (!anyFluid) throw InputError(file.string(), 0, "", "no fluid particles: add a set with type fluid");
+    return sets;
+}
+
+CaseConfig readCase(const fs::path& caseDir) {
+    std::error_code ec;
+    if (!fs::is_directory(caseDir, ec))
+        throw InputError(caseDir.string(), 0, "", "case directory not found");
+    CaseConfig c;
+    c.caseDir = caseDir;
+    c.control = readControlDict(caseDir / "system" / "controlDict.yaml");
+    c.schemes = readSphSchemes(caseDir / "system" / "sphSchemes.yaml");
+    c.particles = readParticleProperties(caseDir / "constant" / "particleProperties.yaml");
+    c.physics = readPhysicalProperties(caseDir / "constant" / "physicalProperties.yaml",
+                                       caseDir / "constant" / "g.yaml", c.particles.dimension);
+    c.sets = readParticleSets(caseDir / "0" / "particles.yaml", c.particles);
+    return c;
+}
+
+} // namespace sph

@@ -1,0 +1,245 @@
+#include "case/Dictionary.hpp"
+
+#include "core/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+
+namespace {
+std::string joinWords(const std::vector<std::string>& words) {
+    std::string s;
+    for (const auto& w : words) s += (s.empty() ? "" : " ") + w;
+    return s;
+}
+
+std::size_t editDistance(const std::string& a, const std::string& b) {
+    std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        cur[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const bool same = std::tolower(a[i - 1]) == std::tolower(b[j - 1]);
+            cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1)});
+        }
+        std::swap(prev, cur);
+    }
+    return prev[b.size()];
+}
+} // namespace
+
+std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates) {
+    std::string best;
+    std::size_t bestDistance = std::max<std::size_t>(2, word.size() / 3) + 1;
+    for (const auto& c : candidates) {
+        const std::size_t d = editDistance(word, c);
+        if (d < bestDistance) {
+            bestDistance = d;
+            best = c;
+        }
+    }
+    return best;
+}
+
+Dictionary Dictionary::load(const std::filesystem::path& file) {
+    const std::string name = file.string();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec))
+        throw InputError(name, 0, "", "file not found (a required case file)");
+    YAML::Node root;
+    try {
+        root = YAML::LoadFile(name);
+    } catch (const YAML::ParserException& e) {
+        throw InputError(name, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+    } catch (const YAML::Exception& e) {
+        throw InputError(name, 0, "", std::string("cannot be read: ") + e.what());
+    }
+    if (!root || root.IsNull()) throw InputError(name, 0, "", "the file is empty");
+    if (!root.IsMap())
+        throw InputError(name, root.Mark().line + 1, "",
+                         "expected a mapping of 'key: value' lines at the top level");
+    return Dictionary(root, name, "");
+}
+
+Dictionary::Dictionary(YAML::Node node, std::string file, std::string prefix)
+    : node_(std::move(node)), file_(std::move(file)), prefix_(std::move(prefix)) {}
+
+bool Dictionary::has(const std::string& key) const {
+    for (const auto& kv : node_)
+        if (kv.first.as<std::string>() == key) return true;
+    return false;
+}
+
+int Dictionary::line(const std::string& key) const {
+    for (const auto& kv : node_)
+        if (kv.first.as<std::string>() == key) return kv.first.Mark().line + 1;
+    return node_.Mark().line >= 0 ? node_.Mark().line + 1 : 0;
+}
+
+void Dictionary::fail(const std::string& key, const std::string& what) const {
+    throw InputError(file_, line(key), prefix_ + key, what);
+}
+
+YAML::Node Dictionary::value(const std::string& key) {
+    known_.insert(key);
+    for (const auto& kv : node_)
+        if (kv.first.as<std::string>() == key) return kv.second;
+    return YAML::Node(YAML::NodeType::Undefined);
+}
+
+YAML::Node Dictionary::required(const std::string& key) {
+    YAML::Node n = value(key);
+    if (!n.IsDefined()) fail(key, "required key is missing");
+    if (n.IsNull()) fail(key, "has no value");
+    return n;
+}
+
+template <class T>
+T Dictionary::convert(const std::string& key, const YAML::Node& n, const char* type) {
+    if (!n.IsScalar()) fail(key, std::string("expected ") + type + ", found a " +
+                                     (n.IsSequence() ? "list" : "mapping"));
+    try {
+        return n.as<T>();
+    } catch (const YAML::Exception&) {
+        fail(key, std::string("expected ") + type + ", found '" + n.Scalar() + "'");
+    }
+}
+
+double Dictionary::getScalar(const std::string& key) {
+    const double v = convert<double>(key, required(key), "a number");
+    if (!std::isfinite(v)) fail(key, "expected a finite number");
+    return v;
+}
+int Dictionary::getInt(const std::string& key) {
+    return convert<int>(key, required(key), "an integer");
+}
+bool Dictionary::getBool(const std::string& key) {
+    return convert<bool>(key, required(key), "yes/no (true/false)");
+}
+std::string Dictionary::getWord(const std::string& key) {
+    return convert<std::string>(key, required(key), "a word");
+}
+
+Vec3 Dictionary::getVector(const std::string& key, int dim) {
+    const YAML::Node n = required(key);
+    const std::string expected = "a vector of " + std::to_string(dim) + " numbers, such as [" +
+                                 (dim == 1 ? "0" : dim == 2 ? "0, 0" : "0, 0, 0") + "]";
+    if (!n.IsSequence()) fail(key, "expected " + expected);
+    if (static_cast<int>(n.size()) != dim)
+        fail(key, "expected " + expected + " (the case is " + std::to_string(dim) +
+                      "D), found " + std::to_string(n.size()) + " components");
+    Vec3 v = Vec3::Zero();
+    for (int k = 0; k < dim; ++k) {
+        try {
+            v[k] = n[k].as<double>();
+        } catch (const YAML::Exception&) {
+            fail(key, "expected " + expected + ", component " + std::to_string(k + 1) +
+                          " is not a number");
+        }
+        if (!std::isfinite(v[k])) fail(key, "expected finite components");
+    }
+    return v;
+}
+
+double Dictionary::getScalar(const std::string& key, double def) {
+    return value(key).IsDefined() ? getScalar(key) : def;
+}
+int Dictionary::getInt(const std::string& key, int def) {
+    return value(key).IsDefined() ? getInt(key) : def;
+}
+bool Dictionary::getBool(const std::string& key, bool def) {
+    return value(key).IsDefined() ? getBool(key) : def;
+}
+std::string Dictionary::getWord(const std::string& key, const std::string& def) {
+    return value(key).IsDefined() ? getWord(key) : def;
+}
+Vec3 Dictionary::getVector(const std::string& key, int dim, const Vec3& def) {
+    return value(key).IsDefined() ? getVector(key, dim) : def;
+}
+
+std::string Dictionary::getChoice(const std::string& key, const std::vector<std::string>& choices,
+                                  const std::optional<std::string>& def) {
+    const std::string word = def && !value(key).IsDefined() ? *def : getWord(key);
+    if (std::find(choices.begin(), choices.end(), word) == choices.end()) {
+        std::string hint = closestMatch(word, choices);
+        fail(key, "unknown value '" + word + "'" + (hint.empty() ? "" : " (did you mean '" +
+                                                                             hint + "'?)") +
+                      ". Valid values are: " + joinWords(choices));
+    }
+    return word;
+}
+
+std::vector<std::string> Dictionary::getChoiceList(const std::string& key,
+                                                   const std::vector<std::string>& choices,
+                                                   const std::vector<std::string>& def) {
+    const YAML::Node n = value(key);
+    if (!n.IsDefined()) return def;
+    if (!n.IsSequence() || n.size() == 0)
+        fail(key, "expected a list of words such as [" + choices.front() + "]");
+    std::vector<std::string> out;
+    for (const auto& item : n) {
+        const std::string word = item.IsScalar() ? item.Scalar() : "";
+        if (std::find(choices.begin(), choices.end(), word) == choices.end()) {
+            const std::string hint = closestMatch(word, choices);
+            fail(key, "unknown value '" + word + "'" +
+                          (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                          ". Valid values are: " + joinWords(choices));
+        }
+        out.push_back(word);
+    }
+    return out;
+}
+
+double Dictionary::requirePositive(const std::string& key, double v) const {
+    if (!(v > 0.0)) fail(key, "must be positive, found " + std::to_string(v));
+    return v;
+}
+double Dictionary::requireNonNegative(const std::string& key, double v) const {
+    if (!(v >= 0.0)) fail(key, "must not be negative, found " + std::to_string(v));
+    return v;
+}
+
+Dictionary Dictionary::subDict(const std::string& key) {
+    const YAML::Node n = required(key);
+    if (!n.IsMap()) fail(key, "expected a mapping of 'key: value' entries");
+    return Dictionary(n, file_, prefix_ + key + ".");
+}
+
+std::optional<Dictionary> Dictionary::optionalSubDict(const std::string& key) {
+    if (!value(key).IsDefined()) return std::nullopt;
+    return subDict(key);
+}
+
+std::vector<Dictionary> Dictionary::subDictList(const std::string& key) {
+    const YAML::Node n = required(key);
+    if (!n.IsSequence()) fail(key, "expected a list ('- ...' entries)");
+    std::vector<Dictionary> out;
+    for (std::size_t k = 0; k < n.size(); ++k) {
+        if (!n[k].IsMap())
+            throw InputError(file_, n[k].Mark().line + 1, prefix_ + key,
+                             "entry " + std::to_string(k + 1) + " must be a mapping");
+        out.emplace_back(n[k], file_, prefix_ + key + "[" + std::to_string(k) + "].");
+    }
+    return out;
+}
+
+std::vector<std::string> Dictionary::keys() const {
+    std::vector<std::string> out;
+    for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+    return out;
+}
+
+void Dictionary::finish() const {
+    const std::vector<std::string> known(known_.begin(), known_.end());
+    for (const auto& kv : node_) {
+        const std::string key = kv.first.as<std::string>();
+        if (known_.count(key)) continue;
+        const std::string hint = closestMatch(key, known);
+        throw InputError(file_, kv.first.Mark().line + 1, prefix_ + key,
+                         "unknown key" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                             ". Valid keys here are: " + joinWords(known));
+    }
+}
+
+} // namespace sph

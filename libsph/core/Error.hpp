@@ -1,0 +1,39 @@
+#pragma once
+// Errors sphFoam reports to its user: bad input (with file, line and key) and a failed run.
+
+#include <stdexcept>
+#include <string>
+
+namespace sph {
+
+/// Bad input: the message names the file, the line (1-based, 0 when unknown) and the key.
+class InputError : public std::runtime_error {
+public:
+    InputError(std::string file, int line, std::string key, const std::string& what)
+        : std::runtime_error(format(file, line, key, what)), file_(std::move(file)), line_(line),
+          key_(std::move(key)) {}
+
+    const std::string& file() const { return file_; }
+    int line() const { return line_; }
+    const std::string& key() const { return key_; }
+
+private:
+    static std::string format(const std::string& file, int line, const std::string& key,
+                              const std::string& what) {
+        std::string s = file;
+        if (line > 0) s += ":" + std::to_string(line);
+        if (!key.empty()) s += ": '" + key + "'";
+        return s + ": " + what;
+    }
+    std::string file_;
+    int line_;
+    std::string key_;
+};
+
+/// A run that cannot go on (a blow-up, a write that failed).
+class SimulationError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+} // namespace sph

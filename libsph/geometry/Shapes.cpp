@@ -1,0 +1,52 @@
+#include "geometry/Shapes.hpp"
+
+#include <cmath>
+
+namespace sph {
+
+namespace {
+/// Lattice coordinates inside [lo, hi] at spacing dp.
+std::vector<double> interiorCoordinates(double lo, double hi, double dp) {
+    const long n = std::lround((hi - lo) / dp);
+    std::vector<double> c;
+    for (long i = 0; i < n; ++i) c.push_back(lo + (static_cast<double>(i) + 0.5) * dp);
+    return c;
+}
+} // namespace
+
+std::vector<Vec3> fillBox(const Vec3& min, const Vec3& max, double dp, int dim) {
+    std::array<std::vector<double>, 3> axis;
+    for (int k = 0; k < 3; ++k)
+        axis[k] = k < dim ? interiorCoordinates(min[k], max[k], dp) : std::vector<double>{0.0};
+    std::vector<Vec3> points;
+    points.reserve(axis[0].size() * axis[1].size() * axis[2].size());
+    for (double z : axis[2])
+        for (double y : axis[1])
+            for (double x : axis[0]) points.emplace_back(x, y, z);
+    return points;
+}
+
+std::vector<Vec3> boxWalls(const Vec3& min, const Vec3& max, double dp, int layers,
+                           const BoxFaces& faces, int dim) {
+    // Per axis: the coordinates and whether each lies in a wall layer rather than inside.
+    std::array<std::vector<std::pair<double, bool>>, 3> axis;
+    for (int k = 0; k < 3; ++k) {
+        if (k >= dim) {
+            axis[k] = {{0.0, false}};
+            continue;
+        }
+        if (faces[2 * k])
+            for (int l = layers - 1; l >= 0; --l) axis[k].push_back({min[k] - (l + 0.5) * dp, true});
+        for (double c : interiorCoordinates(min[k], max[k], dp)) axis[k].push_back({c, false});
+        if (faces[2 * k + 1])
+            for (int l = 0; l < layers; ++l) axis[k].push_back({max[k] + (l + 0.5) * dp, true});
+    }
+    std::vector<Vec3> points;
+    for (const auto& [z, wz] : axis[2])
+        for (const auto& [y, wy] : axis[1])
+            for (const auto& [x, wx] : axis[0])
+                if (wx || wy || wz) points.emplace_back(x, y, z);
+    return points;
+}
+
+} // namespace sph

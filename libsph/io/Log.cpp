@@ -1,0 +1,45 @@
+#include "io/Log.hpp"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <sys/resource.h>
+
+namespace sph {
+
+void printBanner(std::ostream& out, const std::string& exec, const std::filesystem::path& caseDir) {
+    char host[256] = "unknown";
+    gethostname(host, sizeof host - 1);
+    const std::time_t now = std::time(nullptr);
+    char date[64], time[64];
+    std::strftime(date, sizeof date, "%b %d %Y", std::localtime(&now));
+    std::strftime(time, sizeof time, "%H:%M:%S", std::localtime(&now));
+    out << "/*---------------------------------------------------------------------------*\\\n"
+        << "  sphFoam: weakly compressible SPH with ghost-particle walls\n"
+        << "\\*---------------------------------------------------------------------------*/\n"
+        << "Build  : " << __DATE__ << "\n"
+        << "Exec   : " << exec << "\n"
+        << "Date   : " << date << "\n"
+        << "Time   : " << time << "\n"
+        << "Host   : " << host << "\n"
+        << "PID    : " << getpid() << "\n"
+        << "Case   : " << std::filesystem::absolute(caseDir).lexically_normal().string() << "\n"
+        << "nThreads : " << omp_get_max_threads() << "\n"
+        << "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n";
+}
+
+double clockTime() {
+    using namespace std::chrono;
+    return duration<double>(steady_clock::now().time_since_epoch()).count();
+}
+
+double executionTime() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+} // namespace sph

@@ -1,0 +1,30 @@
+#pragma once
+// The ParaView collection (.pvd) at the case root that lists every written time and particle
+// set, so the whole run opens in one click. It is rewritten (through a temporary file renamed
+// into place) after every write, so ParaView can open a run that is still going.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+class SeriesFile {
+public:
+    SeriesFile(std::filesystem::path file, std::vector<std::string> setNames);
+
+    /// Add a written time whose files are <timeName>/<set>.vtp, replacing an entry of the same
+    /// time, and rewrite the file.
+    void add(double time, const std::string& timeName);
+
+    const std::filesystem::path& path() const { return file_; }
+
+private:
+    void rewrite() const;
+
+    std::filesystem::path file_;
+    std::vector<std::string> setNames_;
+    std::vector<std::pair<double, std::string>> times_;
+};
+
+} // namespace sph

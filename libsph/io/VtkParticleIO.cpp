@@ -1,0 +1,161 @@
+#include "io/VtkParticleIO.hpp"
+
+#include "core/Error.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+namespace sph {
+
+namespace {
+vtkNew<vtkDoubleArray> scalarArray(const char* name, const std::vector<double>& values) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+    std::copy(values.begin(), values.end(), a->GetPointer(0));
+    return a;
+}
+
+vtkNew<vtkDoubleArray> vectorArray(const char* name, const std::vector<double>& x,
+                                   const std::vector<double>& y, const std::vector<double>& z) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfComponents(3);
+    a->SetNumberOfTuples(static_cast<vtkIdType>(x.size()));
+    double* out = a->GetPointer(0);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        out[3 * i] = x[i];
+        out[3 * i + 1] = y[i];
+        out[3 * i + 2] = z[i];
+    }
+    return a;
+}
+
+std::vector<double> readScalars(vtkPointData* pd, const char* name, vtkIdType n) {
+    std::vector<double> v;
+    vtkDataArray* a = pd->GetArray(name);
+    if (!a || a->GetNumberOfComponents() != 1) return v;
+    v.resize(n);
+    for (vtkIdType i = 0; i < n; ++i) v[i] = a->GetComponent(i, 0);
+    return v;
+}
+} // namespace
+
+void writeVtp(const ParticleSet& set, const std::filesystem::path& file, double time,
+              WriteFormat format) {
+    const auto n = static_cast<vtkIdType>(set.size());
+    vtkNew<vtkPolyData> poly;
+
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetData(vectorArray("Points", set.x, set.y, set.z));
+    poly->SetPoints(points);
+
+    // One vertex per particle: offsets 0..n, connectivity 0..n-1.
+    vtkNew<vtkIdTypeArray> offsets, connectivity;
+    offsets->SetNumberOfValues(n + 1);
+    connectivity->SetNumberOfValues(n);
+    for (vtkIdType i = 0; i < n; ++i) {
+        offsets->SetValue(i, i);
+        connectivity->SetValue(i, i);
+    }
+    offsets->SetValue(n, n);
+    vtkNew<vtkCellArray> verts;
+    verts->SetData(offsets, connectivity);
+    poly->SetVerts(verts);
+
+    vtkPointData* pd = poly->GetPointData();
+    pd->AddArray(vectorArray("velocity", set.vx, set.vy, set.vz));
+    pd->AddArray(scalarArray("pressure", set.p));
+    pd->AddArray(scalarArray("density", set.rho));
+    pd->AddArray(scalarArray("mass", set.mass));
+    vtkNew<vtkTypeInt64Array> ids;
+    ids->SetName("id");
+    ids->SetNumberOfValues(n);
+    std::copy(set.id.begin(), set.id.end(), ids->GetPointer(0));
+    pd->AddArray(ids);
+    pd->SetActiveVectors("velocity");
+    pd->SetActiveScalars("pressure");
+
+    vtkNew<vtkDoubleArray> timeValue;
+    timeValue->SetName("TimeValue");
+    timeValue->InsertNextValue(time);
+    poly->GetFieldData()->AddArray(timeValue);
+
+    std::filesystem::path tmp = file;
+    tmp += ".tmp";
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(tmp.string().c_str());
+    writer->SetInputData(poly);
+    if (format == WriteFormat::ascii) {
+        writer->SetDataModeToAscii();
+    } else {
+        writer->SetDataModeToAppended();
+        writer->EncodeAppendedDataOff(); // raw binary, the compact form
+        writer->SetCompressorTypeToNone();
+    }
+    if (writer->Write() != 1) {
+        std::error_code ec;
+        std::filesystem::remove(tmp, ec);
+        throw SimulationError("cannot write " + file.string());
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, file, ec);
+    if (ec) throw SimulationError("cannot write " + file.string() + ": " + ec.message());
+}
+
+VtpParticles readVtp(const std::filesystem::path& file) {
+    const std::string name = file.string();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec))
+        throw InputError(name, 0, "", "particle file not found");
+    vtkNew<vtkXMLPolyDataReader> reader;
+    if (!reader->CanReadFile(name.c_str()))
+        throw InputError(name, 0, "", "not a VTK XML PolyData (.vtp) file");
+    reader->SetFileName(name.c_str());
+    reader->Update();
+    vtkPolyData* poly = reader->GetOutput();
+    if (!poly || !poly->GetPoints() || poly->GetNumberOfPoints() == 0)
+        throw InputError(name, 0, "", "the file holds no points");
+
+    VtpParticles out;
+    const vtkIdType n = poly->GetNumberOfPoints();
+    out.points.resize(n);
+    for (vtkIdType i = 0; i < n; ++i) {
+        double p[3];
+        poly->GetPoint(i, p);
+        out.points[i] = Vec3(p[0], p[1], p[2]);
+    }
+    vtkPointData* pd = poly->GetPointData();
+    if (vtkDataArray* v = pd->GetArray("velocity"); v && v->GetNumberOfComponents() == 3) {
+        out.velocity.resize(n);
+        for (vtkIdType i = 0; i < n; ++i) {
+            double t[3];
+            v->GetTuple(i, t);
+            out.velocity[i] = Vec3(t[0], t[1], t[2]);
+        }
+    }
+    out.pressure = readScalars(pd, "pressure", n);
+    out.density = readScalars(pd, "density", n);
+    out.mass = readScalars(pd, "mass", n);
+    if (vtkDataArray* a = pd->GetArray("id"); a && a->GetNumberOfComponents() == 1) {
+        out.id.resize(n);
+        for (vtkIdType i = 0; i < n; ++i) out.id[i] = static_cast<std::int64_t>(a->GetComponent(i, 0));
+    }
+    if (vtkDataArray* t = poly->GetFieldData()->GetArray("TimeValue"); t && t->GetNumberOfTuples()) {
+        out.hasTime = true;
+        out.time = t->GetComponent(0, 0);
+    }
+    return out;
+}
+
+} // namespace sph

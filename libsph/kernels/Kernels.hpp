@@ -1,0 +1,83 @@
+#pragma once
+// Smoothing kernels, written with h = the support radius (the seed's convention): W(r) = 0 for
+// r >= h. Each kernel gives W(r) and F(r) = (1/r) dW/dr, so that grad_i W_ij = F(r_ij) x_ij with
+// x_ij = x_i - x_j. The constants are precomputed once per run.
+
+#include <numbers>
+#include <string>
+#include <variant>
+
+namespace sph {
+
+/// The seed's cubic spline: W = sigma_d { 6(q^3 - q^2) + 1, q <= 1/2; 2(1 - q)^3, q <= 1 }.
+class CubicSpline {
+public:
+    CubicSpline(int dim, double h) : h_(h), invH_(1.0 / h) {
+        const double pi = std::numbers::pi;
+        sigma_ = dim == 1 ? 4.0 / (3.0 * h) : dim == 2 ? 40.0 / (7.0 * pi * h * h)
+                                                       : 8.0 / (pi * h * h * h);
+    }
+    static constexpr const char* typeName = "cubicSpline";
+    double supportRadius() const { return h_; }
+
+    double W(double r) const {
+        const double q = r * invH_;
+        if (q <= 0.5) return sigma_ * (6.0 * (q * q * q - q * q) + 1.0);
+        if (q < 1.0) return sigma_ * 2.0 * (1.0 - q) * (1.0 - q) * (1.0 - q);
+        return 0.0;
+    }
+    /// (1/r) dW/dr = sigma/h^2 * (1/q) dW/dq, the 1/q cancelled by hand so r = 0 is safe.
+    double F(double r) const {
+        const double q = r * invH_;
+        const double c = sigma_ * invH_ * invH_;
+        if (q <= 0.5) return c * 6.0 * (3.0 * q - 2.0);
+        if (q < 1.0) return -c * 6.0 * (1.0 - q) * (1.0 - q) / q;
+        return 0.0;
+    }
+
+private:
+    double h_, invH_, sigma_;
+};
+
+/// Wendland C2: W = sigma_d (1 - q)^4 (1 + 4q) in 2D and 3D, sigma_d (1 - q)^3 (1 + 3q) in 1D.
+class WendlandC2 {
+public:
+    WendlandC2(int dim, double h) : dim_(dim), h_(h), invH_(1.0 / h) {
+        const double pi = std::numbers::pi;
+        sigma_ = dim == 1 ? 5.0 / (4.0 * h) : dim == 2 ? 7.0 / (pi * h * h)
+                                                       : 21.0 / (2.0 * pi * h * h * h);
+    }
+    static constexpr const char* typeName = "wendlandC2";
+    double supportRadius() const { return h_; }
+
+    double W(double r) const {
+        const double q = r * invH_;
+        if (q >= 1.0) return 0.0;
+        const double u = 1.0 - q;
+        if (dim_ == 1) return sigma_ * u * u * u * (1.0 + 3.0 * q);
+        return sigma_ * u * u * u * u * (1.0 + 4.0 * q);
+    }
+    /// (1/r) dW/dr: -20 (1 - q)^3 sigma/h^2 in 2D/3D, -12 (1 - q)^2 sigma/h^2 in 1D.
+    double F(double r) const {
+        const double q = r * invH_;
+        if (q >= 1.0) return 0.0;
+        const double u = 1.0 - q;
+        const double c = sigma_ * invH_ * invH_;
+        if (dim_ == 1) return -12.0 * c * u * u;
+        return -20.0 * c * u * u * u;
+    }
+
+private:
+    int dim_;
+    double h_, invH_, sigma_;
+};
+
+/// The kernel chosen in system/sphSchemes.yaml. Pair loops visit it once per sweep, so the
+/// kernel is inlined into the loop rather than called through a pointer per pair.
+using Kernel = std::variant<CubicSpline, WendlandC2>;
+
+/// Kernel by name ("cubicSpline", "wendlandC2"); an unknown name lists the valid ones.
+Kernel makeKernel(const std::string& name, int dim, double supportRadius);
+std::string kernelNames();
+
+} // namespace sph

@@ -1,0 +1,114 @@
+#include "neighbors/CellList.hpp"
+
+#include <algorithm>
+
+namespace sph {
+
+std::uint64_t CellList::packKey(std::int64_t cx, std::int64_t cy, std::int64_t cz) {
+    auto axis = [](std::int64_t c) {
+        const std::int64_t max = (std::int64_t{1} << bitsPerAxis) - 1;
+        return static_cast<std::uint64_t>(std::clamp<std::int64_t>(c + axisOffset, 0, max));
+    };
+    return (axis(cz) << (2 * bitsPerAxis)) | (axis(cy) << bitsPerAxis) | axis(cx);
+}
+
+std::uint64_t CellList::keyOf(double px, double py, double pz) const {
+    auto cell = [this](double v) -> std::int64_t {
+        const double c = std::floor(v * invCellSize_);
+        // Out-of-range (or NaN) coordinates land in an edge cell instead of overflowing.
+        const double lim = static_cast<double>(axisOffset);
+        if (!(c > -lim)) return -axisOffset;
+        if (!(c < lim)) return axisOffset - 1;
+        return static_cast<std::int64_t>(c);
+    };
+    return packKey(cell(px), dim_ >= 2 ? cell(py) : 0, dim_ >= 3 ? cell(pz) : 0);
+}
+
+void CellList::computeKeys(const ParticleSet& set) {
+    const std::size_t n = set.size();
+    keys_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) keys_[i] = keyOf(set.x[i], set.y[i], set.z[i]);
+}
+
+void CellList::sortAndBuild(ParticleSet& set, double cellSize, int dim) {
+    cellSize_ = cellSize;
+    invCellSize_ = 1.0 / cellSize;
+    dim_ = dim;
+    computeKeys(set);
+    const std::size_t n = set.size();
+    if (!std::is_sorted(keys_.begin(), keys_.end())) {
+        // (key, old index) pairs: equal keys keep their old order, so the sort is deterministic.
+        sortBuffer_.resize(n);
+        for (std::size_t i = 0; i < n; ++i)
+            sortBuffer_[i] = {keys_[i], static_cast<std::uint32_t>(i)};
+        std::sort(sortBuffer_.begin(), sortBuffer_.end());
+        order_.resize(n);
+        for (std::size_t k = 0; k < n; ++k) {
+            order_[k] = sortBuffer_[k].second;
+            keys_[k] = sortBuffer_[k].first;
+        }
+        set.permute(order_, scratch_, idScratch_);
+    }
+    indexCells();
+}
+
+bool CellList::buildIfSorted(const ParticleSet& set, double cellSize, int dim) {
+    cellSize_ = cellSize;
+    invCellSize_ = 1.0 / cellSize;
+    dim_ = dim;
+    computeKeys(set);
+    if (!std::is_sorted(keys_.begin(), keys_.end())) return false;
+    indexCells();
+    return true;
+}
+
+void CellList::indexCells() {
+    const std::size_t n = keys_.size();
+    cellKeys_.clear();
+    cellStart_.clear();
+    cellOf_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i == 0 || keys_[i] != keys_[i - 1]) {
+            cellKeys_.push_back(keys_[i]);
+            cellStart_.push_back(static_cast<std::uint32_t>(i));
+        }
+        cellOf_[i] = static_cast<std::uint32_t>(cellKeys_.size() - 1);
+    }
+    cellStart_.push_back(static_cast<std::uint32_t>(n));
+}
+
+void NeighbourRanges::build(const CellList& query, const CellList& target) {
+    const int dim = query.dim();
+    rows_ = dim == 1 ? 1 : dim == 2 ? 3 : 9;
+    const std::size_t nCells = query.nCells();
+    begin_.resize(nCells * rows_);
+    end_.resize(nCells * rows_);
+    const auto& tKeys = target.cellKeys();
+    const auto& tStart = target.cellStart();
+    const std::uint64_t mask = (std::uint64_t{1} << CellList::bitsPerAxis) - 1;
+    const int dyMax = dim >= 2 ? 1 : 0, dzMax = dim >= 3 ? 1 : 0;
+
+#pragma omp parallel for schedule(static)
+    for (std::size_t c = 0; c < nCells; ++c) {
+        const std::uint64_t key = query.cellKeys()[c];
+        const auto cx = static_cast<std::int64_t>(key & mask) - CellList::axisOffset;
+        const auto cy =
+            static_cast<std::int64_t>((key >> CellList::bitsPerAxis) & mask) - CellList::axisOffset;
+        const auto cz = static_cast<std::int64_t>((key >> (2 * CellList::bitsPerAxis)) & mask) -
+                        CellList::axisOffset;
+        int row = 0;
+        for (int dz = -dzMax; dz <= dzMax; ++dz) {
+            for (int dy = -dyMax; dy <= dyMax; ++dy, ++row) {
+                const std::uint64_t lo = CellList::packKey(cx - 1, cy + dy, cz + dz);
+                const std::uint64_t hi = CellList::packKey(cx + 1, cy + dy, cz + dz);
+                const auto first = std::lower_bound(tKeys.begin(), tKeys.end(), lo);
+                const auto last = std::upper_bound(first, tKeys.end(), hi);
+                begin_[c * rows_ + row] = tStart[first - tKeys.begin()];
+                end_[c * rows_ + row] = tStart[last - tKeys.begin()];
+            }
+        }
+    }
+}
+
+} // namespace sph

@@ -1,0 +1,49 @@
+#pragma once
+// Equations of state p(rho) of weakly compressible SPH, and their inverse rho(p), which the
+// ghost-wall boundary uses to give a wall particle the density of its extrapolated pressure.
+
+#include <cmath>
+#include <string>
+
+namespace sph {
+
+struct EquationOfStateConfig {
+    std::string model = "tait"; ///< tait | linear
+    double rho0 = 1000.0;       ///< rest density [kg/m^3]
+    double stiffness = 0.0;     ///< k1 = B [Pa]
+    double exponent = 7.0;      ///< k2 = gamma (tait only)
+    bool clampNegativePressure = true;
+};
+
+class EquationOfState {
+public:
+    explicit EquationOfState(const EquationOfStateConfig& c);
+
+    /// tait (seed eq. 2.6): p = k1 ((rho/rho0)^k2 - 1); linear: p = k1 (rho/rho0 - 1);
+    /// both clamped at p >= 0 unless clampNegativePressure is off.
+    double pressure(double rho) const {
+        const double ratio = rho * invRho0_;
+        return clampPressure(stiffness_ * ((tait_ ? std::pow(ratio, exponent_) : ratio) - 1.0));
+    }
+    /// The seed's clamp p = max(0, p), applied wherever a pressure is made (walls too).
+    double clampPressure(double p) const { return clamp_ && p < 0.0 ? 0.0 : p; }
+    /// The inverse: rho = rho0 (p/k1 + 1)^(1/k2) (tait), rho0 (p/k1 + 1) (linear).
+    double density(double p) const {
+        const double base = p / stiffness_ + 1.0;
+        return rho0_ * (tait_ ? std::pow(base, invExponent_) : base);
+    }
+    /// Speed of sound at rest, c0 = sqrt(dp/drho) = sqrt(k1 k2 / rho0).
+    double soundSpeed() const { return c0_; }
+    double rho0() const { return rho0_; }
+
+    /// k1 that gives a speed of sound c0: k1 = rho0 c0^2 / k2 (k2 = 1 for linear).
+    static double stiffnessFor(const std::string& model, double rho0, double c0, double exponent);
+    static const char* validModels() { return "linear tait"; }
+
+private:
+    bool tait_;
+    double rho0_, invRho0_, stiffness_, exponent_, invExponent_, c0_;
+    bool clamp_;
+};
+
+} // namespace sph

@@ -1,0 +1,25 @@
+#pragma once
+// The per-particle sweeps of one WCSPH evaluation on a fluid set: density summation, the
+// equation of state, and the momentum equation (pressure, viscosity, gravity). Each sweep is
+// a gather: particle i sums over its own neighbours in a fixed order, in parallel over i.
+
+#include "kernels/Kernels.hpp"
+#include "physics/EquationOfState.hpp"
+#include "physics/Interaction.hpp"
+#include "physics/Viscosity.hpp"
+
+#include <vector>
+
+namespace sph {
+
+/// rho_i = sum over every target set of sum_j m_j W_ij (eq. 2.3).
+void sumDensity(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel);
+
+/// p_i = p(rho_i) (eq. 2.6).
+void applyEquationOfState(ParticleSet& fluid, const EquationOfState& eos);
+
+/// a_i = g + a_pressure (eq. 2.7) + a_viscous (eq. 2.5), summed over every target set.
+void computeAcceleration(ParticleSet& fluid, const std::vector<Interaction>& with,
+                         const Kernel& kernel, const ViscosityModel& viscosity, const Vec3& g);
+
+} // namespace sph

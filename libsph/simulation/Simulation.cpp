@@ -1,0 +1,170 @@
+#include "simulation/Simulation.hpp"
+
+#include "boundary/AdamiWall.hpp"
+#include "physics/FluidEquations.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace sph {
+
+Simulation::Simulation(const CaseConfig& config)
+    : config_(config), dim_(config.particles.dimension), h_(config.particles.supportRadius),
+      kernel_(makeKernel(config.schemes.kernel, dim_, h_)), eos_(config.physics.eos),
+      viscosity_(config.schemes.viscosity, dim_, config.physics.nu, eos_.soundSpeed(), h_),
+      integrator_(makeIntegrator(config.schemes.integrator)) {
+    const double volume = std::pow(config.particles.spacing, dim_);
+    const double mass = config.physics.rho0 * volume;
+    std::int64_t nextId = 0;
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
+    Vec3 hi = -lo;
+    for (const ParticleSetSpec& spec : config.sets) {
+        ParticleSet& s = sets_.emplace_back(spec.name, spec.kind);
+        s.reserve(spec.positions.size());
+        for (const Vec3& x : spec.positions) {
+            s.add(x, spec.velocity, mass, config.physics.rho0, nextId++);
+            lo = lo.cwiseMin(x);
+            hi = hi.cwiseMax(x);
+        }
+        conditions_.push_back(spec.condition);
+    }
+    const Vec3 grow = 0.5 * (hi - lo);
+    domainMin_ = config.particles.domainMin.value_or(lo - grow);
+    domainMax_ = config.particles.domainMax.value_or(hi + grow);
+    for (int k = dim_; k < 3; ++k) {
+        domainMin_[k] = -1.0;
+        domainMax_[k] = 1.0;
+    }
+    cells_.resize(sets_.size());
+    ranges_.assign(sets_.size(), std::vector<NeighbourRanges>(sets_.size()));
+}
+
+std::size_t Simulation::count(ParticleKind kind) const {
+    std::size_t n = 0;
+    for (const auto& s : sets_)
+        if (s.kind() == kind) n += s.size();
+    return n;
+}
+
+void Simulation::searchNeighbours() {
+    for (std::size_t s = 0; s < sets_.size(); ++s) cells_[s].sortAndBuild(sets_[s], h_, dim_);
+    // Fluid sees every set; a wall sees the fluid only.
+    for (std::size_t q = 0; q < sets_.size(); ++q)
+        for (std::size_t t = 0; t < sets_.size(); ++t)
+            if (!sets_[q].isWall() || !sets_[t].isWall()) ranges_[q][t].build(cells_[q], cells_[t]);
+}
+
+std::vector<Interaction> Simulation::interactions(std::size_t q, bool fluidOnly) const {
+    std::vector<Interaction> with;
+    for (std::size_t t = 0; t < sets_.size(); ++t) {
+        const ParticleSet& target = sets_[t];
+        if (target.empty() || (fluidOnly && target.isWall())) continue;
+        Neighbourhood nb(sets_[q], cells_[q], target, ranges_[q][t], h_);
+        if (target.isWall())
+            with.push_back({target, nb, target.gx.data(), target.gy.data(), target.gz.data(),
+                            conditions_[t] == WallCondition::noSlip});
+        else
+            with.push_back({target, nb, target.vx.data(), target.vy.data(), target.vz.data(), true});
+    }
+    return with;
+}
+
+void Simulation::updateFields() {
+    searchNeighbours();
+    for (std::size_t q = 0; q < sets_.size(); ++q) {
+        if (sets_[q].isWall() || sets_[q].empty()) continue;
+        sumDensity(sets_[q], interactions(q, false), kernel_);
+        applyEquationOfState(sets_[q], eos_);
+    }
+    for (std::size_t w = 0; w < sets_.size(); ++w)
+        if (sets_[w].isWall() && !sets_[w].empty())
+            extrapolateWallState(sets_[w], interactions(w, true), kernel_, eos_, config_.physics.g);
+}
+
+void Simulation::evaluate() {
+    updateFields();
+    for (std::size_t q = 0; q < sets_.size(); ++q)
+        if (!sets_[q].isWall() && !sets_[q].empty())
+            computeAcceleration(sets_[q], interactions(q, false), kernel_, viscosity_,
+                                config_.physics.g);
+}
+
+void Simulation::step(double dt) {
+    std::vector<ParticleSet*> fluids;
+    for (auto& s : sets_)
+        if (!s.isWall()) fluids.push_back(&s);
+    integrator_->advance(fluids, dt, [this] { evaluate(); });
+}
+
+TimeStepBounds Simulation::stableDeltaT(double maxCo) const {
+    const FluidStatistics st = statistics();
+    return timeStepBounds(maxCo, config_.particles.smoothingLength(), eos_.soundSpeed(), st.vMax,
+                          st.aMax, viscosity_.effectiveNu(dim_));
+}
+
+double Simulation::courantNumber(double dt) const {
+    return sph::courantNumber(dt, config_.particles.smoothingLength(), eos_.soundSpeed(),
+                              statistics().vMax);
+}
+
+FluidStatistics Simulation::statistics() const {
+    FluidStatistics st;
+    const double invRho0 = 1.0 / eos_.rho0();
+    for (const auto& s : sets_) {
+        if (s.isWall()) continue;
+        st.nParticles += s.size();
+        double v2 = 0.0, a2 = 0.0, err = 0.0;
+        bool finite = true;
+        const std::size_t n = s.size();
+#pragma omp parallel for schedule(static) reduction(max : v2, a2, err) reduction(&& : finite)
+        for (std::size_t i = 0; i < n; ++i) {
+            const double vi = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
+            const double ai = s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i];
+            const double ei = std::abs(s.rho[i] * invRho0 - 1.0);
+            finite = finite && std::isfinite(vi + ai + ei + s.x[i] + s.y[i] + s.z[i]);
+            v2 = std::max(v2, vi);
+            a2 = std::max(a2, ai);
+            err = std::max(err, ei);
+        }
+        st.vMax = std::max(st.vMax, std::sqrt(v2));
+        st.aMax = std::max(st.aMax, std::sqrt(a2));
+        st.densityError = std::max(st.densityError, err);
+        if (!finite && st.finite) {
+            st.finite = false;
+            for (std::size_t i = 0; i < n; ++i) {
+                const double sum = s.vx[i] + s.vy[i] + s.vz[i] + s.ax[i] + s.ay[i] + s.az[i] +
+                                   s.rho[i] + s.x[i] + s.y[i] + s.z[i];
+                if (!std::isfinite(sum)) {
+                    st.badId = s.id[i];
+                    st.badPosition = s.position(i);
+                    break;
+                }
+            }
+        }
+    }
+    return st;
+}
+
+std::size_t Simulation::removeEscaped() {
+    std::size_t removed = 0;
+    for (auto& s : sets_) {
+        if (s.isWall()) continue;
+        const std::size_t n = s.size();
+        escaped_.assign(n, 0);
+        bool any = false;
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec3 x = s.position(i);
+            const bool inside = (x.array() >= domainMin_.array()).all() &&
+                                (x.array() <= domainMax_.array()).all();
+            if (!inside) {
+                escaped_[i] = 1;
+                any = true;
+            }
+        }
+        if (any) removed += s.removeFlagged(escaped_);
+    }
+    if (removed) integrator_->reset();
+    return removed;
+}
+
+} // namespace sph

@@ -1,0 +1,82 @@
+#pragma once
+// A WCSPH simulation: the particle sets of a case, their cell lists, the chosen models, and one
+// evaluation and one step of the equations. The time loop (time control, writing, the log) is
+// in TimeLoop.hpp.
+
+#include "case/CaseConfig.hpp"
+#include "kernels/Kernels.hpp"
+#include "neighbors/CellList.hpp"
+#include "physics/EquationOfState.hpp"
+#include "physics/Interaction.hpp"
+#include "physics/Viscosity.hpp"
+#include "time/Integrator.hpp"
+#include "time/TimeStep.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace sph {
+
+struct FluidStatistics {
+    std::size_t nParticles = 0;
+    double vMax = 0.0;         ///< max |v| [m/s]
+    double aMax = 0.0;         ///< max |a| [m/s^2]
+    double densityError = 0.0; ///< max |rho/rho0 - 1|
+    bool finite = true;        ///< false when a position, velocity or density is NaN or infinite
+    std::int64_t badId = -1;   ///< the first particle found not finite
+    Vec3 badPosition = Vec3::Zero();
+};
+
+class Simulation {
+public:
+    /// Particle sets are made from the case's specifications (ids numbered in set order).
+    explicit Simulation(const CaseConfig& config);
+
+    const CaseConfig& config() const { return config_; }
+    std::vector<ParticleSet>& sets() { return sets_; }
+    const std::vector<ParticleSet>& sets() const { return sets_; }
+    std::size_t count(ParticleKind kind) const;
+
+    /// Density, pressure, walls and accelerations at the current state (the integrator's
+    /// evaluation).
+    void evaluate();
+    /// Density, pressure and walls only, so written fields match the written positions.
+    void updateFields();
+
+    /// Make the accelerations at the current state known (call before stableDeltaT and step).
+    void prepareStep() { integrator_->prepare([this] { evaluate(); }); }
+    /// The three bounds on the time step at the current state.
+    TimeStepBounds stableDeltaT(double maxCo) const;
+    /// Advance the fluid by dt.
+    void step(double dt);
+    /// Remove fluid particles outside the domain box; returns how many.
+    std::size_t removeEscaped();
+    /// Particles were replaced (restart): forget the integrator's stored accelerations.
+    void resetIntegrator() { integrator_->reset(); }
+
+    FluidStatistics statistics() const;
+    const EquationOfState& eos() const { return eos_; }
+    double courantNumber(double dt) const;
+    const Vec3& domainMin() const { return domainMin_; }
+    const Vec3& domainMax() const { return domainMax_; }
+
+private:
+    void searchNeighbours();
+    std::vector<Interaction> interactions(std::size_t query, bool fluidOnly) const;
+
+    CaseConfig config_;
+    int dim_;
+    double h_;
+    Kernel kernel_;
+    EquationOfState eos_;
+    ViscosityModel viscosity_;
+    std::unique_ptr<Integrator> integrator_;
+    std::vector<ParticleSet> sets_;
+    std::vector<CellList> cells_;                  // one per set
+    std::vector<std::vector<NeighbourRanges>> ranges_; // [query][target]
+    std::vector<WallCondition> conditions_;         // per set (walls only)
+    Vec3 domainMin_, domainMax_;
+    std::vector<char> escaped_;
+};
+
+} // namespace sph

@@ -1,0 +1,197 @@
+#include "simulation/TimeLoop.hpp"
+
+#include "core/Error.hpp"
+#include "core/TimeName.hpp"
+#include "io/Log.hpp"
+#include "io/VtkParticleIO.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iomanip>
+#include <sstream>
+
+namespace sph {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::vector<std::string> setNames(const Simulation& sim) {
+    std::vector<std::string> names;
+    for (const auto& s : sim.sets()) names.push_back(s.name());
+    return names;
+}
+
+fs::path seriesFileOf(const fs::path& caseDir) {
+    const fs::path abs = fs::absolute(caseDir).lexically_normal();
+    std::string name = abs.filename().string();
+    if (name.empty()) name = abs.parent_path().filename().string();
+    return caseDir / (name + ".pvd");
+}
+} // namespace
+
+std::vector<std::pair<double, std::string>>
+listTimeDirectories(const fs::path& caseDir, const std::vector<std::string>& sets) {
+    std::vector<std::pair<double, std::string>> times;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(caseDir, ec)) {
+        if (!entry.is_directory()) continue;
+        const std::string name = entry.path().filename().string();
+        char* end = nullptr;
+        const double t = std::strtod(name.c_str(), &end);
+        if (name.empty() || *end != '\0' || !std::isfinite(t)) continue;
+        const bool complete = std::all_of(sets.begin(), sets.end(), [&](const std::string& s) {
+            return fs::is_regular_file(entry.path() / (s + ".vtp"));
+        });
+        if (complete) times.emplace_back(t, name);
+    }
+    std::sort(times.begin(), times.end());
+    return times;
+}
+
+TimeLoop::TimeLoop(Simulation& sim, std::ostream& log)
+    : sim_(sim), log_(log), control_(sim.config().control), caseDir_(sim.config().caseDir),
+      series_(seriesFileOf(caseDir_), setNames(sim)), startTime_(control_.startTime) {
+    if (control_.startFrom == StartFrom::latestTime) restoreLatestTime();
+}
+
+void TimeLoop::restoreLatestTime() {
+    const auto times = listTimeDirectories(caseDir_, setNames(sim_));
+    if (times.empty()) {
+        log_ << "--> startFrom latestTime: no time directory written yet, starting from "
+             << startTime_ << "\n";
+        return;
+    }
+    const auto& [time, name] = times.back();
+    for (ParticleSet& s : sim_.sets()) {
+        const fs::path file = caseDir_ / name / (s.name() + ".vtp");
+        const VtpParticles in = readVtp(file);
+        if (in.velocity.size() != in.points.size() || in.density.size() != in.points.size() ||
+            in.mass.size() != in.points.size() || in.id.size() != in.points.size())
+            throw InputError(file.string(), 0, "",
+                             "cannot restart: the file lacks velocity, density, mass or id");
+        ParticleSet restored(s.name(), s.kind());
+        restored.reserve(in.points.size());
+        for (std::size_t i = 0; i < in.points.size(); ++i)
+            restored.add(in.points[i], in.velocity[i], in.mass[i], in.density[i], in.id[i]);
+        s = std::move(restored);
+    }
+    sim_.resetIntegrator();
+    startTime_ = time;
+    log_ << "--> startFrom latestTime: restarting from time " << name << "\n";
+}
+
+void TimeLoop::write(double time) {
+    const std::string name = timeName(time, control_.timePrecision);
+    const fs::path dir = caseDir_ / name;
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw SimulationError("cannot create time directory " + dir.string() + ": " + ec.message());
+    for (const ParticleSet& s : sim_.sets())
+        writeVtp(s, dir / (s.name() + ".vtp"), time, control_.writeFormat);
+    series_.add(time, name);
+}
+
+double TimeLoop::nextDeltaT(double time, double previous) {
+    double dt = control_.deltaT;
+    if (control_.adjustTimeStep) {
+        dt = std::min({sim_.stableDeltaT(control_.maxCo).min(), control_.maxDeltaT,
+                       1.2 * previous}); // grow by at most 20 % a step, as OpenFOAM does
+    }
+    if (control_.writeControl == WriteControl::adjustableRunTime) {
+        // Land exactly on the next write time, in equal steps.
+        const double remaining = nextWriteTime_ - time;
+        const double steps = std::ceil(remaining / dt - 1e-9);
+        if (steps >= 1.0) dt = remaining / steps;
+    }
+    return std::min(dt, control_.endTime - time);
+}
+
+RunSummary TimeLoop::run() {
+    RunSummary summary;
+    summary.startTime = startTime_;
+    const double clock0 = clockTime();
+    const double eps = 1e-9 * std::max(1.0, control_.endTime);
+
+    // The series lists what earlier runs wrote up to the start time.
+    for (const auto& [t, name] : listTimeDirectories(caseDir_, setNames(sim_)))
+        if (t < startTime_ - eps) series_.add(t, name);
+
+    log_ << "Particles: " << sim_.count(ParticleKind::fluid) << " fluid, "
+         << sim_.count(ParticleKind::wall) << " wall";
+    for (const ParticleSet& s : sim_.sets())
+        log_ << (&s == &sim_.sets().front() ? "  (" : ", ") << s.name() << " " << s.size();
+    log_ << ")\n";
+    log_ << "Speed of sound c0 = " << sim_.eos().soundSpeed() << " m/s, support radius "
+         << sim_.config().particles.supportRadius << " m\n\nStarting time loop\n\n";
+
+    double time = startTime_;
+    sim_.updateFields();
+    write(time);
+    ++summary.writes;
+    const double interval = control_.writeInterval;
+    auto advanceWriteTime = [&] {
+        if (control_.writeControl != WriteControl::timeStep)
+            nextWriteTime_ = startTime_ + interval * std::floor((time - startTime_) / interval + 1.0 + 1e-9);
+    };
+    advanceWriteTime();
+
+    double dt = control_.deltaT;
+    std::size_t step = 0;
+    while (time < control_.endTime - eps) {
+        sim_.prepareStep();
+        dt = nextDeltaT(time, step == 0 ? control_.deltaT : dt);
+        sim_.step(dt);
+        time += dt;
+        ++step;
+        ++stepsSinceWrite_;
+
+        const FluidStatistics st = sim_.statistics();
+        if (!st.finite) {
+            std::ostringstream msg;
+            msg << "the solution blew up at time " << time << " s (step " << step
+                << "): particle " << st.badId << " near (" << st.badPosition.transpose()
+                << ") has a non-finite value. Likely causes: the time step is too large (lower "
+                   "maxCo or deltaT) or the stiffness (c0) is too low for this flow. The time "
+                   "directories written so far are intact.";
+            throw SimulationError(msg.str());
+        }
+        if (const std::size_t gone = sim_.removeEscaped()) {
+            summary.removed += gone;
+            log_ << "--> " << gone << " fluid particle(s) left the domain at time " << time
+                 << " and were removed\n";
+        }
+
+        const bool writeNow =
+            control_.writeControl == WriteControl::timeStep
+                ? stepsSinceWrite_ >= static_cast<std::size_t>(control_.writeInterval)
+                : time >= nextWriteTime_ - eps;
+        const bool last = time >= control_.endTime - eps;
+        if (writeNow || last) {
+            sim_.updateFields();
+            const FluidStatistics now = sim_.statistics();
+            write(time);
+            ++summary.writes;
+            log_ << "Time = " << timeName(time, control_.timePrecision) << "\n"
+                 << "deltaT = " << dt << "  steps = " << stepsSinceWrite_ << " (" << step
+                 << " in all)\n"
+                 << "Courant Number max: " << sim_.courantNumber(dt) << "  |U| max: "
+                 << now.vMax << " m/s\n"
+                 << "Density error max |rho/rho0 - 1|: " << now.densityError << "\n"
+                 << "Fluid particles: " << now.nParticles << "\n"
+                 << "Writing time directory " << timeName(time, control_.timePrecision) << "\n"
+                 << "ExecutionTime = " << std::fixed << std::setprecision(2) << executionTime()
+                 << " s  ClockTime = " << std::setprecision(0) << clockTime() - clock0 << " s\n\n"
+                 << std::defaultfloat << std::setprecision(6);
+            log_.flush();
+            stepsSinceWrite_ = 0;
+            advanceWriteTime();
+        }
+    }
+    summary.endTime = time;
+    summary.steps = step;
+    summary.clockSeconds = clockTime() - clock0;
+    return summary;
+}
+
+} // namespace sph

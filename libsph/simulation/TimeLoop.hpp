@@ -1,0 +1,52 @@
+#pragma once
+// The run: time control (adjustable time step, write times), time directories, the series file
+// and the log, over a Simulation.
+
+#include "io/SeriesFile.hpp"
+#include "simulation/Simulation.hpp"
+
+#include <filesystem>
+#include <ostream>
+#include <vector>
+
+namespace sph {
+
+struct RunSummary {
+    double startTime = 0.0, endTime = 0.0;
+    std::size_t steps = 0;
+    std::size_t writes = 0;
+    std::size_t removed = 0; ///< fluid particles that left the domain
+    double clockSeconds = 0.0;
+};
+
+/// The written time directories of a case, ascending: (time, directory name), keeping only
+/// those that hold a .vtp for every set name.
+std::vector<std::pair<double, std::string>>
+listTimeDirectories(const std::filesystem::path& caseDir, const std::vector<std::string>& sets);
+
+class TimeLoop {
+public:
+    TimeLoop(Simulation& sim, std::ostream& log);
+
+    /// Run from the start time to endTime. Throws SimulationError on a blow-up, after the
+    /// time directories written so far are complete.
+    RunSummary run();
+
+    const std::filesystem::path& seriesPath() const { return series_.path(); }
+
+private:
+    void restoreLatestTime();
+    void write(double time);
+    double nextDeltaT(double time, double previous);
+
+    Simulation& sim_;
+    std::ostream& log_;
+    const ControlDict& control_;
+    std::filesystem::path caseDir_;
+    SeriesFile series_;
+    double startTime_;
+    double nextWriteTime_ = 0.0;
+    std::size_t stepsSinceWrite_ = 0;
+};
+
+} // namespace sph

@@ -1,0 +1,57 @@
+#include "time/Integrator.hpp"
+
+#include "core/Registry.hpp"
+
+namespace sph {
+
+namespace {
+void kick(ParticleSet& s, double dt) {
+    const std::size_t n = s.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        s.vx[i] += dt * s.ax[i];
+        s.vy[i] += dt * s.ay[i];
+        s.vz[i] += dt * s.az[i];
+    }
+}
+
+void drift(ParticleSet& s, double dt) {
+    const std::size_t n = s.size();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        s.x[i] += dt * s.vx[i];
+        s.y[i] += dt * s.vy[i];
+        s.z[i] += dt * s.vz[i];
+    }
+}
+
+Registry<std::unique_ptr<Integrator>> integratorRegistry() {
+    Registry<std::unique_ptr<Integrator>> r("integrator");
+    r.add("symplecticEuler", [] { return std::make_unique<SymplecticEuler>(); });
+    r.add("leapfrog", [] { return std::make_unique<Leapfrog>(); });
+    return r;
+}
+} // namespace
+
+void SymplecticEuler::advance(std::vector<ParticleSet*>& fluids, double dt, const Evaluate&) {
+    for (ParticleSet* s : fluids) {
+        kick(*s, dt);
+        drift(*s, dt);
+    }
+}
+
+void Leapfrog::advance(std::vector<ParticleSet*>& fluids, double dt, const Evaluate& evaluate) {
+    for (ParticleSet* s : fluids) {
+        kick(*s, 0.5 * dt);
+        drift(*s, dt);
+    }
+    evaluate();
+    for (ParticleSet* s : fluids) kick(*s, 0.5 * dt);
+}
+
+std::unique_ptr<Integrator> makeIntegrator(const std::string& name) {
+    return integratorRegistry().create(name);
+}
+std::string integratorNames() { return integratorRegistry().validNames(); }
+
+} // namespace sph

@@ -1,0 +1,96 @@
+// sphFoam: weakly compressible SPH with ghost-particle walls, run on an OpenFOAM-style case.
+//   sphFoam [-case DIR] [-dry-run] [-help]
+
+#include "case/CaseConfig.hpp"
+#include "core/Error.hpp"
+#include "io/Log.hpp"
+#include "simulation/TimeLoop.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <string>
+
+namespace {
+
+void printUsage(std::ostream& out) {
+    out << "Usage: sphFoam [OPTIONS]\n"
+           "Weakly compressible SPH (WCSPH) with ghost-particle walls (Adami et al. 2012).\n"
+           "Reads the case in the current directory (system/, constant/, 0/) and writes a\n"
+           "time directory per output time and <case>.pvd for ParaView.\n\n"
+           "Options:\n"
+           "  -case <dir>  Case directory (default: the current directory)\n"
+           "  -dry-run     Read and check the case, print what the run would be, write nothing\n"
+           "  -help        Print this usage and exit\n\n"
+           "Threads: set OMP_NUM_THREADS (default: every core).\n"
+           "Case format: docs/caseFormat.md\n";
+}
+
+void printDryRun(const sph::Simulation& sim, std::ostream& out) {
+    const auto& c = sim.config();
+    const auto b = sim.stableDeltaT(c.control.maxCo);
+    out << "Case checked: " << sim.count(sph::ParticleKind::fluid) << " fluid and "
+        << sim.count(sph::ParticleKind::wall) << " wall particles\n"
+        << "  spacing " << c.particles.spacing << " m, support radius " << c.particles.supportRadius
+        << " m, kernel " << c.schemes.kernel << "\n"
+        << "  c0 " << sim.eos().soundSpeed() << " m/s, acoustic time step bound " << b.courant
+        << " s\n";
+    if (c.control.adjustTimeStep) {
+        const double dt = std::min(b.min(), c.control.maxDeltaT);
+        out << "  estimated steps to endTime: "
+            << std::ceil((c.control.endTime - c.control.startTime) / dt) << "\n";
+    }
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::filesystem::path caseDir = ".";
+    bool dryRun = false;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "-help" || a == "--help" || a == "-h") {
+            printUsage(std::cout);
+            return 0;
+        } else if (a == "-case") {
+            if (i + 1 >= argc) {
+                std::cerr << "--> FOAM FATAL ERROR: -case needs a directory\n";
+                return 1;
+            }
+            caseDir = argv[++i];
+        } else if (a == "-dry-run") {
+            dryRun = true;
+        } else {
+            std::cerr << "--> FOAM FATAL ERROR: unknown option '" << a << "'\n\n";
+            printUsage(std::cerr);
+            return 1;
+        }
+    }
+
+    try {
+        const sph::CaseConfig config = sph::readCase(caseDir);
+        sph::printBanner(std::cout, argv[0], caseDir);
+        sph::Simulation sim(config);
+        if (dryRun) {
+            sim.updateFields();
+            sim.prepareStep();
+            printDryRun(sim, std::cout);
+            return 0;
+        }
+        sph::TimeLoop loop(sim, std::cout);
+        const sph::RunSummary summary = loop.run();
+        std::cout << "Series file: " << loop.seriesPath().string() << "\n"
+                  << summary.steps << " steps, " << summary.writes << " writes, "
+                  << summary.removed << " particles left the domain\nEnd\n";
+        return 0;
+    } catch (const sph::InputError& e) {
+        std::cerr << "\n--> FOAM FATAL IO ERROR:\n" << e.what() << "\n";
+        return 1;
+    } catch (const sph::SimulationError& e) {
+        std::cerr << "\n--> FOAM FATAL ERROR:\n" << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "\n--> FOAM FATAL ERROR:\n" << e.what() << "\n";
+        return 3;
+    }
+}
