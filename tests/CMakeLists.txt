@@ -1,1 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# Unit tests: fast, run on every ctest.
+add_executable(unitTests
+  testKernels.cpp
+  testNeighbourSearch.cpp
+  testDensityAndState.cpp
+  testCaseReading.cpp
+)
+target_link_libraries(unitTests PRIVATE sph GTest::gtest_main)
+target_compile_definitions(unitTests PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(unitTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# Physics validation and end-to-end tests: whole runs, seconds to minutes each.
+add_executable(validationTests
+  testHydrostatic.cpp
+  testDamBreakMartinMoyce.cpp
+  testDamBreakTutorial.cpp
+)
+target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
+target_compile_definitions(validationTests PRIVATE
+  SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SPH_SOLVER="$<TARGET_FILE:sphFoam>"
+  SPH_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference")
+add_dependencies(validationTests sphFoam)
+gtest_discover_tests(validationTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation TIMEOUT 600)

@@ -1,0 +1,111 @@
+// cases/damBreakMartinMoyce against Martin & Moyce (1952): the surge front Z = x_front/a along
+// the floor against T = t sqrt(2g/a), for T <= 3, from their table for the n^2 = 2 column.
+
+#include "case/CaseConfig.hpp"
+#include "RunHelpers.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+using namespace sph;
+
+namespace {
+
+struct Sample {
+    double T, Z;
+};
+
+std::vector<Sample> readReference(const std::string& set) {
+    std::ifstream in(SPH_REFERENCE_DIR "/dambreak-martin-moyce.csv");
+    std::vector<Sample> out;
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        std::stringstream ss(line);
+        std::string name, t, z;
+        std::getline(ss, name, ',');
+        std::getline(ss, t, ',');
+        std::getline(ss, z, ',');
+        if (name == set) out.push_back({std::stod(t), std::stod(z)});
+    }
+    return out;
+}
+
+/// The surge front: the furthest fluid particle within 2 dp of the floor, plus half a spacing
+/// (a particle's centre lies dp/2 behind the water's edge).
+double frontPosition(const ParticleSet& f, double dp) {
+    double front = 0.0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+        if (f.y[i] < 2.0 * dp) front = std::max(front, f.x[i]);
+    return front + 0.5 * dp;
+}
+
+} // namespace
+
+/// Least-squares slope dZ/dT of the samples with T in [t0, t1].
+double slope(const std::vector<Sample>& s, double t0, double t1) {
+    double n = 0, st = 0, sz = 0, stt = 0, stz = 0;
+    for (const Sample& p : s) {
+        if (p.T < t0 || p.T > t1) continue;
+        n += 1;
+        st += p.T;
+        sz += p.Z;
+        stt += p.T * p.T;
+        stz += p.T * p.Z;
+    }
+    return (n * stz - st * sz) / (n * stt - st * st);
+}
+
+TEST(DamBreakMartinMoyce, SurgeFrontFollowsExperiment) {
+    std::vector<Sample> reference = readReference("martin_moyce_table2");
+    std::erase_if(reference, [](const Sample& s) { return s.T > 3.0; });
+    ASSERT_GE(reference.size(), 10u);
+    const CaseConfig config = readCase(SPH_SOURCE_DIR "/cases/damBreakMartinMoyce");
+    Simulation sim(config);
+    const double a = 0.146, g = 9.81, dp = config.particles.spacing;
+    const double tScale = std::sqrt(2.0 * g / a); // T = t tScale
+
+    // The simulated front every 0.02 in T.
+    std::vector<Sample> front{{0.0, 1.0}};
+    double time = 0.0;
+    for (double T = 0.02; T <= 3.2 + 1e-9; T += 0.02) {
+        time = test::advance(sim, time, T / tScale);
+        front.push_back({T, frontPosition(sim.sets()[0], dp) / a});
+    }
+
+    double maxLag = 0.0, maxZError = 0.0;
+    for (const Sample& s : reference) {
+        // The time at which the simulated front first reaches the measured Z.
+        double reached = front.back().T;
+        for (std::size_t k = 1; k < front.size(); ++k) {
+            if (front[k].Z >= s.Z) {
+                const Sample &p = front[k - 1], &q = front[k];
+                reached = p.T + (s.Z - p.Z) / (q.Z - p.Z) * (q.T - p.T);
+                break;
+            }
+        }
+        const Sample& at = front[static_cast<std::size_t>(std::lround(s.T / 0.02))];
+        const double zError = (at.Z - s.Z) / s.Z;
+        std::cout << "T = " << s.T << "  Z = " << at.Z << "  Martin & Moyce " << s.Z << "  ("
+                  << 100 * zError << " %), reached at T = " << reached << "\n";
+        maxLag = std::max(maxLag, std::abs(s.T - reached));
+        maxZError = std::max(maxZError, std::abs(zError));
+    }
+    const double speed = slope(front, 1.5, 3.0), speedRef = slope(reference, 1.5, 3.0);
+    const double speedError = std::abs(speed - speedRef) / speedRef;
+    std::cout << "front: max |Z error| " << 100 * maxZError << " %, max time lead " << maxLag
+              << " in T, speed dZ/dT " << speed << " against " << speedRef << " ("
+              << 100 * speedError << " %)\n";
+
+    // Position, as a time lead: the experiment's gate took a finite time to lift, so a release
+    // at once runs ahead of the data by a near-constant time (published SPH, MPS and VOF
+    // results lead Martin & Moyce by 0.1-0.3 in T up to T = 3; Colagrossi & Landrini 2003,
+    // Koshizuka & Oka 1996). Bound: 0.3 in T, i.e. 25 ms at Martin & Moyce's a = 2.25 in.
+    EXPECT_LT(maxLag, 0.3);
+    // Speed, which the gate does not change: dZ/dT over 1.5 <= T <= 3 within 10 %. The front
+    // is located to dp/a = 2.5 % in Z, about 2 % of the slope over that span, and the
+    // digitised table scatters by a few percent.
+    EXPECT_LT(speedError, 0.10);
+}
