@@ -1,2 +1,150 @@
-// placeholder
+// End to end: the sphFoam executable runs tutorials/damBreak to a short endTime, and its
+// time directories and series file read back through VTK's own readers.
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
+#include <vtkXMLPolyDataReader.h>
+
 #include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readText(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void replaceInFile(const fs::path& p, const std::string& pattern, const std::string& with) {
+    const std::string text = std::regex_replace(readText(p), std::regex(pattern), with);
+    std::ofstream(p) << text;
+}
+
+class DamBreakTutorial : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() / ("sphFoam-damBreak-" + std::to_string(::getpid()));
+        fs::remove_all(dir_);
+        fs::copy(SPH_SOURCE_DIR "/tutorials/damBreak", dir_, fs::copy_options::recursive);
+        const fs::path control = dir_ / "system/controlDict.yaml";
+        replaceInFile(control, "endTime: [0-9.eE+-]+", "endTime: 0.02");
+        replaceInFile(control, "writeInterval: [0-9.eE+-]+", "writeInterval: 0.01");
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    int run(const std::string& log) const {
+        const std::string cmd = std::string(SPH_SOLVER) + " -case " + dir_.string() + " > " +
+                                (dir_ / log).string() + " 2>&1";
+        return std::system(cmd.c_str());
+    }
+
+    fs::path dir_;
+};
+
+vtkSmartPointer<vtkPolyData> readPolyData(const fs::path& file) {
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(file.string().c_str());
+    reader->Update();
+    return reader->GetOutput();
+}
+
+void expectParticleArrays(vtkPolyData* poly, vtkIdType n) {
+    ASSERT_NE(poly, nullptr);
+    EXPECT_EQ(poly->GetNumberOfPoints(), n);
+    EXPECT_EQ(poly->GetNumberOfVerts(), n) << "one vertex cell per particle";
+    vtkPointData* pd = poly->GetPointData();
+    ASSERT_NE(pd->GetArray("velocity"), nullptr);
+    EXPECT_EQ(pd->GetArray("velocity")->GetNumberOfComponents(), 3);
+    for (const char* name : {"pressure", "density", "mass", "id"}) {
+        ASSERT_NE(pd->GetArray(name), nullptr) << name;
+        EXPECT_EQ(pd->GetArray(name)->GetNumberOfComponents(), 1) << name;
+        EXPECT_EQ(pd->GetArray(name)->GetNumberOfTuples(), n) << name;
+    }
+    ASSERT_NE(poly->GetFieldData()->GetArray("TimeValue"), nullptr);
+}
+
+} // namespace
+
+TEST_F(DamBreakTutorial, RunsAndWritesFilesParaViewReads) {
+    ASSERT_EQ(run("log.sphFoam"), 0) << readText(dir_ / "log.sphFoam");
+    const std::string log = readText(dir_ / "log.sphFoam");
+    for (const char* line : {"Exec   :", "Date   :", "Host   :", "PID    :", "Case   :",
+                             "nThreads :", "Particles: 3200 fluid", "Courant Number max:",
+                             "Density error max", "ExecutionTime =", "ClockTime =", "\nEnd\n"})
+        EXPECT_NE(log.find(line), std::string::npos) << "log lacks '" << line << "'";
+
+    // Time directories named as OpenFOAM names them, each with one .vtp per set.
+    for (const char* t : {"0", "0.01", "0.02"}) {
+        SCOPED_TRACE(t);
+        auto water = readPolyData(dir_ / t / "water.vtp");
+        expectParticleArrays(water, 3200);
+        auto walls = readPolyData(dir_ / t / "walls.vtp");
+        ASSERT_GT(walls->GetNumberOfPoints(), 1000);
+        expectParticleArrays(walls, walls->GetNumberOfPoints());
+        EXPECT_NEAR(water->GetFieldData()->GetArray("TimeValue")->GetComponent(0, 0),
+                    std::stod(t), 1e-12);
+    }
+    // The water has started to fall: velocities are no longer zero at 0.02 s.
+    auto water = readPolyData(dir_ / "0.02" / "water.vtp");
+    auto walls = readPolyData(dir_ / "0.02" / "walls.vtp");
+    EXPECT_GT(water->GetPointData()->GetArray("velocity")->GetRange(-1)[1], 0.05);
+
+    // The series file, parsed by VTK's XML parser: a Collection of 3 times x 2 sets, each
+    // entry naming a file that VTK's reader opens, at the time the entry gives.
+    const fs::path pvd = dir_ / (dir_.filename().string() + ".pvd");
+    ASSERT_TRUE(fs::exists(pvd));
+    vtkNew<vtkXMLDataParser> parser;
+    parser->SetFileName(pvd.string().c_str());
+    ASSERT_EQ(parser->Parse(), 1);
+    vtkXMLDataElement* root = parser->GetRootElement();
+    ASSERT_STREQ(root->GetAttribute("type"), "Collection");
+    vtkXMLDataElement* list = root->FindNestedElementWithName("Collection");
+    ASSERT_NE(list, nullptr);
+    ASSERT_EQ(list->GetNumberOfNestedElements(), 6);
+    for (int k = 0; k < 6; ++k) {
+        vtkXMLDataElement* e = list->GetNestedElement(k);
+        const double t = std::stod(e->GetAttribute("timestep"));
+        EXPECT_NEAR(t, 0.01 * (k / 2), 1e-12);
+        auto poly = readPolyData(dir_ / e->GetAttribute("file"));
+        EXPECT_EQ(poly->GetNumberOfPoints(), std::string(e->GetAttribute("name")) == "water"
+                                                 ? 3200
+                                                 : walls->GetNumberOfPoints());
+        EXPECT_NEAR(poly->GetFieldData()->GetArray("TimeValue")->GetComponent(0, 0), t, 1e-12);
+    }
+}
+
+TEST_F(DamBreakTutorial, AsciiFormatAndRestartFromLatestTime) {
+    const fs::path control = dir_ / "system/controlDict.yaml";
+    replaceInFile(control, "writeFormat: binary", "writeFormat: ascii");
+    ASSERT_EQ(run("log.first"), 0) << readText(dir_ / "log.first");
+    EXPECT_NE(readText(dir_ / "0.01" / "water.vtp").find("format=\"ascii\""), std::string::npos);
+
+    // Continue from the latest time (0.02) to 0.03.
+    replaceInFile(control, "startFrom: startTime", "startFrom: latestTime");
+    replaceInFile(control, "endTime: 0.02", "endTime: 0.03");
+    ASSERT_EQ(run("log.restart"), 0) << readText(dir_ / "log.restart");
+    EXPECT_NE(readText(dir_ / "log.restart").find("restarting from time 0.02"), std::string::npos);
+    auto before = readPolyData(dir_ / "0.02" / "water.vtp");
+    auto after = readPolyData(dir_ / "0.03" / "water.vtp");
+    expectParticleArrays(after, 3200);
+    EXPECT_NEAR(after->GetFieldData()->GetArray("TimeValue")->GetComponent(0, 0), 0.03, 1e-12);
+    // The run went on from the stored state: the water fell further.
+    EXPECT_LT(after->GetBounds()[3], before->GetBounds()[3]);
+    const std::string pvd = readText(dir_ / (dir_.filename().string() + ".pvd"));
+    EXPECT_NE(pvd.find("timestep=\"0.01\""), std::string::npos);
+    EXPECT_NE(pvd.find("timestep=\"0.03\""), std::string::npos);
+}

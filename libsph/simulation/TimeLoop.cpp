@@ -78,6 +78,7 @@ void TimeLoop::restoreLatestTime() {
     }
     sim_.resetIntegrator();
     startTime_ = time;
+    restarted_ = true;
     log_ << "--> startFrom latestTime: restarting from time " << name << "\n";
 }
 
@@ -115,7 +116,7 @@ RunSummary TimeLoop::run() {
 
     // The series lists what earlier runs wrote up to the start time.
     for (const auto& [t, name] : listTimeDirectories(caseDir_, setNames(sim_)))
-        if (t < startTime_ - eps) series_.add(t, name);
+        if (t < startTime_ - eps || (restarted_ && t <= startTime_ + eps)) series_.add(t, name);
 
     log_ << "Particles: " << sim_.count(ParticleKind::fluid) << " fluid, "
          << sim_.count(ParticleKind::wall) << " wall";
@@ -127,8 +128,13 @@ RunSummary TimeLoop::run() {
 
     double time = startTime_;
     sim_.updateFields();
-    write(time);
-    ++summary.writes;
+    if (!restarted_) { // a restart's time directory is already there
+        write(time);
+        ++summary.writes;
+    }
+    if (time >= control_.endTime - eps)
+        log_ << "--> the start time " << time << " is not before endTime " << control_.endTime
+             << ": nothing to run\n";
     const double interval = control_.writeInterval;
     auto advanceWriteTime = [&] {
         if (control_.writeControl != WriteControl::timeStep)

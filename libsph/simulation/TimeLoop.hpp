@@ -45,6 +45,7 @@ private:
     std::filesystem::path caseDir_;
     SeriesFile series_;
     double startTime_;
+    bool restarted_ = false;
     double nextWriteTime_ = 0.0;
     std::size_t stepsSinceWrite_ = 0;
 };

@@ -2,7 +2,7 @@
 application: sphFoam
 startFrom: startTime        # startTime | latestTime
 startTime: 0
-endTime: 0.1
+endTime: 1
 deltaT: 1.0e-5              # first time step; adjusted from then on
 adjustTimeStep: yes
 maxCo: 0.25                 # acoustic Courant number on the smoothing length
