@@ -155,6 +155,9 @@ std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
     const double dp = pp.spacing;
     const std::vector<std::string> keys = entry.keys();
     const std::vector<std::string> shapes = {"box", "boxWalls", "file"};
+    if (keys.size() > 1 && std::find(shapes.begin(), shapes.end(), keys[0]) != shapes.end())
+        entry.fail(keys[1], "a shapes entry holds one shape, and this one already has '" + keys[0] +
+                                "' (start each shape with its own '- ')");
     if (keys.size() != 1 || std::find(shapes.begin(), shapes.end(), keys[0]) == shapes.end()) {
         const std::string key = keys.empty() ? "" : keys[0];
         const std::string hint = closestMatch(key, shapes);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 namespace sph {
 
@@ -63,7 +64,26 @@ Dictionary Dictionary::load(const std::filesystem::path& file) {
 }
 
 Dictionary::Dictionary(YAML::Node node, std::string file, std::string prefix)
-    : node_(std::move(node)), file_(std::move(file)), prefix_(std::move(prefix)) {}
+    : node_(std::move(node)), file_(std::move(file)), prefix_(std::move(prefix)) {
+    // Every key a word, given once: yaml-cpp accepts a repeated key, and every lookup would
+    // silently take the first one (a repeated set name in 0/particles.yaml would even read the
+    // first set twice).
+    std::map<std::string, int> seen;
+    for (const auto& kv : node_) {
+        const int keyLine = kv.first.Mark().line + 1;
+        if (kv.first.IsSequence() || kv.first.IsMap())
+            throw InputError(file_, keyLine,
+                             prefix_.empty() ? "" : prefix_.substr(0, prefix_.size() - 1),
+                             std::string("a key must be a word, found a ") +
+                                 (kv.first.IsSequence() ? "list" : "mapping"));
+        const std::string key = kv.first.as<std::string>();
+        const auto [it, added] = seen.emplace(key, keyLine);
+        if (!added)
+            throw InputError(file_, keyLine, prefix_ + key,
+                             "duplicate key (first given on line " + std::to_string(it->second) +
+                                 "); give each key once");
+    }
+}
 
 bool Dictionary::has(const std::string& key) const {
     for (const auto& kv : node_)
@@ -90,7 +110,18 @@ YAML::Node Dictionary::value(const std::string& key) {
 
 YAML::Node Dictionary::required(const std::string& key) {
     YAML::Node n = value(key);
-    if (!n.IsDefined()) fail(key, "required key is missing");
+    if (!n.IsDefined()) {
+        // A misspelt required key: name it here, since finish() is never reached.
+        for (const auto& kv : node_) {
+            const std::string k = kv.first.as<std::string>();
+            if (!known_.count(k) &&
+                editDistance(k, key) <= std::max<std::size_t>(1, key.size() / 4))
+                throw InputError(file_, kv.first.Mark().line + 1, prefix_ + k,
+                                 "unknown key (did you mean '" + key + "'?); '" + prefix_ + key +
+                                     "' is required");
+        }
+        fail(key, "required key is missing");
+    }
     if (n.IsNull()) fail(key, "has no value");
     return n;
 }
