@@ -1,0 +1,3 @@
+dimension: 3
+spacing: 0.025              # 49 x 40 x 22 water particles; 0.01 is the usual validation spacing
+supportRadiusRatio: 3

@@ -1,0 +1,9 @@
+# Water 0.2 m deep in a 0.2 x 0.2 m tank, open at the top.
+water:
+  type: fluid
+  shapes:
+    - box: {min: [0, 0, 0], max: [0.2, 0.2, 0.2]}
+walls:
+  type: wall
+  shapes:
+    - boxWalls: {min: [0, 0, 0], max: [0.2, 0.2, 0.3], faces: [xMin, xMax, yMin, yMax, zMin]}
