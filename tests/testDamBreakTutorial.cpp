@@ -148,3 +148,24 @@ TEST_F(DamBreakTutorial, AsciiFormatAndRestartFromLatestTime) {
     EXPECT_NE(pvd.find("timestep=\"0.01\""), std::string::npos);
     EXPECT_NE(pvd.find("timestep=\"0.03\""), std::string::npos);
 }
+
+TEST(DamBreak3D, RunsAFewStepsAndWrites3DParticles) {
+    const fs::path dir = fs::temp_directory_path() / ("sphFoam-damBreak3D-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::copy(SPH_SOURCE_DIR "/cases/damBreak3D", dir, fs::copy_options::recursive);
+    const fs::path control = dir / "system/controlDict.yaml";
+    replaceInFile(control, "endTime: [0-9.eE+-]+", "endTime: 0.002");
+    replaceInFile(control, "writeInterval: [0-9.eE+-]+", "writeInterval: 0.001");
+    const std::string cmd = std::string(SPH_SOLVER) + " -case " + dir.string() + " > " +
+                            (dir / "log.sphFoam").string() + " 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << readText(dir / "log.sphFoam");
+    auto water = readPolyData(dir / "0.002" / "water.vtp");
+    expectParticleArrays(water, 49 * 40 * 22);
+    const double* b = water->GetBounds();
+    // 3D: the water spans the tank's width (y) and its height (z); it has begun to fall.
+    EXPECT_NEAR(b[2], 0.0125, 1e-3);
+    EXPECT_NEAR(b[3], 0.9875, 1e-3);
+    EXPECT_GT(b[5], 0.5);
+    EXPECT_LT(water->GetPointData()->GetArray("velocity")->GetRange(2)[0], -0.005);
+    fs::remove_all(dir);
+}
