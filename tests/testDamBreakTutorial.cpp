@@ -29,6 +29,14 @@ std::string readText(const fs::path& p) {
     return ss.str();
 }
 
+/// Copy a case's input (system/, constant/, 0/particles.yaml) but nothing a run wrote.
+void copyCase(const fs::path& from, const fs::path& to) {
+    fs::create_directories(to / "0");
+    fs::copy(from / "system", to / "system", fs::copy_options::recursive);
+    fs::copy(from / "constant", to / "constant", fs::copy_options::recursive);
+    fs::copy_file(from / "0" / "particles.yaml", to / "0" / "particles.yaml");
+}
+
 void replaceInFile(const fs::path& p, const std::string& pattern, const std::string& with) {
     const std::string text = std::regex_replace(readText(p), std::regex(pattern), with);
     std::ofstream(p) << text;
@@ -39,7 +47,7 @@ protected:
     void SetUp() override {
         dir_ = fs::temp_directory_path() / ("sphFoam-damBreak-" + std::to_string(::getpid()));
         fs::remove_all(dir_);
-        fs::copy(SPH_SOURCE_DIR "/tutorials/damBreak", dir_, fs::copy_options::recursive);
+        copyCase(SPH_SOURCE_DIR "/tutorials/damBreak", dir_);
         const fs::path control = dir_ / "system/controlDict.yaml";
         replaceInFile(control, "endTime: [0-9.eE+-]+", "endTime: 0.02");
         replaceInFile(control, "writeInterval: [0-9.eE+-]+", "writeInterval: 0.01");
@@ -137,7 +145,8 @@ TEST_F(DamBreakTutorial, AsciiFormatAndRestartFromLatestTime) {
     replaceInFile(control, "startFrom: startTime", "startFrom: latestTime");
     replaceInFile(control, "endTime: 0.02", "endTime: 0.03");
     ASSERT_EQ(run("log.restart"), 0) << readText(dir_ / "log.restart");
-    EXPECT_NE(readText(dir_ / "log.restart").find("restarting from time 0.02"), std::string::npos);
+    EXPECT_NE(readText(dir_ / "log.restart").find("restarting from time 0.02"), std::string::npos)
+        << readText(dir_ / "log.restart");
     auto before = readPolyData(dir_ / "0.02" / "water.vtp");
     auto after = readPolyData(dir_ / "0.03" / "water.vtp");
     expectParticleArrays(after, 3200);
@@ -152,7 +161,7 @@ TEST_F(DamBreakTutorial, AsciiFormatAndRestartFromLatestTime) {
 TEST(DamBreak3D, RunsAFewStepsAndWrites3DParticles) {
     const fs::path dir = fs::temp_directory_path() / ("sphFoam-damBreak3D-" + std::to_string(::getpid()));
     fs::remove_all(dir);
-    fs::copy(SPH_SOURCE_DIR "/cases/damBreak3D", dir, fs::copy_options::recursive);
+    copyCase(SPH_SOURCE_DIR "/cases/damBreak3D", dir);
     const fs::path control = dir / "system/controlDict.yaml";
     replaceInFile(control, "endTime: [0-9.eE+-]+", "endTime: 0.002");
     replaceInFile(control, "writeInterval: [0-9.eE+-]+", "writeInterval: 0.001");

@@ -51,6 +51,7 @@ Simulation::Simulation(const CaseConfig& config)
     }
     cells_.resize(sets_.size());
     ranges_.assign(sets_.size(), std::vector<NeighbourRanges>(sets_.size()));
+    interactions_.resize(sets_.size());
 }
 
 std::size_t Simulation::count(ParticleKind kind) const {
@@ -66,10 +67,13 @@ void Simulation::searchNeighbours() {
     for (std::size_t q = 0; q < sets_.size(); ++q)
         for (std::size_t t = 0; t < sets_.size(); ++t)
             if (!sets_[q].isWall() || !sets_[t].isWall()) ranges_[q][t].build(cells_[q], cells_[t]);
+    for (std::size_t q = 0; q < sets_.size(); ++q)
+        collectInteractions(q, sets_[q].isWall(), interactions_[q]);
 }
 
-std::vector<Interaction> Simulation::interactions(std::size_t q, bool fluidOnly) const {
-    std::vector<Interaction> with;
+void Simulation::collectInteractions(std::size_t q, bool fluidOnly,
+                                     std::vector<Interaction>& with) const {
+    with.clear();
     for (std::size_t t = 0; t < sets_.size(); ++t) {
         const ParticleSet& target = sets_[t];
         if (target.empty() || (fluidOnly && target.isWall())) continue;
@@ -80,34 +84,33 @@ std::vector<Interaction> Simulation::interactions(std::size_t q, bool fluidOnly)
         else
             with.push_back({target, nb, target.vx.data(), target.vy.data(), target.vz.data(), true});
     }
-    return with;
 }
 
 void Simulation::updateFields() {
     searchNeighbours();
     for (std::size_t q = 0; q < sets_.size(); ++q) {
         if (sets_[q].isWall() || sets_[q].empty()) continue;
-        sumDensity(sets_[q], interactions(q, false), kernel_);
+        sumDensity(sets_[q], interactions_[q], kernel_);
         applyEquationOfState(sets_[q], eos_);
     }
     for (std::size_t w = 0; w < sets_.size(); ++w)
         if (sets_[w].isWall() && !sets_[w].empty())
-            extrapolateWallState(sets_[w], interactions(w, true), kernel_, eos_, config_.physics.g);
+            extrapolateWallState(sets_[w], interactions_[w], kernel_, eos_, config_.physics.g);
 }
 
 void Simulation::evaluate() {
     updateFields();
     for (std::size_t q = 0; q < sets_.size(); ++q)
         if (!sets_[q].isWall() && !sets_[q].empty())
-            computeAcceleration(sets_[q], interactions(q, false), kernel_, viscosity_,
+            computeAcceleration(sets_[q], interactions_[q], kernel_, viscosity_,
                                 config_.physics.g);
 }
 
 void Simulation::step(double dt) {
-    std::vector<ParticleSet*> fluids;
+    fluids_.clear();
     for (auto& s : sets_)
-        if (!s.isWall()) fluids.push_back(&s);
-    integrator_->advance(fluids, dt, [this] { evaluate(); });
+        if (!s.isWall()) fluids_.push_back(&s);
+    integrator_->advance(fluids_, dt, [this] { evaluate(); });
 }
 
 TimeStepBounds Simulation::stableDeltaT(double maxCo) const {

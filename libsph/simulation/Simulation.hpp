@@ -68,7 +68,7 @@ public:
 
 private:
     void searchNeighbours();
-    std::vector<Interaction> interactions(std::size_t query, bool fluidOnly) const;
+    void collectInteractions(std::size_t query, bool fluidOnly, std::vector<Interaction>& with) const;
 
     CaseConfig config_;
     int dim_;
@@ -81,6 +81,10 @@ private:
     std::vector<CellList> cells_;                  // one per set
     std::vector<std::vector<NeighbourRanges>> ranges_; // [query][target]
     std::vector<WallCondition> conditions_;         // per set (walls only)
+    // What each set sees of the others, remade after every search; kept so that the time loop
+    // reuses their storage instead of allocating.
+    std::vector<std::vector<Interaction>> interactions_;
+    std::vector<ParticleSet*> fluids_;
     Vec3 domainMin_, domainMax_;
     std::vector<char> escaped_;
 };
