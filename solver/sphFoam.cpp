@@ -80,8 +80,8 @@ int main(int argc, char** argv) {
         sph::TimeLoop loop(sim, std::cout);
         const sph::RunSummary summary = loop.run();
         std::cout << "Series file: " << loop.seriesPath().string() << "\n"
-                  << summary.steps << " steps, " << summary.writes << " writes, "
-                  << summary.removed << " particles left the domain\nEnd\n";
+                  << summary.steps << " steps, " << summary.writes << " writes, " << summary.removed
+                  << " particles left the domain\nEnd\n";
         return 0;
     } catch (const sph::InputError& e) {
         std::cerr << "\n--> FOAM FATAL IO ERROR:\n" << e.what() << "\n";

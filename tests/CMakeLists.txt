@@ -22,6 +22,6 @@ target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE
   SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SPH_SOLVER="$<TARGET_FILE:sphFoam>"
-  SPH_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/../shared/reference")
+  SPH_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(validationTests sphFoam)
 gtest_discover_tests(validationTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation TIMEOUT 600)

@@ -281,8 +281,7 @@ TEST(CaseReading, ParticleSetsBoxAndBoxWalls) {
     EXPECT_EQ(sets[2].velocity, Vec3(1, 0, 0));
     EXPECT_EQ(sets[2].positions.size(), 3u * 10u);
     for (const auto& s : sets)
-        for (const Vec3& x : s.positions)
-            EXPECT_EQ(x.z(), 0.0);
+        for (const Vec3& x : s.positions) EXPECT_EQ(x.z(), 0.0);
 }
 
 TEST(CaseReading, ParticleSetsFromCsvAndVtpFiles) {
@@ -325,8 +324,7 @@ TEST(CaseReading, DamBreakTutorial) {
     std::size_t fluid = 0, wall = 0;
     for (const ParticleSetSpec& s : c.sets) {
         (s.kind == ParticleKind::fluid ? fluid : wall) += s.positions.size();
-        for (const Vec3& x : s.positions)
-            EXPECT_EQ(x.z(), 0.0);
+        for (const Vec3& x : s.positions) EXPECT_EQ(x.z(), 0.0);
     }
     const auto water = std::find_if(c.sets.begin(), c.sets.end(),
                                     [](const ParticleSetSpec& s) { return s.name == "water"; });

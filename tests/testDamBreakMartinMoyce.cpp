@@ -1,13 +1,12 @@
 // cases/damBreakMartinMoyce against Martin & Moyce (1952): the surge front Z = x_front/a along
 // the floor against T = t sqrt(2g/a), for T <= 3, from their table for the n^2 = 2 column.
 
-#include "case/CaseConfig.hpp"
 #include "RunHelpers.hpp"
-
-#include <gtest/gtest.h>
+#include "case/CaseConfig.hpp"
 
 #include <cmath>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <sstream>
 
 using namespace sph;

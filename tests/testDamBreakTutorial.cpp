@@ -1,6 +1,12 @@
 // End to end: the sphFoam executable runs tutorials/damBreak to a short endTime, and its
 // time directories and series file read back through VTK's own readers.
 
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <regex>
+#include <sstream>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
@@ -9,14 +15,6 @@
 #include <vtkXMLDataElement.h>
 #include <vtkXMLDataParser.h>
 #include <vtkXMLPolyDataReader.h>
-
-#include <gtest/gtest.h>
-
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <regex>
-#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -103,8 +101,8 @@ TEST_F(DamBreakTutorial, RunsAndWritesFilesParaViewReads) {
         auto walls = readPolyData(dir_ / t / "walls.vtp");
         ASSERT_GT(walls->GetNumberOfPoints(), 1000);
         expectParticleArrays(walls, walls->GetNumberOfPoints());
-        EXPECT_NEAR(water->GetFieldData()->GetArray("TimeValue")->GetComponent(0, 0),
-                    std::stod(t), 1e-12);
+        EXPECT_NEAR(water->GetFieldData()->GetArray("TimeValue")->GetComponent(0, 0), std::stod(t),
+                    1e-12);
     }
     // The water has started to fall: velocities are no longer zero at 0.02 s.
     auto water = readPolyData(dir_ / "0.02" / "water.vtp");
@@ -159,7 +157,8 @@ TEST_F(DamBreakTutorial, AsciiFormatAndRestartFromLatestTime) {
 }
 
 TEST(DamBreak3D, RunsAFewStepsAndWrites3DParticles) {
-    const fs::path dir = fs::temp_directory_path() / ("sphFoam-damBreak3D-" + std::to_string(::getpid()));
+    const fs::path dir =
+        fs::temp_directory_path() / ("sphFoam-damBreak3D-" + std::to_string(::getpid()));
     fs::remove_all(dir);
     copyCase(SPH_SOURCE_DIR "/cases/damBreak3D", dir);
     const fs::path control = dir / "system/controlDict.yaml";

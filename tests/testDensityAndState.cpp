@@ -4,9 +4,9 @@
 #include "physics/EquationOfState.hpp"
 #include "physics/FluidEquations.hpp"
 
-#include <gtest/gtest.h>
-
+#include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace sph;
 
@@ -18,6 +18,10 @@ struct LatticeCase {
     double ratio;     // support radius / spacing
     double tolerance; // relative, see the instantiation
 };
+
+void PrintTo(const LatticeCase& c, std::ostream* os) {
+    *os << c.kernel << " " << c.dim << "D, h = " << c.ratio << " dp";
+}
 
 class LatticeDensity : public ::testing::TestWithParam<LatticeCase> {};
 
@@ -32,19 +36,20 @@ TEST_P(LatticeDensity, InteriorParticleHasRestDensity) {
         for (int j = 0; j < n; ++j)
             for (int i = 0; i < n; ++i)
                 s.add(Vec3(i * dp, j * dp, dim == 3 ? k * dp : 0.0), Vec3::Zero(), m, 0.0, id++);
-    const std::int64_t centre = dim == 3 ? (n / 2) * n * n + (n / 2) * n + n / 2 : (n / 2) * n + n / 2;
+    const std::int64_t centre =
+        dim == 3 ? (n / 2) * n * n + (n / 2) * n + n / 2 : (n / 2) * n + n / 2;
 
     CellList cells;
     cells.sortAndBuild(s, h, dim);
     NeighbourRanges ranges;
     ranges.build(cells, cells);
     const Kernel kernel = makeKernel(name, dim, h);
-    sumDensity(s, {Interaction{s, Neighbourhood(s, cells, s, ranges, h), nullptr, nullptr,
-                               nullptr, true}},
-               kernel);
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        if (s.id[i] == centre) EXPECT_NEAR(s.rho[i] / rho0, 1.0, tolerance);
-    }
+    sumDensity(
+        s, {Interaction{s, Neighbourhood(s, cells, s, ranges, h), nullptr, nullptr, nullptr, true}},
+        kernel);
+    const auto it = std::find(s.id.begin(), s.id.end(), centre);
+    ASSERT_NE(it, s.id.end());
+    EXPECT_NEAR(s.rho[it - s.id.begin()] / rho0, 1.0, tolerance);
 }
 
 // The tolerance is the kernel's lattice-sum error m sum_j W_ij / rho0 - 1 on a square (cubic)

@@ -1,12 +1,11 @@
 // A tank of water at rest settles to hydrostatic pressure with no particle leaving the tank:
 // cases/hydrostaticTank (2D) and cases/hydrostaticTank3D.
 
-#include "case/CaseConfig.hpp"
 #include "RunHelpers.hpp"
-
-#include <gtest/gtest.h>
+#include "case/CaseConfig.hpp"
 
 #include <cmath>
+#include <gtest/gtest.h>
 
 using namespace sph;
 
@@ -50,8 +49,9 @@ TEST(HydrostaticTank, SettlesToHydrostaticPressureWithoutLeaking) {
     const double vRms = std::sqrt(v2 / f.size());
     EXPECT_LT(vRms, 0.01);
     const double error = std::abs(p - pExact) / pExact;
-    std::cout << "hydrostatic bottom pressure: " << p / count << " Pa, rho0 g (H - y) = "
-              << pExact / count << " Pa, error " << 100 * error << " %\n";
+    std::cout << "hydrostatic bottom pressure: " << p / count
+              << " Pa, rho0 g (H - y) = " << pExact / count << " Pa, error " << 100 * error
+              << " %\n";
     // Tolerance 2 %: WCSPH carries acoustic pressure noise of order rho0 c0 |v|; with the
     // residual v_rms of ~5 mm/s after 2 s that is ~125 Pa, 4 % of rho0 g H on one particle,
     // and the mean over the ~30 particles of the bottom row brings it to 1-2 %. A wall that
@@ -86,8 +86,8 @@ TEST(HydrostaticTank3D, SettlesToHydrostaticPressureWithoutLeaking) {
     int count = 0;
     for (std::size_t i = 0; i < f.size(); ++i) {
         v2 += f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i] + f.vz[i] * f.vz[i];
-        const bool inner = f.x[i] > 2 * dp && f.x[i] < L - 2 * dp && f.y[i] > 2 * dp &&
-                           f.y[i] < L - 2 * dp;
+        const bool inner =
+            f.x[i] > 2 * dp && f.x[i] < L - 2 * dp && f.y[i] > 2 * dp && f.y[i] < L - 2 * dp;
         if (f.z[i] < dp && inner) {
             p += f.p[i];
             pExact += rho0 * g * (H - f.z[i]);
@@ -97,8 +97,9 @@ TEST(HydrostaticTank3D, SettlesToHydrostaticPressureWithoutLeaking) {
     ASSERT_GT(count, 20);
     EXPECT_LT(std::sqrt(v2 / f.size()), 0.01) << "not settled";
     const double error = std::abs(p - pExact) / pExact;
-    std::cout << "hydrostatic 3D bottom pressure: " << p / count << " Pa, rho0 g (H - z) = "
-              << pExact / count << " Pa, error " << 100 * error << " %\n";
+    std::cout << "hydrostatic 3D bottom pressure: " << p / count
+              << " Pa, rho0 g (H - z) = " << pExact / count << " Pa, error " << 100 * error
+              << " %\n";
     // Tolerance 2 %, as in 2D: acoustic noise rho0 c0 v_rms of a few percent on one particle,
     // averaged over the 36 particles of the inner bottom layer.
     EXPECT_LT(error, 0.02);

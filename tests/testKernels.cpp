@@ -3,9 +3,8 @@
 
 #include "kernels/Kernels.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 
 using namespace sph;
@@ -31,6 +30,8 @@ struct KernelCase {
     std::string name;
     int dim;
 };
+
+void PrintTo(const KernelCase& c, std::ostream* os) { *os << c.name << " " << c.dim << "D"; }
 
 class EachKernel : public ::testing::TestWithParam<KernelCase> {};
 
@@ -74,13 +75,12 @@ TEST_P(EachKernel, CompactSupportAndPositive) {
         k);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllKernelsAndDimensions, EachKernel,
-                         ::testing::Values(KernelCase{"cubicSpline", 1}, KernelCase{"cubicSpline", 2},
-                                           KernelCase{"cubicSpline", 3}, KernelCase{"wendlandC2", 1},
-                                           KernelCase{"wendlandC2", 2}, KernelCase{"wendlandC2", 3}),
-                         [](const auto& info) {
-                             return info.param.name + std::to_string(info.param.dim) + "D";
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    AllKernelsAndDimensions, EachKernel,
+    ::testing::Values(KernelCase{"cubicSpline", 1}, KernelCase{"cubicSpline", 2},
+                      KernelCase{"cubicSpline", 3}, KernelCase{"wendlandC2", 1},
+                      KernelCase{"wendlandC2", 2}, KernelCase{"wendlandC2", 3}),
+    [](const auto& info) { return info.param.name + std::to_string(info.param.dim) + "D"; });
 
 TEST(Kernel, SeedCubicSplineValues) {
     // The seed's sigma_2 = 40/(7 pi h^2) at q = 0 and q = 1/2 (W = sigma/4 there).
@@ -95,8 +95,9 @@ TEST(Kernel, UnknownNameListsValidOnes) {
         makeKernel("gaussian", 2, 1.0);
         FAIL() << "expected an error";
     } catch (const std::exception& e) {
-        EXPECT_STREQ(e.what(),
-                     "Unknown kernel type 'gaussian'. Valid kernel types are: cubicSpline wendlandC2");
+        EXPECT_STREQ(
+            e.what(),
+            "Unknown kernel type 'gaussian'. Valid kernel types are: cubicSpline wendlandC2");
     }
 }
 

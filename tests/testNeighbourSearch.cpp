@@ -4,7 +4,6 @@
 #include "neighbors/CellList.hpp"
 
 #include <gtest/gtest.h>
-
 #include <map>
 #include <random>
 #include <set>
@@ -34,7 +33,8 @@ PairSet bruteForce(const ParticleSet& q, const ParticleSet& t, double h) {
     PairSet pairs;
     for (std::size_t i = 0; i < q.size(); ++i)
         for (std::size_t j = 0; j < t.size(); ++j)
-            if ((q.position(i) - t.position(j)).squaredNorm() < h * h) pairs.insert({q.id[i], t.id[j]});
+            if ((q.position(i) - t.position(j)).squaredNorm() < h * h)
+                pairs.insert({q.id[i], t.id[j]});
     return pairs;
 }
 

@@ -14,19 +14,19 @@ void extrapolateWallState(ParticleSet& wall, const std::vector<Interaction>& flu
                 double sumVx = 0.0, sumVy = 0.0, sumVz = 0.0; // sum_f v_f W_wf
                 for (const Interaction& t : fluids) {
                     const ParticleSet& f = t.target;
-                    t.neighbours.forEach(w, [&](std::uint32_t j, double dx, double dy, double dz,
-                                                double r) {
-                        const double Wwf = W.W(r);
-                        sumW += Wwf;
-                        sumPW += f.p[j] * Wwf;
-                        const double rhoW = f.rho[j] * Wwf;
-                        sumRx += rhoW * dx;
-                        sumRy += rhoW * dy;
-                        sumRz += rhoW * dz;
-                        sumVx += f.vx[j] * Wwf;
-                        sumVy += f.vy[j] * Wwf;
-                        sumVz += f.vz[j] * Wwf;
-                    });
+                    t.neighbours.forEach(
+                        w, [&](std::uint32_t j, double dx, double dy, double dz, double r) {
+                            const double Wwf = W.W(r);
+                            sumW += Wwf;
+                            sumPW += f.p[j] * Wwf;
+                            const double rhoW = f.rho[j] * Wwf;
+                            sumRx += rhoW * dx;
+                            sumRy += rhoW * dy;
+                            sumRz += rhoW * dz;
+                            sumVx += f.vx[j] * Wwf;
+                            sumVy += f.vy[j] * Wwf;
+                            sumVz += f.vz[j] * Wwf;
+                        });
                 }
                 if (sumW > 0.0) {
                     // eq. 27, with (g - a_w): the wall's own acceleration a_w is stored in ax.
@@ -35,7 +35,7 @@ void extrapolateWallState(ParticleSet& wall, const std::vector<Interaction>& flu
                                                (g.z() - wall.az[w]) * sumRz;
                     const double pw = eos.clampPressure((sumPW + hydrostatic) / sumW);
                     wall.p[w] = pw;
-                    wall.rho[w] = eos.density(pw); // eq. 28
+                    wall.rho[w] = eos.density(pw);                // eq. 28
                     wall.gx[w] = 2.0 * wall.vx[w] - sumVx / sumW; // eqs. 22-23
                     wall.gy[w] = 2.0 * wall.vy[w] - sumVy / sumW;
                     wall.gz[w] = 2.0 * wall.vz[w] - sumVz / sumW;

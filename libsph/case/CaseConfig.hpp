@@ -22,14 +22,14 @@ enum class WriteControl { timeStep, runTime, adjustableRunTime };
 /// system/controlDict.yaml
 struct ControlDict {
     StartFrom startFrom = StartFrom::startTime;
-    double startTime = 0.0;         ///< [s]
-    double endTime = 0.0;           ///< [s], required
-    double deltaT = 0.0;            ///< [s], required: the first (or fixed) time step
+    double startTime = 0.0; ///< [s]
+    double endTime = 0.0;   ///< [s], required
+    double deltaT = 0.0;    ///< [s], required: the first (or fixed) time step
     bool adjustTimeStep = true;
-    double maxCo = 0.25;            ///< Courant number bound, on the smoothing length
-    double maxDeltaT = 1.0;         ///< [s]
+    double maxCo = 0.25;    ///< Courant number bound, on the smoothing length
+    double maxDeltaT = 1.0; ///< [s]
     WriteControl writeControl = WriteControl::adjustableRunTime;
-    double writeInterval = 0.0;     ///< [s], or steps for timeStep; required
+    double writeInterval = 0.0; ///< [s], or steps for timeStep; required
     WriteFormat writeFormat = WriteFormat::binary;
     int timePrecision = 6;
 };

@@ -84,8 +84,8 @@ ParticleProperties readParticleProperties(const fs::path& file) {
     if (d.has("supportRadius")) {
         p.supportRadius = d.requirePositive("supportRadius", d.getScalar("supportRadius"));
         if (p.supportRadius <= p.spacing)
-            d.fail("supportRadius", "must be larger than the spacing (" +
-                                        std::to_string(p.spacing) + " m)");
+            d.fail("supportRadius",
+                   "must be larger than the spacing (" + std::to_string(p.spacing) + " m)");
     } else {
         const double ratio = d.getScalar("supportRadiusRatio", 2.0);
         if (!(ratio > 1.0)) d.fail("supportRadiusRatio", "must be larger than 1");
@@ -112,7 +112,8 @@ PhysicalProperties readPhysicalProperties(const fs::path& file, const fs::path& 
     EquationOfStateConfig& eos = p.eos;
     eos.rho0 = p.rho0;
     eos.model = e.getChoice("model", words(EquationOfState::validModels()), "tait");
-    if (eos.model == "tait") eos.exponent = e.requirePositive("exponent", e.getScalar("exponent", 7.0));
+    if (eos.model == "tait")
+        eos.exponent = e.requirePositive("exponent", e.getScalar("exponent", 7.0));
     if (e.has("c0") == e.has("stiffness"))
         e.fail("c0", "give either c0 (speed of sound, m/s) or stiffness (k1, Pa), one of the two");
     if (e.has("c0")) {
@@ -206,7 +207,7 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
         ParticleSetSpec spec;
         spec.name = name;
         spec.kind = s.getChoice("type", {"fluid", "wall"}) == "wall" ? ParticleKind::wall
-                                                                      : ParticleKind::fluid;
+                                                                     : ParticleKind::fluid;
         spec.velocity = s.getVector("velocity", pp.dimension, Vec3::Zero());
         if (spec.kind == ParticleKind::wall)
             spec.condition = s.getChoice("condition", {"noSlip", "slip"}, "noSlip") == "slip"
@@ -222,7 +223,8 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
     const bool anyFluid = std::any_of(sets.begin(), sets.end(), [](const ParticleSetSpec& s) {
         return s.kind == ParticleKind::fluid && !s.positions.empty();
     });
-    if (!anyFluid) throw InputError(file.string(), 0, "", "no fluid particles: add a set with type fluid");
+    if (!anyFluid)
+        throw InputError(file.string(), 0, "", "no fluid particles: add a set with type fluid");
     return sets;
 }
 

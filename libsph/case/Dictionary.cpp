@@ -128,8 +128,9 @@ YAML::Node Dictionary::required(const std::string& key) {
 
 template <class T>
 T Dictionary::convert(const std::string& key, const YAML::Node& n, const char* type) {
-    if (!n.IsScalar()) fail(key, std::string("expected ") + type + ", found a " +
-                                     (n.IsSequence() ? "list" : "mapping"));
+    if (!n.IsScalar())
+        fail(key, std::string("expected ") + type + ", found a " +
+                      (n.IsSequence() ? "list" : "mapping"));
     try {
         return n.as<T>();
     } catch (const YAML::Exception&) {
@@ -155,11 +156,14 @@ std::string Dictionary::getWord(const std::string& key) {
 Vec3 Dictionary::getVector(const std::string& key, int dim) {
     const YAML::Node n = required(key);
     const std::string expected = "a vector of " + std::to_string(dim) + " numbers, such as [" +
-                                 (dim == 1 ? "0" : dim == 2 ? "0, 0" : "0, 0, 0") + "]";
+                                 (dim == 1   ? "0"
+                                  : dim == 2 ? "0, 0"
+                                             : "0, 0, 0") +
+                                 "]";
     if (!n.IsSequence()) fail(key, "expected " + expected);
     if (static_cast<int>(n.size()) != dim)
-        fail(key, "expected " + expected + " (the case is " + std::to_string(dim) +
-                      "D), found " + std::to_string(n.size()) + " components");
+        fail(key, "expected " + expected + " (the case is " + std::to_string(dim) + "D), found " +
+                      std::to_string(n.size()) + " components");
     Vec3 v = Vec3::Zero();
     for (int k = 0; k < dim; ++k) {
         try {
@@ -194,8 +198,8 @@ std::string Dictionary::getChoice(const std::string& key, const std::vector<std:
     const std::string word = def && !value(key).IsDefined() ? *def : getWord(key);
     if (std::find(choices.begin(), choices.end(), word) == choices.end()) {
         std::string hint = closestMatch(word, choices);
-        fail(key, "unknown value '" + word + "'" + (hint.empty() ? "" : " (did you mean '" +
-                                                                             hint + "'?)") +
+        fail(key, "unknown value '" + word + "'" +
+                      (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
                       ". Valid values are: " + joinWords(choices));
     }
     return word;

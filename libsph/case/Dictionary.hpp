@@ -5,13 +5,12 @@
 
 #include "core/Vector.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <filesystem>
 #include <optional>
 #include <set>
 #include <string>
 #include <vector>
+#include <yaml-cpp/yaml.h>
 
 namespace sph {
 

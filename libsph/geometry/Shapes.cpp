@@ -36,7 +36,8 @@ std::vector<Vec3> boxWalls(const Vec3& min, const Vec3& max, double dp, int laye
             continue;
         }
         if (faces[2 * k])
-            for (int l = layers - 1; l >= 0; --l) axis[k].push_back({min[k] - (l + 0.5) * dp, true});
+            for (int l = layers - 1; l >= 0; --l)
+                axis[k].push_back({min[k] - (l + 0.5) * dp, true});
         for (double c : interiorCoordinates(min[k], max[k], dp)) axis[k].push_back({c, false});
         if (faces[2 * k + 1])
             for (int l = 0; l < layers; ++l) axis[k].push_back({max[k] + (l + 0.5) * dp, true});

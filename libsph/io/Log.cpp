@@ -1,11 +1,10 @@
 #include "io/Log.hpp"
 
-#include <omp.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <ctime>
+#include <omp.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 namespace sph {
 

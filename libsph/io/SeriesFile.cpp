@@ -31,8 +31,7 @@ void SeriesFile::rewrite() const {
             std::snprintf(t, sizeof t, "%.12g", time);
             for (std::size_t k = 0; k < setNames_.size(); ++k)
                 out << "    <DataSet timestep=\"" << t << "\" part=\"" << k << "\" name=\""
-                    << setNames_[k] << "\" file=\"" << name << "/" << setNames_[k]
-                    << ".vtp\"/>\n";
+                    << setNames_[k] << "\" file=\"" << name << "/" << setNames_[k] << ".vtp\"/>\n";
         }
         out << "  </Collection>\n</VTKFile>\n";
         if (!out) throw SimulationError("cannot write " + tmp.string());

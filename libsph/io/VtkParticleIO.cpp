@@ -149,9 +149,11 @@ VtpParticles readVtp(const std::filesystem::path& file) {
     out.mass = readScalars(pd, "mass", n);
     if (vtkDataArray* a = pd->GetArray("id"); a && a->GetNumberOfComponents() == 1) {
         out.id.resize(n);
-        for (vtkIdType i = 0; i < n; ++i) out.id[i] = static_cast<std::int64_t>(a->GetComponent(i, 0));
+        for (vtkIdType i = 0; i < n; ++i)
+            out.id[i] = static_cast<std::int64_t>(a->GetComponent(i, 0));
     }
-    if (vtkDataArray* t = poly->GetFieldData()->GetArray("TimeValue"); t && t->GetNumberOfTuples()) {
+    if (vtkDataArray* t = poly->GetFieldData()->GetArray("TimeValue");
+        t && t->GetNumberOfTuples()) {
         out.hasTime = true;
         out.time = t->GetComponent(0, 0);
     }

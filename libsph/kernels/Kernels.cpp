@@ -18,6 +18,8 @@ Kernel makeKernel(const std::string& name, int dim, double supportRadius) {
     return kernelRegistry().create(name, dim, supportRadius);
 }
 
-std::string kernelNames() { return kernelRegistry().validNames(); }
+std::string kernelNames() {
+    return kernelRegistry().validNames();
+}
 
 } // namespace sph

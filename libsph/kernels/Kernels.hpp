@@ -14,8 +14,9 @@ class CubicSpline {
 public:
     CubicSpline(int dim, double h) : h_(h), invH_(1.0 / h) {
         const double pi = std::numbers::pi;
-        sigma_ = dim == 1 ? 4.0 / (3.0 * h) : dim == 2 ? 40.0 / (7.0 * pi * h * h)
-                                                       : 8.0 / (pi * h * h * h);
+        sigma_ = dim == 1   ? 4.0 / (3.0 * h)
+                 : dim == 2 ? 40.0 / (7.0 * pi * h * h)
+                            : 8.0 / (pi * h * h * h);
     }
     static constexpr const char* typeName = "cubicSpline";
     double supportRadius() const { return h_; }
@@ -44,8 +45,9 @@ class WendlandC2 {
 public:
     WendlandC2(int dim, double h) : dim_(dim), h_(h), invH_(1.0 / h) {
         const double pi = std::numbers::pi;
-        sigma_ = dim == 1 ? 5.0 / (4.0 * h) : dim == 2 ? 7.0 / (pi * h * h)
-                                                       : 21.0 / (2.0 * pi * h * h * h);
+        sigma_ = dim == 1   ? 5.0 / (4.0 * h)
+                 : dim == 2 ? 7.0 / (pi * h * h)
+                            : 21.0 / (2.0 * pi * h * h * h);
     }
     static constexpr const char* typeName = "wendlandC2";
     double supportRadius() const { return h_; }

@@ -46,14 +46,14 @@ private:
     double cellSize_ = 0.0;
     double invCellSize_ = 0.0;
     int dim_ = 3;
-    std::vector<std::uint64_t> keys_;         // per particle, in the current order
+    std::vector<std::uint64_t> keys_; // per particle, in the current order
     std::vector<std::pair<std::uint64_t, std::uint32_t>> sortBuffer_;
     std::vector<std::uint32_t> order_;
     std::vector<double> scratch_;
     std::vector<std::int64_t> idScratch_;
-    std::vector<std::uint64_t> cellKeys_;     // occupied cells, ascending
-    std::vector<std::uint32_t> cellStart_;    // nCells + 1 offsets into the particle arrays
-    std::vector<std::uint32_t> cellOf_;       // per particle: index of its cell
+    std::vector<std::uint64_t> cellKeys_;  // occupied cells, ascending
+    std::vector<std::uint32_t> cellStart_; // nCells + 1 offsets into the particle arrays
+    std::vector<std::uint32_t> cellOf_;    // per particle: index of its cell
 };
 
 /// For every occupied cell of a query set, the ranges of a target set's particles in the

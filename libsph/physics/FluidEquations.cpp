@@ -49,10 +49,10 @@ void computeAcceleration(ParticleSet& fluid, const std::vector<Interaction>& wit
                         const double F = W.F(r);
                         double s = pressureTerm(m[j], pI, p[j] / (rho[j] * rho[j]), F);
                         if (t.viscous) {
-                            const double vDotX = (vxi - t.ux[j]) * dx + (vyi - t.uy[j]) * dy +
-                                                 (vzi - t.uz[j]) * dz;
-                            s += viscousTerm(m[j],
-                                             viscosity.pairFactor(vDotX, r * r, rhoI, rho[j]), F);
+                            const double vDotX =
+                                (vxi - t.ux[j]) * dx + (vyi - t.uy[j]) * dy + (vzi - t.uz[j]) * dz;
+                            s += viscousTerm(m[j], viscosity.pairFactor(vDotX, r * r, rhoI, rho[j]),
+                                             F);
                         }
                         ax += s * dx;
                         ay += s * dy;

@@ -6,15 +6,17 @@
 namespace sph {
 
 /// eq. 2.3, density summation: rho_i = sum_j m_j W_ij (the particle's own m_i W(0) included).
-inline double densityTerm(double mj, double Wij) { return mj * Wij; }
+inline double densityTerm(double mj, double Wij) {
+    return mj * Wij;
+}
 
 /// eq. 2.7, pressure acceleration: a_i = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad W_ij.
 inline double pressureTerm(double mj, double pOverRho2I, double pOverRho2J, double Fij) {
     return -mj * (pOverRho2I + pOverRho2J) * Fij;
 }
 
-/// eq. 2.5, viscous acceleration: a_i = sum_j m_j K_ij (v_ij . x_ij)/(|x_ij|^2 + 0.01 h^2) grad W_ij,
-/// `viscousFactor` being K_ij (v_ij . x_ij)/(|x_ij|^2 + 0.01 h^2) from the viscosity model.
+/// eq. 2.5, viscous acceleration: a_i = sum_j m_j K_ij (v_ij . x_ij)/(|x_ij|^2 + 0.01 h^2) grad
+/// W_ij, `viscousFactor` being K_ij (v_ij . x_ij)/(|x_ij|^2 + 0.01 h^2) from the viscosity model.
 inline double viscousTerm(double mj, double viscousFactor, double Fij) {
     return mj * viscousFactor * Fij;
 }

@@ -34,7 +34,8 @@ public:
     /// The kinematic viscosity this model amounts to, for the viscous time-step bound:
     /// nu itself, or alpha c0 h_s / (2 (d + 2)) for the artificial one.
     double effectiveNu(int dim) const {
-        return artificial_ ? artificialCoeff_ / (2.0 * (dim + 2)) : laplacianCoeff_ / (2.0 * (dim + 2));
+        return artificial_ ? artificialCoeff_ / (2.0 * (dim + 2))
+                           : laplacianCoeff_ / (2.0 * (dim + 2));
     }
 
     static const char* validModels() { return "artificial laplacian"; }

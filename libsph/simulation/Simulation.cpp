@@ -28,7 +28,8 @@ Simulation::Simulation(const CaseConfig& config)
       kernel_(makeKernel(config.schemes.kernel, dim_, h_)), eos_(config.physics.eos),
       viscosity_(config.schemes.viscosity, dim_, config.physics.nu, eos_.soundSpeed(), h_),
       integrator_(makeIntegrator(config.schemes.integrator)) {
-    const double mass = config.physics.rho0 / latticeKernelSum(kernel_, config.particles.spacing, dim_);
+    const double mass =
+        config.physics.rho0 / latticeKernelSum(kernel_, config.particles.spacing, dim_);
     std::int64_t nextId = 0;
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
     Vec3 hi = -lo;
@@ -82,7 +83,8 @@ void Simulation::collectInteractions(std::size_t q, bool fluidOnly,
             with.push_back({target, nb, target.gx.data(), target.gy.data(), target.gz.data(),
                             conditions_[t] == WallCondition::noSlip});
         else
-            with.push_back({target, nb, target.vx.data(), target.vy.data(), target.vz.data(), true});
+            with.push_back(
+                {target, nb, target.vx.data(), target.vy.data(), target.vz.data(), true});
     }
 }
 
@@ -102,8 +104,7 @@ void Simulation::evaluate() {
     updateFields();
     for (std::size_t q = 0; q < sets_.size(); ++q)
         if (!sets_[q].isWall() && !sets_[q].empty())
-            computeAcceleration(sets_[q], interactions_[q], kernel_, viscosity_,
-                                config_.physics.g);
+            computeAcceleration(sets_[q], interactions_[q], kernel_, viscosity_, config_.physics.g);
 }
 
 void Simulation::step(double dt) {
@@ -130,15 +131,18 @@ FluidStatistics Simulation::statistics() const {
     for (const auto& s : sets_) {
         if (s.isWall()) continue;
         st.nParticles += s.size();
-        double v2 = 0.0, a2 = 0.0, err = 0.0;
+        double v2 = 0.0, a2 = 0.0, err = 0.0, compression = 0.0;
         bool finite = true;
         const std::size_t n = s.size();
-#pragma omp parallel for schedule(static) reduction(max : v2, a2, err) reduction(&& : finite)
+#pragma omp parallel for schedule(static) reduction(max : v2, a2, err, compression) \
+    reduction(&& : finite)
         for (std::size_t i = 0; i < n; ++i) {
             const double vi = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
             const double ai = s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i];
-            const double ei = std::abs(s.rho[i] * invRho0 - 1.0);
+            const double ci = s.rho[i] * invRho0 - 1.0;
+            const double ei = std::abs(ci);
             finite = finite && std::isfinite(vi + ai + ei + s.x[i] + s.y[i] + s.z[i]);
+            compression = std::max(compression, ci);
             v2 = std::max(v2, vi);
             a2 = std::max(a2, ai);
             err = std::max(err, ei);
@@ -146,6 +150,7 @@ FluidStatistics Simulation::statistics() const {
         st.vMax = std::max(st.vMax, std::sqrt(v2));
         st.aMax = std::max(st.aMax, std::sqrt(a2));
         st.densityError = std::max(st.densityError, err);
+        st.compression = std::max(st.compression, compression);
         if (!finite && st.finite) {
             st.finite = false;
             for (std::size_t i = 0; i < n; ++i) {
@@ -162,7 +167,7 @@ FluidStatistics Simulation::statistics() const {
     return st;
 }
 
-std::size_t Simulation::removeEscaped() {
+std::size_t Simulation::removeEscaped(std::int64_t* lastId, Vec3* lastPosition) {
     std::size_t removed = 0;
     for (auto& s : sets_) {
         if (s.isWall()) continue;
@@ -171,11 +176,13 @@ std::size_t Simulation::removeEscaped() {
         bool any = false;
         for (std::size_t i = 0; i < n; ++i) {
             const Vec3 x = s.position(i);
-            const bool inside = (x.array() >= domainMin_.array()).all() &&
-                                (x.array() <= domainMax_.array()).all();
+            const bool inside =
+                (x.array() >= domainMin_.array()).all() && (x.array() <= domainMax_.array()).all();
             if (!inside) {
                 escaped_[i] = 1;
                 any = true;
+                if (lastId) *lastId = s.id[i];
+                if (lastPosition) *lastPosition = x;
             }
         }
         if (any) removed += s.removeFlagged(escaped_);

@@ -21,7 +21,8 @@ struct FluidStatistics {
     std::size_t nParticles = 0;
     double vMax = 0.0;         ///< max |v| [m/s]
     double aMax = 0.0;         ///< max |a| [m/s^2]
-    double densityError = 0.0; ///< max |rho/rho0 - 1|
+    double densityError = 0.0; ///< max |rho/rho0 - 1| (free-surface particles lack neighbours)
+    double compression = 0.0;  ///< max (rho/rho0 - 1), the compressibility error
     bool finite = true;        ///< false when a position, velocity or density is NaN or infinite
     std::int64_t badId = -1;   ///< the first particle found not finite
     Vec3 badPosition = Vec3::Zero();
@@ -50,13 +51,16 @@ public:
     void updateFields();
 
     /// Make the accelerations at the current state known (call before stableDeltaT and step).
-    void prepareStep() { integrator_->prepare([this] { evaluate(); }); }
+    void prepareStep() {
+        integrator_->prepare([this] { evaluate(); });
+    }
     /// The three bounds on the time step at the current state.
     TimeStepBounds stableDeltaT(double maxCo) const;
     /// Advance the fluid by dt.
     void step(double dt);
-    /// Remove fluid particles outside the domain box; returns how many.
-    std::size_t removeEscaped();
+    /// Remove fluid particles outside the domain box; returns how many, and the last one's id
+    /// and position in `lastId`, `lastPosition`.
+    std::size_t removeEscaped(std::int64_t* lastId = nullptr, Vec3* lastPosition = nullptr);
     /// Particles were replaced (restart): forget the integrator's stored accelerations.
     void resetIntegrator() { integrator_->reset(); }
 
@@ -68,7 +72,8 @@ public:
 
 private:
     void searchNeighbours();
-    void collectInteractions(std::size_t query, bool fluidOnly, std::vector<Interaction>& with) const;
+    void collectInteractions(std::size_t query, bool fluidOnly,
+                             std::vector<Interaction>& with) const;
 
     CaseConfig config_;
     int dim_;
@@ -78,9 +83,9 @@ private:
     ViscosityModel viscosity_;
     std::unique_ptr<Integrator> integrator_;
     std::vector<ParticleSet> sets_;
-    std::vector<CellList> cells_;                  // one per set
+    std::vector<CellList> cells_;                      // one per set
     std::vector<std::vector<NeighbourRanges>> ranges_; // [query][target]
-    std::vector<WallCondition> conditions_;         // per set (walls only)
+    std::vector<WallCondition> conditions_;            // per set (walls only)
     // What each set sees of the others, remade after every search; kept so that the time loop
     // reuses their storage instead of allocating.
     std::vector<std::vector<Interaction>> interactions_;

@@ -87,7 +87,8 @@ void TimeLoop::write(double time) {
     const fs::path dir = caseDir_ / name;
     std::error_code ec;
     fs::create_directories(dir, ec);
-    if (ec) throw SimulationError("cannot create time directory " + dir.string() + ": " + ec.message());
+    if (ec)
+        throw SimulationError("cannot create time directory " + dir.string() + ": " + ec.message());
     for (const ParticleSet& s : sim_.sets())
         writeVtp(s, dir / (s.name() + ".vtp"), time, control_.writeFormat);
     series_.add(time, name);
@@ -138,7 +139,8 @@ RunSummary TimeLoop::run() {
     const double interval = control_.writeInterval;
     auto advanceWriteTime = [&] {
         if (control_.writeControl != WriteControl::timeStep)
-            nextWriteTime_ = startTime_ + interval * std::floor((time - startTime_) / interval + 1.0 + 1e-9);
+            nextWriteTime_ =
+                startTime_ + interval * std::floor((time - startTime_) / interval + 1.0 + 1e-9);
     };
     advanceWriteTime();
 
@@ -155,17 +157,20 @@ RunSummary TimeLoop::run() {
         const FluidStatistics st = sim_.statistics();
         if (!st.finite) {
             std::ostringstream msg;
-            msg << "the solution blew up at time " << time << " s (step " << step
-                << "): particle " << st.badId << " near (" << st.badPosition.transpose()
+            msg << "the solution blew up at time " << time << " s (step " << step << "): particle "
+                << st.badId << " near (" << st.badPosition.transpose()
                 << ") has a non-finite value. Likely causes: the time step is too large (lower "
                    "maxCo or deltaT) or the stiffness (c0) is too low for this flow. The time "
                    "directories written so far are intact.";
             throw SimulationError(msg.str());
         }
-        if (const std::size_t gone = sim_.removeEscaped()) {
+        std::int64_t goneId = -1;
+        Vec3 gonePosition;
+        if (const std::size_t gone = sim_.removeEscaped(&goneId, &gonePosition)) {
             summary.removed += gone;
             log_ << "--> " << gone << " fluid particle(s) left the domain at time " << time
-                 << " and were removed\n";
+                 << " and were removed (particle " << goneId << " at (" << gonePosition.transpose()
+                 << "))\n";
         }
 
         const bool writeNow =
@@ -181,9 +186,10 @@ RunSummary TimeLoop::run() {
             log_ << "Time = " << timeName(time, control_.timePrecision) << "\n"
                  << "deltaT = " << dt << "  steps = " << stepsSinceWrite_ << " (" << step
                  << " in all)\n"
-                 << "Courant Number max: " << sim_.courantNumber(dt) << "  |U| max: "
-                 << now.vMax << " m/s\n"
-                 << "Density error max |rho/rho0 - 1|: " << now.densityError << "\n"
+                 << "Courant Number max: " << sim_.courantNumber(dt) << "  |U| max: " << now.vMax
+                 << " m/s\n"
+                 << "Density error max |rho/rho0 - 1|: " << now.densityError
+                 << "  compression max (rho/rho0 - 1): " << now.compression << "\n"
                  << "Fluid particles: " << now.nParticles << "\n"
                  << "Writing time directory " << timeName(time, control_.timePrecision) << "\n"
                  << "ExecutionTime = " << std::fixed << std::setprecision(2) << executionTime()

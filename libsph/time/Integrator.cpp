@@ -52,6 +52,8 @@ void Leapfrog::advance(std::vector<ParticleSet*>& fluids, double dt, const Evalu
 std::unique_ptr<Integrator> makeIntegrator(const std::string& name) {
     return integratorRegistry().create(name);
 }
-std::string integratorNames() { return integratorRegistry().validNames(); }
+std::string integratorNames() {
+    return integratorRegistry().validNames();
+}
 
 } // namespace sph

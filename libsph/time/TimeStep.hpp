@@ -11,9 +11,9 @@
 namespace sph {
 
 struct TimeStepBounds {
-    double courant;   ///< acoustic CFL bound
-    double force;     ///< body-force bound
-    double viscous;   ///< viscous diffusion bound
+    double courant; ///< acoustic CFL bound
+    double force;   ///< body-force bound
+    double viscous; ///< viscous diffusion bound
     double min() const { return std::min({courant, force, viscous}); }
 };
 
