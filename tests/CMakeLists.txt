@@ -17,6 +17,7 @@ add_executable(validationTests
   testHydrostatic.cpp
   testDamBreakMartinMoyce.cpp
   testDamBreakTutorial.cpp
+  testWallSlip.cpp
 )
 target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE
