@@ -1,6 +1,7 @@
 // End to end: the sphFoam executable runs tutorials/damBreak to a short endTime, and its
 // time directories and series file read back through VTK's own readers.
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -176,4 +177,34 @@ TEST(DamBreak3D, RunsAFewStepsAndWrites3DParticles) {
     EXPECT_GT(b[5], 0.5);
     EXPECT_LT(water->GetPointData()->GetArray("velocity")->GetRange(2)[0], -0.005);
     fs::remove_all(dir);
+}
+
+TEST_F(DamBreakTutorial, WriteControlTimeStepAndRunTime) {
+    const fs::path control = dir_ / "system/controlDict.yaml";
+    // Every 100 steps, with a fixed step of 2e-5 s: 0.002 s, 0.004 s, ... up to 0.01 s.
+    replaceInFile(control, "endTime: 0.02", "endTime: 0.01");
+    replaceInFile(control, "adjustTimeStep: yes", "adjustTimeStep: no");
+    replaceInFile(control, "deltaT: [0-9.eE+-]+", "deltaT: 2.0e-5");
+    replaceInFile(control, "writeControl: adjustableRunTime", "writeControl: timeStep");
+    replaceInFile(control, "writeInterval: 0.01", "writeInterval: 100");
+    ASSERT_EQ(run("log.timeStep"), 0) << readText(dir_ / "log.timeStep");
+    for (const char* t : {"0", "0.002", "0.004", "0.006", "0.008", "0.01"})
+        EXPECT_TRUE(fs::exists(dir_ / t / "water.vtp")) << t;
+    EXPECT_NE(readText(dir_ / "log.timeStep").find("deltaT = 2e-05  steps = 100"),
+              std::string::npos);
+
+    // runTime: the first step at or past each write time, without adjusting the step.
+    for (const auto& e : fs::directory_iterator(dir_))
+        if (e.is_directory() && std::isdigit(e.path().filename().string()[0]) &&
+            e.path().filename() != "0")
+            fs::remove_all(e.path());
+    replaceInFile(control, "adjustTimeStep: no", "adjustTimeStep: yes");
+    replaceInFile(control, "writeControl: timeStep", "writeControl: runTime");
+    replaceInFile(control, "writeInterval: 100", "writeInterval: 0.004");
+    ASSERT_EQ(run("log.runTime"), 0) << readText(dir_ / "log.runTime");
+    int written = 0;
+    for (const auto& e : fs::directory_iterator(dir_))
+        if (e.is_directory() && std::isdigit(e.path().filename().string()[0])) ++written;
+    EXPECT_EQ(written, 4) << "0, about 0.004, about 0.008, and endTime 0.01";
+    EXPECT_TRUE(fs::exists(dir_ / "0.01" / "water.vtp"));
 }

@@ -31,7 +31,9 @@ struct KernelCase {
     int dim;
 };
 
-void PrintTo(const KernelCase& c, std::ostream* os) { *os << c.name << " " << c.dim << "D"; }
+void PrintTo(const KernelCase& c, std::ostream* os) {
+    *os << c.name << " " << c.dim << "D";
+}
 
 class EachKernel : public ::testing::TestWithParam<KernelCase> {};
 
