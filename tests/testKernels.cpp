@@ -104,3 +104,13 @@ TEST(Kernel, UnknownNameListsValidOnes) {
 }
 
 } // namespace
+
+TEST(Kernel, LatticeSumGivesTheMassForRestDensity) {
+    // m = rho0 / sum_j W_j makes a full-support lattice particle exactly rho0; the sum is near
+    // 1/dp^d, within the lattice-sum error (8.6e-4 for the cubic spline at h = 2 dp in 2D).
+    const double dp = 0.01;
+    const double sum = latticeKernelSum(makeKernel("cubicSpline", 2, 2 * dp), dp, 2);
+    EXPECT_NEAR(sum * dp * dp, 1.0008618, 1e-6);
+    const double sum3 = latticeKernelSum(makeKernel("cubicSpline", 3, 2 * dp), dp, 3);
+    EXPECT_NEAR(sum3 * dp * dp * dp, 0.9999725, 1e-6);
+}

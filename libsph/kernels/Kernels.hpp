@@ -82,4 +82,10 @@ using Kernel = std::variant<CubicSpline, WendlandC2>;
 Kernel makeKernel(const std::string& name, int dim, double supportRadius);
 std::string kernelNames();
 
+/// sum_j W(x_j) over a square (cubic) lattice of spacing dp around a particle, itself included.
+/// Particles get m = rho0 / this sum, so a particle with full support on the lattice has
+/// exactly the rest density (rho0 dp^d would leave the kernel's lattice-sum error, which the
+/// equation of state turns into a pressure offset of rho0 c0^2 times that error).
+double latticeKernelSum(const Kernel& kernel, double dp, int dim);
+
 } // namespace sph

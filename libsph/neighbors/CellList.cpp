@@ -53,16 +53,6 @@ void CellList::sortAndBuild(ParticleSet& set, double cellSize, int dim) {
     indexCells();
 }
 
-bool CellList::buildIfSorted(const ParticleSet& set, double cellSize, int dim) {
-    cellSize_ = cellSize;
-    invCellSize_ = 1.0 / cellSize;
-    dim_ = dim;
-    computeKeys(set);
-    if (!std::is_sorted(keys_.begin(), keys_.end())) return false;
-    indexCells();
-    return true;
-}
-
 void CellList::indexCells() {
     const std::size_t n = keys_.size();
     cellKeys_.clear();

@@ -21,10 +21,6 @@ public:
     /// Sort the set's particles by cell (reordering every field) and index the occupied cells.
     void sortAndBuild(ParticleSet& set, double cellSize, int dim);
 
-    /// Index the occupied cells without reordering (the set must already be sorted by cell).
-    /// Returns false when it is not.
-    bool buildIfSorted(const ParticleSet& set, double cellSize, int dim);
-
     std::size_t nCells() const { return cellKeys_.size(); }
     const std::vector<std::uint64_t>& cellKeys() const { return cellKeys_; }
     const std::vector<std::uint32_t>& cellStart() const { return cellStart_; }

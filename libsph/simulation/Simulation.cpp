@@ -8,21 +8,6 @@
 
 namespace sph {
 
-double latticeKernelSum(const Kernel& kernel, double dp, int dim) {
-    return std::visit(
-        [&](const auto& W) {
-            const int n = static_cast<int>(std::ceil(W.supportRadius() / dp));
-            const int nz = dim == 3 ? n : 0, ny = dim >= 2 ? n : 0;
-            double sum = 0.0;
-            for (int k = -nz; k <= nz; ++k)
-                for (int j = -ny; j <= ny; ++j)
-                    for (int i = -n; i <= n; ++i)
-                        sum += W.W(dp * std::sqrt(static_cast<double>(i * i + j * j + k * k)));
-            return sum;
-        },
-        kernel);
-}
-
 Simulation::Simulation(const CaseConfig& config)
     : config_(config), dim_(config.particles.dimension), h_(config.particles.supportRadius),
       kernel_(makeKernel(config.schemes.kernel, dim_, h_)), eos_(config.physics.eos),

@@ -28,12 +28,6 @@ struct FluidStatistics {
     Vec3 badPosition = Vec3::Zero();
 };
 
-/// sum_j W(x_j) over a square (cubic) lattice of spacing dp around a particle, itself included.
-/// Particles get m = rho0 / this sum, so a particle with full support on the lattice has
-/// exactly the rest density (rho0 dp^d would leave the kernel's lattice-sum error, which the
-/// equation of state turns into a pressure offset of rho0 c0^2 times that error).
-double latticeKernelSum(const Kernel& kernel, double dp, int dim);
-
 class Simulation {
 public:
     /// Particle sets are made from the case's specifications (ids numbered in set order).
