@@ -91,6 +91,26 @@ TEST_P(NeighbourSearch, SortingKeepsEveryParticleAndItsFields) {
         EXPECT_LE(c.keyOf(a.x[i - 1], a.y[i - 1], a.z[i - 1]), c.keyOf(a.x[i], a.y[i], a.z[i]));
 }
 
+TEST_P(NeighbourSearch, PointQueriesMatchBruteForce) {
+    const int dim = GetParam();
+    ParticleSet a = randomSet("a", 2000, dim, 19);
+    const double h = dim == 3 ? 0.13 : 0.061;
+    CellList cells;
+    cells.sortAndBuild(a, h, dim);
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> u(-0.5, 1.3); // some points outside every particle
+    for (int k = 0; k < 200; ++k) {
+        const Vec3 p(u(rng), u(rng), dim == 3 ? u(rng) : 0.0);
+        std::set<std::int64_t> expected, found;
+        for (std::size_t j = 0; j < a.size(); ++j)
+            if ((p - a.position(j)).squaredNorm() < h * h) expected.insert(a.id[j]);
+        cells.forEachNear(a, p, h, [&](std::uint32_t j, double, double, double, double) {
+            found.insert(a.id[j]);
+        });
+        EXPECT_EQ(found, expected) << "point " << p.transpose();
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Dimensions, NeighbourSearch, ::testing::Values(2, 3),
                          [](const auto& info) { return std::to_string(info.param) + "D"; });
 

@@ -13,6 +13,11 @@ std::uint64_t CellList::packKey(std::int64_t cx, std::int64_t cy, std::int64_t c
 }
 
 std::uint64_t CellList::keyOf(double px, double py, double pz) const {
+    const auto c = cellOfPoint(px, py, pz);
+    return packKey(c[0], c[1], c[2]);
+}
+
+std::array<std::int64_t, 3> CellList::cellOfPoint(double px, double py, double pz) const {
     auto cell = [this](double v) -> std::int64_t {
         const double c = std::floor(v * invCellSize_);
         // Out-of-range (or NaN) coordinates land in an edge cell instead of overflowing.
@@ -21,7 +26,14 @@ std::uint64_t CellList::keyOf(double px, double py, double pz) const {
         if (!(c < lim)) return axisOffset - 1;
         return static_cast<std::int64_t>(c);
     };
-    return packKey(cell(px), dim_ >= 2 ? cell(py) : 0, dim_ >= 3 ? cell(pz) : 0);
+    return {cell(px), dim_ >= 2 ? cell(py) : 0, dim_ >= 3 ? cell(pz) : 0};
+}
+
+std::pair<std::uint32_t, std::uint32_t> CellList::rowRange(std::int64_t cx, std::int64_t cy,
+                                                           std::int64_t cz) const {
+    const auto first = std::lower_bound(cellKeys_.begin(), cellKeys_.end(), packKey(cx - 1, cy, cz));
+    const auto last = std::upper_bound(first, cellKeys_.end(), packKey(cx + 1, cy, cz));
+    return {cellStart_[first - cellKeys_.begin()], cellStart_[last - cellKeys_.begin()]};
 }
 
 void CellList::computeKeys(const ParticleSet& set) {
@@ -74,8 +86,6 @@ void NeighbourRanges::build(const CellList& query, const CellList& target) {
     const std::size_t nCells = query.nCells();
     begin_.resize(nCells * rows_);
     end_.resize(nCells * rows_);
-    const auto& tKeys = target.cellKeys();
-    const auto& tStart = target.cellStart();
     const std::uint64_t mask = (std::uint64_t{1} << CellList::bitsPerAxis) - 1;
     const int dyMax = dim >= 2 ? 1 : 0, dzMax = dim >= 3 ? 1 : 0;
 
@@ -90,12 +100,9 @@ void NeighbourRanges::build(const CellList& query, const CellList& target) {
         int row = 0;
         for (int dz = -dzMax; dz <= dzMax; ++dz) {
             for (int dy = -dyMax; dy <= dyMax; ++dy, ++row) {
-                const std::uint64_t lo = CellList::packKey(cx - 1, cy + dy, cz + dz);
-                const std::uint64_t hi = CellList::packKey(cx + 1, cy + dy, cz + dz);
-                const auto first = std::lower_bound(tKeys.begin(), tKeys.end(), lo);
-                const auto last = std::upper_bound(first, tKeys.end(), hi);
-                begin_[c * rows_ + row] = tStart[first - tKeys.begin()];
-                end_[c * rows_ + row] = tStart[last - tKeys.begin()];
+                const auto [b, e] = target.rowRange(cx, cy + dy, cz + dz);
+                begin_[c * rows_ + row] = b;
+                end_[c * rows_ + row] = e;
             }
         }
     }

@@ -9,6 +9,7 @@
 
 #include "particles/ParticleSet.hpp"
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <utility>
@@ -30,6 +31,31 @@ public:
 
     /// Key of the cell holding a point (the same packing for every set on the same cell size).
     std::uint64_t keyOf(double px, double py, double pz) const;
+    /// Integer coordinates of the cell holding a point.
+    std::array<std::int64_t, 3> cellOfPoint(double px, double py, double pz) const;
+
+    /// The particles of the row of cells (cx - 1 .. cx + 1, cy, cz): one contiguous range.
+    std::pair<std::uint32_t, std::uint32_t> rowRange(std::int64_t cx, std::int64_t cy,
+                                                     std::int64_t cz) const;
+
+    /// Call fn(j, dx, dy, dz, r) for every particle j of `set` (the set this list indexes)
+    /// within `radius` (at most the cell size) of the point p, d = p - x_j.
+    template <class Fn>
+    void forEachNear(const ParticleSet& set, const Vec3& p, double radius, Fn&& fn) const {
+        const auto c = cellOfPoint(p.x(), p.y(), p.z());
+        const int dyMax = dim_ >= 2 ? 1 : 0, dzMax = dim_ >= 3 ? 1 : 0;
+        const double r2Max = radius * radius;
+        for (int dz = -dzMax; dz <= dzMax; ++dz)
+            for (int dy = -dyMax; dy <= dyMax; ++dy) {
+                const auto [b, e] = rowRange(c[0], c[1] + dy, c[2] + dz);
+                for (std::uint32_t j = b; j < e; ++j) {
+                    const double dx = p.x() - set.x[j], ddy = p.y() - set.y[j],
+                                 ddz = p.z() - set.z[j];
+                    const double r2 = dx * dx + ddy * ddy + ddz * ddz;
+                    if (r2 < r2Max) fn(j, dx, ddy, ddz, std::sqrt(r2));
+                }
+            }
+    }
 
     static constexpr int bitsPerAxis = 21;
     static constexpr std::int64_t axisOffset = std::int64_t{1} << (bitsPerAxis - 1);
