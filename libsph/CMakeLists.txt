@@ -2,6 +2,11 @@ add_library(sph
   case/CaseReader.cpp
   case/Dictionary.cpp
   core/TimeName.cpp
+  functionObjects/DamBreakFront.cpp
+  functionObjects/FunctionObject.cpp
+  functionObjects/Integrals.cpp
+  functionObjects/Probes.cpp
+  functionObjects/SurfaceElevation.cpp
   geometry/Shapes.cpp
   io/CsvPoints.cpp
   io/Log.cpp

@@ -4,6 +4,7 @@
 #include "CaseFixture.hpp"
 #include "case/CaseConfig.hpp"
 #include "core/Error.hpp"
+#include "functionObjects/FunctionObject.hpp"
 #include "io/VtkParticleIO.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -789,6 +790,65 @@ TEST(CaseReading, SetTypeMissingOrUnknown) {
                                 "    - box: {min: [0, 0], max: [0.05, 0.1]}\n");
     EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD()), "particles.yaml", 2,
                        "water.type", "required key is missing");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Function objects under `functions`
+
+TEST(CaseReading, FunctionObjectsReadWithDefaults) {
+    TempCase c("cr");
+    c.write("system/controlDict.yaml", std::string(minimalControlDict) +
+                                           "functions:\n"
+                                           "  wall:\n"
+                                           "    type: probes\n"
+                                           "    probeLocations: [[0.5, 0.01], [0.5, 0.1]]\n"
+                                           "  front:\n"
+                                           "    type: damBreakFront\n"
+                                           "    writeControl: runTime\n"
+                                           "    writeInterval: 0.01\n"
+                                           "  sums:\n"
+                                           "    type: integrals\n"
+                                           "    writeControl: writeTime\n");
+    const ControlDict d = readControlDict(c.path("system/controlDict.yaml"), 2);
+    ASSERT_EQ(d.functions.size(), 3u);
+    EXPECT_EQ(d.functions[0].name, "wall");
+    EXPECT_EQ(d.functions[0].writeControl, FunctionObjectConfig::Control::timeStep);
+    EXPECT_DOUBLE_EQ(d.functions[0].writeInterval, 1.0);
+    const auto& probes = std::get<ProbesConfig>(d.functions[0].settings);
+    EXPECT_EQ(probes.fields, (std::vector<std::string>{"p", "U"}));
+    ASSERT_EQ(probes.locations.size(), 2u);
+    EXPECT_EQ(probes.locations[1], Vec3(0.5, 0.1, 0.0));
+    const auto& front = std::get<DamBreakFrontConfig>(d.functions[1].settings);
+    EXPECT_EQ(front.direction, Vec3(1.0, 0.0, 0.0));
+    EXPECT_EQ(d.functions[1].writeControl, FunctionObjectConfig::Control::runTime);
+    EXPECT_EQ(functionObjectType(d.functions[2]), "integrals");
+}
+
+TEST(CaseReading, FunctionObjectErrors) {
+    TempCase c("cr");
+    const std::string head = std::string(minimalControlDict) + "functions:\n  wall:\n";
+    c.write("system/controlDict.yaml", head + "    type: probe\n    probeLocations: [[0, 0]]\n");
+    EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml"), 2), "controlDict.yaml", 6,
+                       "functions.wall.type", "did you mean 'probes'?",
+                       "damBreakFront integrals probes surfaceElevation");
+
+    c.write("system/controlDict.yaml",
+            head + "    type: probes\n    probeLocations: [[0, 0], [1, 2, 3]]\n");
+    EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml"), 2), "controlDict.yaml", 7,
+                       "functions.wall.probeLocations[1]", "found 3 components");
+
+    c.write("system/controlDict.yaml",
+            head + "    type: probes\n    fields: [p, T]\n    probeLocations: [[0, 0]]\n");
+    EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml"), 2), "controlDict.yaml", 7,
+                       "functions.wall.fields", "unknown value 'T'", "p U rho");
+
+    c.write("system/controlDict.yaml", head + "    type: integrals\n    writeInterval: 2.5\n");
+    EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml"), 2), "controlDict.yaml", 7,
+                       "functions.wall.writeInterval", "whole number of steps");
+
+    c.write("system/controlDict.yaml", head + "    type: integrals\n    fields: [p]\n");
+    EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml"), 2), "controlDict.yaml", 7,
+                       "functions.wall.fields", "unknown key");
 }
 
 } // namespace

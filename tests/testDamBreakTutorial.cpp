@@ -2,6 +2,7 @@
 // time directories and series file read back through VTK's own readers.
 
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -49,7 +50,7 @@ protected:
         copyCase(SPH_SOURCE_DIR "/tutorials/damBreak", dir_);
         const fs::path control = dir_ / "system/controlDict.yaml";
         replaceInFile(control, "endTime: [0-9.eE+-]+", "endTime: 0.02");
-        replaceInFile(control, "writeInterval: [0-9.eE+-]+", "writeInterval: 0.01");
+        replaceInFile(control, "\nwriteInterval: [0-9.eE+-]+", "\nwriteInterval: 0.01");
     }
     void TearDown() override { fs::remove_all(dir_); }
 
@@ -134,6 +135,74 @@ TEST_F(DamBreakTutorial, RunsAndWritesFilesParaViewReads) {
     }
 }
 
+TEST_F(DamBreakTutorial, FunctionObjectsWriteOpenFoamColumns) {
+    ASSERT_EQ(run("log.sphFoam"), 0) << readText(dir_ / "log.sphFoam");
+    const fs::path pp = dir_ / "postProcessing";
+    // probes: a "# Probe i (x y z)" line per probe, "# Time", then rows of time and values.
+    const std::string p = readText(pp / "wallPressure/0/p");
+    EXPECT_EQ(p.rfind("# Probe 0 (0.584 0.01 0)\n# Probe 1 (0.584 0.05 0)\n", 0), 0u) << p;
+    EXPECT_NE(p.find("Time\n"), std::string::npos);
+    std::istringstream rows(p);
+    int n = 0;
+    double lastTime = -1.0;
+    std::vector<double> last;
+    for (std::string line; std::getline(rows, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream row(line);
+        std::vector<double> values;
+        for (std::string token; row >> token;)
+            values.push_back(std::strtod(token.c_str(), nullptr));
+        ASSERT_EQ(values.size(), 5u) << line;
+        EXPECT_GT(values[0], lastTime);
+        lastTime = values[0];
+        last = values;
+        ++n;
+    }
+    EXPECT_GT(n, 30) << "one row every 10 steps";
+    // At 0.02 s the surge is still far from the right wall: those probes are dry (nan, with a
+    // warning). The probe at the foot of the column is wet: its pressure rings between 0.2 and
+    // 0.7 rho0 g H (2865 Pa) while the column, released at rest density, compresses and
+    // collapses; a sanity range, not a validation.
+    for (int k = 1; k <= 3; ++k) EXPECT_TRUE(std::isnan(last[k])) << k;
+    EXPECT_GT(last[4], 0.1 * 2865.0);
+    EXPECT_LT(last[4], 1.5 * 2865.0);
+    EXPECT_NE(readText(dir_ / "log.sphFoam").find("Warning: wallPressure: probe 0"),
+              std::string::npos);
+    EXPECT_NE(readText(pp / "wallPressure/0/U").find("("), std::string::npos);
+
+    // damBreakFront: at 0.02 s the front has barely moved from the column's 0.146 m.
+    std::istringstream front(readText(pp / "surge/0/front"));
+    double t = 0, x = 0, h = 0;
+    for (std::string line; std::getline(front, line);)
+        if (!line.empty() && line[0] != '#') std::istringstream(line) >> t >> x >> h;
+    EXPECT_NEAR(t, 0.02, 1e-9);
+    EXPECT_GT(x, 0.146);
+    EXPECT_LT(x, 0.2);
+    EXPECT_GT(h, 0.27);
+    EXPECT_LT(h, 0.2936);
+
+    // surfaceElevation: the left gauge sees the column (about 0.29 m), the right one a dry floor.
+    std::istringstream gauges(readText(pp / "gauges/0/height"));
+    double g0 = 0, g1 = 0;
+    for (std::string line; std::getline(gauges, line);)
+        if (!line.empty() && line[0] != '#') std::istringstream(line) >> t >> g0 >> g1;
+    EXPECT_NEAR(g0, 0.29, 0.02);
+    EXPECT_EQ(g1, 0.0);
+
+    // integrals: the mass is conserved while no particle leaves.
+    std::istringstream integrals(readText(pp / "integrals/0/integrals"));
+    double m0 = -1, m = 0, ke = 0, pe = 0, np = 0, removed = 0;
+    for (std::string line; std::getline(integrals, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream(line) >> t >> m >> ke >> pe >> np >> removed;
+        if (m0 < 0) m0 = m;
+    }
+    EXPECT_DOUBLE_EQ(m, m0);
+    EXPECT_EQ(np, 3200);
+    EXPECT_EQ(removed, 0);
+    EXPECT_GT(ke, 0.0);
+}
+
 TEST_F(DamBreakTutorial, AsciiFormatAndRestartFromLatestTime) {
     const fs::path control = dir_ / "system/controlDict.yaml";
     replaceInFile(control, "writeFormat: binary", "writeFormat: ascii");
@@ -164,7 +233,7 @@ TEST(DamBreak3D, RunsAFewStepsAndWrites3DParticles) {
     copyCase(SPH_SOURCE_DIR "/cases/damBreak3D", dir);
     const fs::path control = dir / "system/controlDict.yaml";
     replaceInFile(control, "endTime: [0-9.eE+-]+", "endTime: 0.002");
-    replaceInFile(control, "writeInterval: [0-9.eE+-]+", "writeInterval: 0.001");
+    replaceInFile(control, "\nwriteInterval: [0-9.eE+-]+", "\nwriteInterval: 0.001");
     const std::string cmd = std::string(SPH_SOLVER) + " -case " + dir.string() + " > " +
                             (dir / "log.sphFoam").string() + " 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << readText(dir / "log.sphFoam");
@@ -185,8 +254,8 @@ TEST_F(DamBreakTutorial, WriteControlTimeStepAndRunTime) {
     replaceInFile(control, "endTime: 0.02", "endTime: 0.01");
     replaceInFile(control, "adjustTimeStep: yes", "adjustTimeStep: no");
     replaceInFile(control, "deltaT: [0-9.eE+-]+", "deltaT: 2.0e-5");
-    replaceInFile(control, "writeControl: adjustableRunTime", "writeControl: timeStep");
-    replaceInFile(control, "writeInterval: 0.01", "writeInterval: 100");
+    replaceInFile(control, "\nwriteControl: adjustableRunTime", "\nwriteControl: timeStep");
+    replaceInFile(control, "\nwriteInterval: 0.01", "\nwriteInterval: 100");
     ASSERT_EQ(run("log.timeStep"), 0) << readText(dir_ / "log.timeStep");
     for (const char* t : {"0", "0.002", "0.004", "0.006", "0.008", "0.01"})
         EXPECT_TRUE(fs::exists(dir_ / t / "water.vtp")) << t;
@@ -199,8 +268,8 @@ TEST_F(DamBreakTutorial, WriteControlTimeStepAndRunTime) {
             e.path().filename() != "0")
             fs::remove_all(e.path());
     replaceInFile(control, "adjustTimeStep: no", "adjustTimeStep: yes");
-    replaceInFile(control, "writeControl: timeStep", "writeControl: runTime");
-    replaceInFile(control, "writeInterval: 100", "writeInterval: 0.004");
+    replaceInFile(control, "\nwriteControl: timeStep", "\nwriteControl: runTime");
+    replaceInFile(control, "\nwriteInterval: 100", "\nwriteInterval: 0.004");
     ASSERT_EQ(run("log.runTime"), 0) << readText(dir_ / "log.runTime");
     int written = 0;
     for (const auto& e : fs::directory_iterator(dir_))

@@ -4,6 +4,7 @@
 
 #include "boundary/AdamiWall.hpp"
 #include "core/Vector.hpp"
+#include "functionObjects/FunctionObjectConfig.hpp"
 #include "io/VtkParticleIO.hpp"
 #include "particles/ParticleSet.hpp"
 #include "physics/EquationOfState.hpp"
@@ -32,6 +33,7 @@ struct ControlDict {
     double writeInterval = 0.0; ///< [s], or steps for timeStep; required
     WriteFormat writeFormat = WriteFormat::binary;
     int timePrecision = 6;
+    std::vector<FunctionObjectConfig> functions; ///< under `functions`, in file order
 };
 
 /// system/sphSchemes.yaml
@@ -83,7 +85,8 @@ struct CaseConfig {
 CaseConfig readCase(const std::filesystem::path& caseDir);
 
 // The readers of the single files, for tests and for tools that need one file.
-ControlDict readControlDict(const std::filesystem::path& file);
+/// `dimension` is needed for the function objects' points.
+ControlDict readControlDict(const std::filesystem::path& file, int dimension = 2);
 SphSchemes readSphSchemes(const std::filesystem::path& file);
 PhysicalProperties readPhysicalProperties(const std::filesystem::path& file,
                                           const std::filesystem::path& gFile, int dim);

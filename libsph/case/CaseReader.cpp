@@ -1,6 +1,7 @@
 #include "case/CaseConfig.hpp"
 #include "case/Dictionary.hpp"
 #include "core/Error.hpp"
+#include "functionObjects/FunctionObject.hpp"
 #include "geometry/Shapes.hpp"
 #include "io/CsvPoints.hpp"
 #include "kernels/Kernels.hpp"
@@ -23,7 +24,44 @@ std::vector<std::string> words(const std::string& s) {
 }
 } // namespace
 
-ControlDict readControlDict(const fs::path& file) {
+namespace {
+FunctionObjectConfig readFunctionObject(const std::string& name, Dictionary& d, int dim) {
+    FunctionObjectConfig c;
+    c.name = name;
+    const std::string type = d.getChoice("type", words(functionObjectTypes()));
+    const std::string wc =
+        d.getChoice("writeControl", {"timeStep", "runTime", "writeTime"}, "timeStep");
+    c.writeControl = wc == "runTime"     ? FunctionObjectConfig::Control::runTime
+                     : wc == "writeTime" ? FunctionObjectConfig::Control::writeTime
+                                         : FunctionObjectConfig::Control::timeStep;
+    if (c.writeControl != FunctionObjectConfig::Control::writeTime) {
+        c.writeInterval = d.requirePositive("writeInterval", d.getScalar("writeInterval", 1.0));
+        if (c.writeControl == FunctionObjectConfig::Control::timeStep &&
+            c.writeInterval != std::floor(c.writeInterval))
+            d.fail("writeInterval", "must be a whole number of steps with writeControl timeStep");
+    }
+    if (type == "probes") {
+        ProbesConfig p;
+        p.fields = d.getChoiceList("fields", {"p", "U", "rho"}, {"p", "U"});
+        p.locations = d.getVectorList("probeLocations", dim);
+        c.settings = p;
+    } else if (type == "surfaceElevation") {
+        c.settings = SurfaceElevationConfig{d.getVectorList("locations", dim)};
+    } else if (type == "damBreakFront") {
+        DamBreakFrontConfig f;
+        f.origin = d.getVector("origin", dim, Vec3::Zero());
+        f.direction = d.getVector("direction", dim, Vec3(1.0, 0.0, 0.0));
+        if (!(f.direction.norm() > 0.0)) d.fail("direction", "must not be the zero vector");
+        c.settings = f;
+    } else {
+        c.settings = IntegralsConfig{};
+    }
+    d.finish();
+    return c;
+}
+} // namespace
+
+ControlDict readControlDict(const fs::path& file, int dimension) {
     Dictionary d = Dictionary::load(file);
     ControlDict c;
     d.getChoice("application", {"sphFoam"}, "sphFoam");
@@ -53,6 +91,12 @@ ControlDict readControlDict(const fs::path& file) {
     c.timePrecision = d.getInt("timePrecision", 6);
     if (c.timePrecision < 1 || c.timePrecision > 17)
         d.fail("timePrecision", "must be between 1 and 17 significant digits");
+    if (auto functions = d.optionalSubDict("functions")) {
+        for (const std::string& name : functions->keys()) {
+            Dictionary f = functions->subDict(name);
+            c.functions.push_back(readFunctionObject(name, f, dimension));
+        }
+    }
     d.finish();
     return c;
 }
@@ -234,9 +278,10 @@ CaseConfig readCase(const fs::path& caseDir) {
         throw InputError(caseDir.string(), 0, "", "case directory not found");
     CaseConfig c;
     c.caseDir = caseDir;
-    c.control = readControlDict(caseDir / "system" / "controlDict.yaml");
-    c.schemes = readSphSchemes(caseDir / "system" / "sphSchemes.yaml");
+    // particleProperties first: its dimension sets the length of every vector.
     c.particles = readParticleProperties(caseDir / "constant" / "particleProperties.yaml");
+    c.control = readControlDict(caseDir / "system" / "controlDict.yaml", c.particles.dimension);
+    c.schemes = readSphSchemes(caseDir / "system" / "sphSchemes.yaml");
     c.physics = readPhysicalProperties(caseDir / "constant" / "physicalProperties.yaml",
                                        caseDir / "constant" / "g.yaml", c.particles.dimension);
     c.sets = readParticleSets(caseDir / "0" / "particles.yaml", c.particles);

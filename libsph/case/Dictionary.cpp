@@ -154,25 +154,30 @@ std::string Dictionary::getWord(const std::string& key) {
 }
 
 Vec3 Dictionary::getVector(const std::string& key, int dim) {
-    const YAML::Node n = required(key);
+    return toVector(required(key), prefix_ + key, line(key), dim);
+}
+
+Vec3 Dictionary::toVector(const YAML::Node& n, const std::string& fullKey, int keyLine,
+                          int dim) const {
     const std::string expected = "a vector of " + std::to_string(dim) + " numbers, such as [" +
                                  (dim == 1   ? "0"
                                   : dim == 2 ? "0, 0"
                                              : "0, 0, 0") +
                                  "]";
-    if (!n.IsSequence()) fail(key, "expected " + expected);
+    auto fail = [&](const std::string& what) { throw InputError(file_, keyLine, fullKey, what); };
+    if (!n.IsSequence()) fail("expected " + expected);
     if (static_cast<int>(n.size()) != dim)
-        fail(key, "expected " + expected + " (the case is " + std::to_string(dim) + "D), found " +
-                      std::to_string(n.size()) + " components");
+        fail("expected " + expected + " (the case is " + std::to_string(dim) + "D), found " +
+             std::to_string(n.size()) + " components");
     Vec3 v = Vec3::Zero();
     for (int k = 0; k < dim; ++k) {
         try {
             v[k] = n[k].as<double>();
         } catch (const YAML::Exception&) {
-            fail(key, "expected " + expected + ", component " + std::to_string(k + 1) +
-                          " is not a number");
+            fail("expected " + expected + ", component " + std::to_string(k + 1) +
+                 " is not a number");
         }
-        if (!std::isfinite(v[k])) fail(key, "expected finite components");
+        if (!std::isfinite(v[k])) fail("expected finite components");
     }
     return v;
 }
@@ -203,6 +208,18 @@ std::string Dictionary::getChoice(const std::string& key, const std::vector<std:
                       ". Valid values are: " + joinWords(choices));
     }
     return word;
+}
+
+std::vector<Vec3> Dictionary::getVectorList(const std::string& key, int dim) {
+    const YAML::Node n = required(key);
+    if (!n.IsSequence() || n.size() == 0)
+        fail(key, "expected a list of points such as [[0, 0" + std::string(dim == 3 ? ", 0" : "") +
+                      "]]");
+    std::vector<Vec3> out;
+    for (std::size_t k = 0; k < n.size(); ++k)
+        out.push_back(toVector(n[k], prefix_ + key + "[" + std::to_string(k) + "]",
+                               n[k].Mark().line + 1, dim));
+    return out;
 }
 
 std::vector<std::string> Dictionary::getChoiceList(const std::string& key,

@@ -44,6 +44,9 @@ public:
     std::string getChoice(const std::string& key, const std::vector<std::string>& choices,
                           const std::optional<std::string>& def = std::nullopt);
 
+    /// A list of vectors of `dim` components each, such as probe locations.
+    std::vector<Vec3> getVectorList(const std::string& key, int dim);
+
     /// A list of words, each from a fixed list (such as the faces of a box).
     std::vector<std::string> getChoiceList(const std::string& key,
                                            const std::vector<std::string>& choices,
@@ -70,6 +73,7 @@ public:
 private:
     YAML::Node value(const std::string& key);
     YAML::Node required(const std::string& key);
+    Vec3 toVector(const YAML::Node& n, const std::string& fullKey, int keyLine, int dim) const;
     template <class T> T convert(const std::string& key, const YAML::Node& n, const char* type);
 
     YAML::Node node_;

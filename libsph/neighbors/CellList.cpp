@@ -31,7 +31,8 @@ std::array<std::int64_t, 3> CellList::cellOfPoint(double px, double py, double p
 
 std::pair<std::uint32_t, std::uint32_t> CellList::rowRange(std::int64_t cx, std::int64_t cy,
                                                            std::int64_t cz) const {
-    const auto first = std::lower_bound(cellKeys_.begin(), cellKeys_.end(), packKey(cx - 1, cy, cz));
+    const auto first =
+        std::lower_bound(cellKeys_.begin(), cellKeys_.end(), packKey(cx - 1, cy, cz));
     const auto last = std::upper_bound(first, cellKeys_.end(), packKey(cx + 1, cy, cz));
     return {cellStart_[first - cellKeys_.begin()], cellStart_[last - cellKeys_.begin()]};
 }

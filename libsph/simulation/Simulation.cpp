@@ -110,6 +110,11 @@ double Simulation::courantNumber(double dt) const {
                               statistics().vMax);
 }
 
+FieldView Simulation::fieldView(std::size_t removedParticles) const {
+    return FieldView{
+        sets_, cells_, kernel_, h_, config_.particles.spacing, config_.physics.g, removedParticles};
+}
+
 FluidStatistics Simulation::statistics() const {
     FluidStatistics st;
     const double invRho0 = 1.0 / eos_.rho0();

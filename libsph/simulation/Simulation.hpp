@@ -4,6 +4,7 @@
 // in TimeLoop.hpp.
 
 #include "case/CaseConfig.hpp"
+#include "functionObjects/FunctionObject.hpp"
 #include "kernels/Kernels.hpp"
 #include "neighbors/CellList.hpp"
 #include "physics/EquationOfState.hpp"
@@ -59,6 +60,9 @@ public:
     void resetIntegrator() { integrator_->reset(); }
 
     FluidStatistics statistics() const;
+    /// What function objects read: the sets and their current cell lists (call updateFields
+    /// first, so the fields and the cells match the positions).
+    FieldView fieldView(std::size_t removedParticles) const;
     const EquationOfState& eos() const { return eos_; }
     double courantNumber(double dt) const;
     const Vec3& domainMin() const { return domainMin_; }

@@ -94,6 +94,27 @@ void TimeLoop::write(double time) {
     series_.add(time, name);
 }
 
+void TimeLoop::createFunctionObjects() {
+    const std::string start = timeName(startTime_, control_.timePrecision);
+    for (const FunctionObjectConfig& c : control_.functions)
+        functions_.push_back(
+            makeFunctionObject(c, caseDir_ / "postProcessing" / c.name / start, log_));
+}
+
+void TimeLoop::executeFunctionObjects(std::size_t step, double time, bool fieldsWritten,
+                                      std::size_t removed) {
+    const double eps = 1e-9 * std::max(1.0, control_.endTime);
+    bool fresh = fieldsWritten; // the fields were just brought up to date for writing
+    for (auto& f : functions_) {
+        if (!f->due(step, time, fieldsWritten, eps)) continue;
+        if (!fresh) {
+            sim_.updateFields();
+            fresh = true;
+        }
+        f->sample(time, sim_.fieldView(removed));
+    }
+}
+
 double TimeLoop::nextDeltaT(double time, double previous) {
     double dt = control_.deltaT;
     if (control_.adjustTimeStep) {
@@ -143,6 +164,8 @@ RunSummary TimeLoop::run() {
                 startTime_ + interval * std::floor((time - startTime_) / interval + 1.0 + 1e-9);
     };
     advanceWriteTime();
+    createFunctionObjects();
+    executeFunctionObjects(0, time, true, 0);
 
     double dt = control_.deltaT;
     std::size_t step = 0;
@@ -178,7 +201,8 @@ RunSummary TimeLoop::run() {
                 ? stepsSinceWrite_ >= static_cast<std::size_t>(control_.writeInterval)
                 : time >= nextWriteTime_ - eps;
         const bool last = time >= control_.endTime - eps;
-        if (writeNow || last) {
+        const bool writing = writeNow || last;
+        if (writing) {
             sim_.updateFields();
             const FluidStatistics now = sim_.statistics();
             write(time);
@@ -199,6 +223,7 @@ RunSummary TimeLoop::run() {
             stepsSinceWrite_ = 0;
             advanceWriteTime();
         }
+        executeFunctionObjects(step, time, writing, summary.removed);
     }
     summary.endTime = time;
     summary.steps = step;

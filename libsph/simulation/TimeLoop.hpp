@@ -39,6 +39,10 @@ private:
     void write(double time);
     double nextDeltaT(double time, double previous);
 
+    void createFunctionObjects();
+    void executeFunctionObjects(std::size_t step, double time, bool fieldsWritten,
+                                std::size_t removed);
+
     Simulation& sim_;
     std::ostream& log_;
     const ControlDict& control_;
@@ -48,6 +52,7 @@ private:
     bool restarted_ = false;
     double nextWriteTime_ = 0.0;
     std::size_t stepsSinceWrite_ = 0;
+    std::vector<std::unique_ptr<FunctionObject>> functions_;
 };
 
 } // namespace sph

@@ -1,0 +1,90 @@
+#include "functionObjects/FunctionObject.hpp"
+
+#include "core/Error.hpp"
+#include "core/Registry.hpp"
+#include "functionObjects/DamBreakFront.hpp"
+#include "functionObjects/Integrals.hpp"
+#include "functionObjects/Probes.hpp"
+#include "functionObjects/SurfaceElevation.hpp"
+
+#include <cmath>
+
+namespace sph {
+
+namespace fs = std::filesystem;
+
+FunctionObject::FunctionObject(const FunctionObjectConfig& config, fs::path dir, std::ostream& log)
+    : config_(config), dir_(std::move(dir)), log_(log) {}
+
+bool FunctionObject::due(std::size_t step, double time, bool fieldsWritten, double eps) {
+    switch (config_.writeControl) {
+    case FunctionObjectConfig::Control::timeStep:
+        return step % static_cast<std::size_t>(config_.writeInterval) == 0;
+    case FunctionObjectConfig::Control::writeTime:
+        return fieldsWritten;
+    case FunctionObjectConfig::Control::runTime:
+        if (nextTime_ < 0.0 || time >= nextTime_ - eps) {
+            // The next sample time after this one, on the grid start + k interval.
+            const double base = nextTime_ < 0.0 ? time : nextTime_;
+            nextTime_ =
+                base +
+                config_.writeInterval *
+                    std::max(1.0, std::floor((time - base) / config_.writeInterval + 1.0 + 1e-9));
+            return true;
+        }
+        return false;
+    }
+    return false;
+}
+
+std::ofstream& FunctionObject::open(const std::string& file,
+                                    const std::vector<std::string>& header) {
+    std::error_code ec;
+    fs::create_directories(dir_, ec);
+    if (ec) throw SimulationError("cannot create " + dir_.string() + ": " + ec.message());
+    auto& out = files_.emplace_back(std::make_unique<std::ofstream>(dir_ / file));
+    if (!*out) throw SimulationError("cannot write " + (dir_ / file).string());
+    for (const std::string& line : header) *out << "# " << line << "\n";
+    out->precision(8);
+    return *out;
+}
+
+namespace {
+using Factory = Registry<std::unique_ptr<FunctionObject>, const FunctionObjectConfig&,
+                         const fs::path&, std::ostream&>;
+
+Factory functionObjectRegistry() {
+    Factory r("function object");
+    r.add("probes", [](const FunctionObjectConfig& c, const fs::path& d, std::ostream& log) {
+        return std::unique_ptr<FunctionObject>(std::make_unique<Probes>(c, d, log));
+    });
+    r.add("surfaceElevation",
+          [](const FunctionObjectConfig& c, const fs::path& d, std::ostream& log) {
+              return std::unique_ptr<FunctionObject>(std::make_unique<SurfaceElevation>(c, d, log));
+          });
+    r.add("damBreakFront", [](const FunctionObjectConfig& c, const fs::path& d, std::ostream& log) {
+        return std::unique_ptr<FunctionObject>(std::make_unique<DamBreakFront>(c, d, log));
+    });
+    r.add("integrals", [](const FunctionObjectConfig& c, const fs::path& d, std::ostream& log) {
+        return std::unique_ptr<FunctionObject>(std::make_unique<Integrals>(c, d, log));
+    });
+    return r;
+}
+} // namespace
+
+std::string functionObjectType(const FunctionObjectConfig& config) {
+    static constexpr const char* names[] = {"probes", "surfaceElevation", "damBreakFront",
+                                            "integrals"};
+    return names[config.settings.index()];
+}
+
+std::unique_ptr<FunctionObject> makeFunctionObject(const FunctionObjectConfig& config,
+                                                   const fs::path& dir, std::ostream& log) {
+    return functionObjectRegistry().create(functionObjectType(config), config, dir, log);
+}
+
+std::string functionObjectTypes() {
+    return functionObjectRegistry().validNames();
+}
+
+} // namespace sph

@@ -1,0 +1,93 @@
+#pragma once
+// Function objects: run-time post-processing, as OpenFOAM's. Each samples the particle fields
+// on its own schedule (writeControl, writeInterval) and writes OpenFOAM's column format to
+// postProcessing/<name>/<startTime>/<file>: header lines starting with '#', then one row per
+// sample, the time first.
+
+#include "functionObjects/FunctionObjectConfig.hpp"
+#include "kernels/Kernels.hpp"
+#include "neighbors/CellList.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace sph {
+
+/// What a function object may read: every set, their cell lists (sorted, current) and the
+/// constants of the run.
+struct FieldView {
+    const std::vector<ParticleSet>& sets;
+    const std::vector<CellList>& cells;
+    const Kernel& kernel;
+    double supportRadius;
+    double spacing;
+    Vec3 g;
+    std::size_t removedParticles; ///< fluid particles removed so far (left the domain)
+};
+
+class FunctionObject {
+public:
+    /// `dir` is postProcessing/<name>/<startTime>; `log` takes warnings.
+    FunctionObject(const FunctionObjectConfig& config, std::filesystem::path dir,
+                   std::ostream& log);
+    virtual ~FunctionObject() = default;
+
+    const std::string& name() const { return config_.name; }
+    /// Whether this step is one to sample at (each function object on its own schedule).
+    bool due(std::size_t step, double time, bool fieldsWritten, double eps);
+    /// Sample the fields at `time` and append a row to each file.
+    virtual void sample(double time, const FieldView& fields) = 0;
+
+protected:
+    /// Open postProcessing/<name>/<startTime>/<file> and write its header lines.
+    std::ofstream& open(const std::string& file, const std::vector<std::string>& header);
+    std::ostream& log() { return log_; }
+
+private:
+    FunctionObjectConfig config_;
+    std::filesystem::path dir_;
+    std::ostream& log_;
+    std::vector<std::unique_ptr<std::ofstream>> files_;
+    double nextTime_ = -1.0;
+};
+
+/// Function object by type name; an unknown type lists the valid ones.
+std::unique_ptr<FunctionObject> makeFunctionObject(const FunctionObjectConfig& config,
+                                                   const std::filesystem::path& dir,
+                                                   std::ostream& log);
+/// The registered type names, sorted: damBreakFront integrals probes surfaceElevation.
+std::string functionObjectTypes();
+/// The type name of a configuration.
+std::string functionObjectType(const FunctionObjectConfig& config);
+
+/// Shepard-normalised kernel interpolation at a point from the fluid sets:
+/// phi(x) = sum_j phi_j V_j W(x - x_j) / sum_j V_j W(x - x_j), V_j = m_j / rho_j.
+/// `weight` is sum_j V_j W (0: no fluid within the support). `value(set, j)` gives phi_j;
+/// `zero` is phi's zero (a number or an Eigen vector).
+template <class T, class Value>
+T interpolate(const FieldView& f, const Vec3& x, double& weight, const T& zero, Value&& value) {
+    T sum = zero;
+    weight = 0.0;
+    for (std::size_t s = 0; s < f.sets.size(); ++s) {
+        const ParticleSet& set = f.sets[s];
+        if (set.isWall() || set.empty()) continue;
+        std::visit(
+            [&](const auto& W) {
+                f.cells[s].forEachNear(set, x, f.supportRadius,
+                                       [&](std::uint32_t j, double, double, double, double r) {
+                                           const double w = set.mass[j] / set.rho[j] * W.W(r);
+                                           weight += w;
+                                           sum += w * value(set, j);
+                                       });
+            },
+            f.kernel);
+    }
+    return weight > 0.0 ? T(sum / weight) : sum;
+}
+
+} // namespace sph

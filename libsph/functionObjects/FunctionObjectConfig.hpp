@@ -1,0 +1,43 @@
+#pragma once
+// The settings of the function objects declared under `functions` in system/controlDict.yaml,
+// one struct per type.
+
+#include "core/Vector.hpp"
+
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace sph {
+
+/// probes: pressure and velocity at fixed points, Shepard-interpolated from the fluid.
+struct ProbesConfig {
+    std::vector<Vec3> locations;
+    std::vector<std::string> fields; ///< p | U | rho
+};
+
+/// surfaceElevation: the free-surface height along the line through each location along g,
+/// measured from the location against gravity (a wave gauge).
+struct SurfaceElevationConfig {
+    std::vector<Vec3> locations;
+};
+
+/// damBreakFront: the surge front along the floor and the column height on the wall behind it.
+struct DamBreakFrontConfig {
+    Vec3 origin = Vec3::Zero();           ///< the corner of the floor and that wall
+    Vec3 direction = Vec3(1.0, 0.0, 0.0); ///< the surge's direction, along the floor
+};
+
+/// integrals: total mass, kinetic and potential energy, particle count, particles removed.
+struct IntegralsConfig {};
+
+struct FunctionObjectConfig {
+    enum class Control { timeStep, runTime, writeTime };
+    std::string name;
+    Control writeControl = Control::timeStep;
+    double writeInterval = 1.0; ///< steps (timeStep) or seconds (runTime)
+    std::variant<ProbesConfig, SurfaceElevationConfig, DamBreakFrontConfig, IntegralsConfig>
+        settings;
+};
+
+} // namespace sph

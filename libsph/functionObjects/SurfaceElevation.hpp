@@ -1,0 +1,25 @@
+#pragma once
+// surfaceElevation: a wave gauge. Along the line through each location in the direction of
+// gravity, the free surface is where the fluid fraction c(x) = sum_j V_j W(x - x_j) falls to
+// 1/2, searched from above, so spray (a lone particle has c < 1/2) does not count. The height
+// is measured from the location against gravity; a dry gauge reads 0.
+
+#include "functionObjects/FunctionObject.hpp"
+
+namespace sph {
+
+class SurfaceElevation : public FunctionObject {
+public:
+    SurfaceElevation(const FunctionObjectConfig& config, const std::filesystem::path& dir,
+                     std::ostream& log);
+    void sample(double time, const FieldView& fields) override;
+
+    /// The height at one gauge location.
+    static double height(const FieldView& fields, const Vec3& location);
+
+private:
+    SurfaceElevationConfig gauges_;
+    std::ofstream* file_;
+};
+
+} // namespace sph
