@@ -13,6 +13,7 @@ add_library(sph
   io/SeriesFile.cpp
   io/VtkParticleIO.cpp
   kernels/Kernels.cpp
+  motion/RigidMotion.cpp
   neighbors/CellList.cpp
   particles/ParticleSet.cpp
   physics/EquationOfState.cpp

@@ -6,6 +6,7 @@
 #include "core/Vector.hpp"
 #include "functionObjects/FunctionObjectConfig.hpp"
 #include "io/VtkParticleIO.hpp"
+#include "motion/RigidMotion.hpp"
 #include "particles/ParticleSet.hpp"
 #include "physics/EquationOfState.hpp"
 #include "physics/Viscosity.hpp"
@@ -69,7 +70,8 @@ struct ParticleSetSpec {
     ParticleKind kind = ParticleKind::fluid;
     Vec3 velocity = Vec3::Zero(); ///< fluid: initial velocity; wall: the wall's own velocity
     WallCondition condition = WallCondition::noSlip;
-    std::vector<Vec3> positions;
+    std::optional<RigidMotionConfig> motion; ///< wall only: prescribed rigid-body motion
+    std::vector<Vec3> positions;             ///< at t = 0
 };
 
 struct CaseConfig {

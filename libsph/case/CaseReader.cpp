@@ -28,6 +28,7 @@ namespace {
 FunctionObjectConfig readFunctionObject(const std::string& name, Dictionary& d, int dim) {
     FunctionObjectConfig c;
     c.name = name;
+    c.line = d.line("type");
     const std::string type = d.getChoice("type", words(functionObjectTypes()));
     const std::string wc =
         d.getChoice("writeControl", {"timeStep", "runTime", "writeTime"}, "timeStep");
@@ -44,9 +45,11 @@ FunctionObjectConfig readFunctionObject(const std::string& name, Dictionary& d, 
         ProbesConfig p;
         p.fields = d.getChoiceList("fields", {"p", "U", "rho"}, {"p", "U"});
         p.locations = d.getVectorList("probeLocations", dim);
+        p.frame = d.getWord("frame", "");
         c.settings = p;
     } else if (type == "surfaceElevation") {
-        c.settings = SurfaceElevationConfig{d.getVectorList("locations", dim)};
+        c.settings =
+            SurfaceElevationConfig{d.getVectorList("locations", dim), d.getWord("frame", "")};
     } else if (type == "damBreakFront") {
         DamBreakFrontConfig f;
         f.origin = d.getVector("origin", dim, Vec3::Zero());
@@ -240,6 +243,53 @@ std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
     entry.finish();
     return points;
 }
+constexpr double degrees = 3.14159265358979323846 / 180.0;
+
+/// A wall set's `motion`: translation and rotation (sinusoidal) and a table, summed.
+RigidMotionConfig readMotion(Dictionary& m, int dim, const fs::path& caseDir) {
+    RigidMotionConfig c;
+    c.origin = m.getVector("origin", dim, Vec3::Zero());
+    if (dim == 3) {
+        c.axis = m.getVector("axis", dim, Vec3(0.0, 0.0, 1.0));
+        if (!(c.axis.norm() > 0.0)) m.fail("axis", "must not be the zero vector");
+    }
+    if (auto t = m.optionalSubDict("translation")) {
+        SinusoidalTranslation s;
+        s.amplitude = t->getVector("amplitude", dim);
+        s.omega = t->requirePositive("omega", t->getScalar("omega"));
+        s.phase = t->getScalar("phase", 0.0) * degrees;
+        t->finish();
+        c.translation = s;
+    }
+    if (auto r = m.optionalSubDict("rotation")) {
+        SinusoidalRotation s;
+        s.amplitude = r->getScalar("amplitude") * degrees;
+        s.omega = r->requirePositive("omega", r->getScalar("omega"));
+        s.phase = r->getScalar("phase", 0.0) * degrees;
+        r->finish();
+        c.rotation = s;
+    }
+    if (m.has("table")) {
+        const fs::path name = m.getWord("table");
+        const fs::path file = name.is_absolute() ? name : caseDir / name;
+        const std::string columns = dim == 2 ? "t,dx,dy,angle" : "t,dx,dy,dz,angle";
+        MotionTable tab;
+        for (const auto& row : readCsvTable(file, dim + 2, columns)) {
+            if (!tab.time.empty() && !(row[0] > tab.time.back()))
+                throw InputError(file.string(), 0, "",
+                                 "times must increase row by row (" + std::to_string(row[0]) +
+                                     " after " + std::to_string(tab.time.back()) + ")");
+            tab.time.push_back(row[0]);
+            tab.displacement.emplace_back(row[1], row[2], dim == 3 ? row[3] : 0.0);
+            tab.angle.push_back(row[dim + 1] * degrees);
+        }
+        c.table = tab;
+    }
+    if (!c.translation && !c.rotation && !c.table)
+        m.fail("translation", "a motion needs at least one of translation, rotation, table");
+    m.finish();
+    return c;
+}
 } // namespace
 
 std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const ParticleProperties& pp) {
@@ -253,10 +303,17 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
         spec.kind = s.getChoice("type", {"fluid", "wall"}) == "wall" ? ParticleKind::wall
                                                                      : ParticleKind::fluid;
         spec.velocity = s.getVector("velocity", pp.dimension, Vec3::Zero());
-        if (spec.kind == ParticleKind::wall)
+        if (spec.kind == ParticleKind::wall) {
             spec.condition = s.getChoice("condition", {"noSlip", "slip"}, "noSlip") == "slip"
                                  ? WallCondition::slip
                                  : WallCondition::noSlip;
+            if (auto m = s.optionalSubDict("motion")) {
+                if (s.has("velocity"))
+                    s.fail("velocity", "a moving wall takes its velocity from its motion: give "
+                                       "either velocity or motion");
+                spec.motion = readMotion(*m, pp.dimension, caseDir);
+            }
+        }
         for (Dictionary& entry : s.subDictList("shapes")) {
             std::vector<Vec3> pts = readShape(entry, pp, caseDir);
             spec.positions.insert(spec.positions.end(), pts.begin(), pts.end());
@@ -285,6 +342,25 @@ CaseConfig readCase(const fs::path& caseDir) {
     c.physics = readPhysicalProperties(caseDir / "constant" / "physicalProperties.yaml",
                                        caseDir / "constant" / "g.yaml", c.particles.dimension);
     c.sets = readParticleSets(caseDir / "0" / "particles.yaml", c.particles);
+    // A function object's frame must be a wall set.
+    for (const FunctionObjectConfig& f : c.control.functions) {
+        std::string frame;
+        if (auto* p = std::get_if<ProbesConfig>(&f.settings)) frame = p->frame;
+        if (auto* g = std::get_if<SurfaceElevationConfig>(&f.settings)) frame = g->frame;
+        if (frame.empty()) continue;
+        std::string walls;
+        bool found = false;
+        for (const ParticleSetSpec& s : c.sets) {
+            if (s.kind != ParticleKind::wall) continue;
+            walls += (walls.empty() ? "" : " ") + s.name;
+            found = found || s.name == frame;
+        }
+        if (!found)
+            throw InputError((caseDir / "system" / "controlDict.yaml").string(), f.line,
+                             "functions." + f.name + ".frame",
+                             "'" + frame +
+                                 "' is not a wall set of 0/particles.yaml. Wall sets: " + walls);
+    }
     return c;
 }
 

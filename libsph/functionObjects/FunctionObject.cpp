@@ -13,6 +13,19 @@ namespace sph {
 
 namespace fs = std::filesystem;
 
+Vec3 FieldView::inFrame(const std::string& frame, const Vec3& point, Vec3* direction) const {
+    if (frame.empty()) return point;
+    for (std::size_t s = 0; s < sets.size(); ++s) {
+        if (sets[s].name() != frame || !motions[s]) continue;
+        const RigidPose pose = motions[s]->pose(time);
+        Vec3 x, v, a;
+        motions[s]->move(pose, point, x, v, a);
+        if (direction) *direction = motions[s]->rotate(pose, *direction);
+        return x;
+    }
+    return point;
+}
+
 FunctionObject::FunctionObject(const FunctionObjectConfig& config, fs::path dir, std::ostream& log)
     : config_(config), dir_(std::move(dir)), log_(log) {}
 

@@ -6,6 +6,7 @@
 
 #include "functionObjects/FunctionObjectConfig.hpp"
 #include "kernels/Kernels.hpp"
+#include "motion/RigidMotion.hpp"
 #include "neighbors/CellList.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -28,6 +29,12 @@ struct FieldView {
     double spacing;
     Vec3 g;
     std::size_t removedParticles; ///< fluid particles removed so far (left the domain)
+    double time;
+    const std::vector<const RigidMotion*>& motions; ///< per set; nullptr for a fixed set
+
+    /// A point given in the frame of the set named `frame` (moving with its motion), now;
+    /// `direction`, when given, is turned with it. An empty or fixed frame changes nothing.
+    Vec3 inFrame(const std::string& frame, const Vec3& point, Vec3* direction = nullptr) const;
 };
 
 class FunctionObject {

@@ -14,12 +14,14 @@ namespace sph {
 struct ProbesConfig {
     std::vector<Vec3> locations;
     std::vector<std::string> fields; ///< p | U | rho
+    std::string frame;               ///< a moving wall set the points move with; "" = fixed
 };
 
 /// surfaceElevation: the free-surface height along the line through each location along g,
 /// measured from the location against gravity (a wave gauge).
 struct SurfaceElevationConfig {
     std::vector<Vec3> locations;
+    std::string frame; ///< a moving wall set the gauges (and their direction) move with
 };
 
 /// damBreakFront: the surge front along the floor and the column height on the wall behind it.
@@ -34,6 +36,7 @@ struct IntegralsConfig {};
 struct FunctionObjectConfig {
     enum class Control { timeStep, runTime, writeTime };
     std::string name;
+    int line = 0; ///< where it is declared in controlDict.yaml, for later checks
     Control writeControl = Control::timeStep;
     double writeInterval = 1.0; ///< steps (timeStep) or seconds (runTime)
     std::variant<ProbesConfig, SurfaceElevationConfig, DamBreakFrontConfig, IntegralsConfig>

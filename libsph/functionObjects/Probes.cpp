@@ -33,7 +33,7 @@ void Probes::sample(double time, const FieldView& f) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (std::ofstream* out : files_) *out << std::setw(16) << time;
     for (std::size_t i = 0; i < probes_.locations.size(); ++i) {
-        const Vec3& x = probes_.locations[i];
+        const Vec3 x = f.inFrame(probes_.frame, probes_.locations[i]);
         // One sweep for every field: (p, rho, Ux, Uy, Uz).
         using Sample = Eigen::Matrix<double, 5, 1>;
         double weight = 0.0;

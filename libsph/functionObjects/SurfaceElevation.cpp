@@ -24,8 +24,7 @@ SurfaceElevation::SurfaceElevation(const FunctionObjectConfig& config,
     file_ = &open("height", header);
 }
 
-double SurfaceElevation::height(const FieldView& f, const Vec3& location) {
-    const Vec3 up = -f.g.normalized();
+double SurfaceElevation::height(const FieldView& f, const Vec3& location, const Vec3& up) {
     // The top of the search: the highest fluid particle, plus the support radius.
     double top = -std::numeric_limits<double>::infinity();
     for (const ParticleSet& s : f.sets) {
@@ -55,7 +54,11 @@ double SurfaceElevation::height(const FieldView& f, const Vec3& location) {
 
 void SurfaceElevation::sample(double time, const FieldView& f) {
     *file_ << std::setw(16) << time;
-    for (const Vec3& x : gauges_.locations) *file_ << std::setw(16) << height(f, x);
+    for (const Vec3& x0 : gauges_.locations) {
+        Vec3 up = -f.g.normalized();
+        const Vec3 x = f.inFrame(gauges_.frame, x0, &up);
+        *file_ << std::setw(16) << height(f, x, up);
+    }
     *file_ << "\n";
     file_->flush();
 }

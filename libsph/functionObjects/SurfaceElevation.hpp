@@ -14,8 +14,8 @@ public:
                      std::ostream& log);
     void sample(double time, const FieldView& fields) override;
 
-    /// The height at one gauge location.
-    static double height(const FieldView& fields, const Vec3& location);
+    /// The height at one gauge location, along `up` (against gravity for a fixed gauge).
+    static double height(const FieldView& fields, const Vec3& location, const Vec3& up);
 
 private:
     SurfaceElevationConfig gauges_;

@@ -21,11 +21,12 @@ bool parseNumber(std::string s, double& v) {
 }
 } // namespace
 
-std::vector<Vec3> readCsvPoints(const std::filesystem::path& file, int dim) {
+std::vector<std::vector<double>> readCsvTable(const std::filesystem::path& file, int columns,
+                                              const std::string& columnNames) {
     const std::string name = file.string();
     std::ifstream in(file);
-    if (!in) throw InputError(name, 0, "", "particle file not found or not readable");
-    std::vector<Vec3> points;
+    if (!in) throw InputError(name, 0, "", "file not found or not readable");
+    std::vector<std::vector<double>> rows;
     std::string row;
     int line = 0;
     bool firstData = true;
@@ -35,9 +36,9 @@ std::vector<Vec3> readCsvPoints(const std::filesystem::path& file, int dim) {
         std::vector<std::string> cells;
         std::stringstream ss(row);
         for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-        Vec3 p = Vec3::Zero();
-        bool ok = static_cast<int>(cells.size()) == dim;
-        for (int k = 0; ok && k < dim; ++k) ok = parseNumber(cells[k], p[k]);
+        std::vector<double> values(columns);
+        bool ok = static_cast<int>(cells.size()) == columns;
+        for (int k = 0; ok && k < columns; ++k) ok = parseNumber(cells[k], values[k]);
         if (!ok) {
             double dummy;
             if (firstData && !cells.empty() && !parseNumber(cells[0], dummy)) {
@@ -45,14 +46,26 @@ std::vector<Vec3> readCsvPoints(const std::filesystem::path& file, int dim) {
                 continue;
             }
             throw InputError(name, line, "",
-                             "row " + std::to_string(line) + " is not " + std::to_string(dim) +
-                                 " comma-separated numbers (" + (dim == 2 ? "x,y" : "x,y,z") +
-                                 "): '" + row + "'");
+                             "row " + std::to_string(line) + " is not " + std::to_string(columns) +
+                                 " comma-separated numbers (" + columnNames + "): '" + row + "'");
         }
         firstData = false;
-        points.push_back(p);
+        rows.push_back(std::move(values));
     }
-    if (points.empty()) throw InputError(name, 0, "", "the file holds no particles");
+    if (rows.empty()) throw InputError(name, 0, "", "the file holds no rows of numbers");
+    return rows;
+}
+
+std::vector<Vec3> readCsvPoints(const std::filesystem::path& file, int dim) {
+    std::vector<Vec3> points;
+    try {
+        for (const auto& r : readCsvTable(file, dim, dim == 2 ? "x,y" : "x,y,z"))
+            points.emplace_back(r[0], r[1], dim == 3 ? r[2] : 0.0);
+    } catch (const InputError& e) {
+        if (e.line() == 0 && std::string(e.what()).find("no rows") != std::string::npos)
+            throw InputError(file.string(), 0, "", "the file holds no particles");
+        throw;
+    }
     return points;
 }
 

@@ -27,6 +27,10 @@ Simulation::Simulation(const CaseConfig& config)
             hi = hi.cwiseMax(x);
         }
         conditions_.push_back(spec.condition);
+        if (spec.motion && !spec.positions.empty())
+            movingWalls_.push_back({sets_.size() - 1, RigidMotion(*spec.motion),
+                                    nextId - static_cast<std::int64_t>(spec.positions.size()),
+                                    spec.positions});
     }
     const Vec3 grow = 0.5 * (hi - lo);
     domainMin_ = config.particles.domainMin.value_or(lo - grow);
@@ -35,6 +39,8 @@ Simulation::Simulation(const CaseConfig& config)
         domainMin_[k] = -1.0;
         domainMax_[k] = 1.0;
     }
+    motionOfSet_.assign(sets_.size(), nullptr);
+    for (const MovingWall& m : movingWalls_) motionOfSet_[m.set] = &m.motion;
     cells_.resize(sets_.size());
     ranges_.assign(sets_.size(), std::vector<NeighbourRanges>(sets_.size()));
     interactions_.resize(sets_.size());
@@ -73,7 +79,42 @@ void Simulation::collectInteractions(std::size_t q, bool fluidOnly,
     }
 }
 
+void Simulation::setTime(double t) {
+    time_ = t;
+    moveWalls(t);
+}
+
+void Simulation::moveWalls(double t) {
+    for (const MovingWall& m : movingWalls_) {
+        ParticleSet& w = sets_[m.set];
+        const RigidPose pose = m.motion.pose(t);
+        const std::size_t n = w.size();
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            Vec3 x, v, a;
+            m.motion.move(pose, m.x0[w.id[i] - m.firstId], x, v, a);
+            w.x[i] = x.x();
+            w.y[i] = x.y();
+            w.z[i] = x.z();
+            w.vx[i] = v.x();
+            w.vy[i] = v.y();
+            w.vz[i] = v.z();
+            w.ax[i] = a.x();
+            w.ay[i] = a.y();
+            w.az[i] = a.z();
+        }
+    }
+}
+
+void Simulation::prepareStep() {
+    integrator_->prepare([this] {
+        moveWalls(time_);
+        evaluate();
+    });
+}
+
 void Simulation::updateFields() {
+    moveWalls(time_);
     searchNeighbours();
     for (std::size_t q = 0; q < sets_.size(); ++q) {
         if (sets_[q].isWall() || sets_[q].empty()) continue;
@@ -96,7 +137,12 @@ void Simulation::step(double dt) {
     fluids_.clear();
     for (auto& s : sets_)
         if (!s.isWall()) fluids_.push_back(&s);
-    integrator_->advance(fluids_, dt, [this] { evaluate(); });
+    const double t1 = time_ + dt;
+    integrator_->advance(fluids_, dt, [this, t1] {
+        moveWalls(t1);
+        evaluate();
+    });
+    time_ = t1;
 }
 
 TimeStepBounds Simulation::stableDeltaT(double maxCo) const {
@@ -111,8 +157,15 @@ double Simulation::courantNumber(double dt) const {
 }
 
 FieldView Simulation::fieldView(std::size_t removedParticles) const {
-    return FieldView{
-        sets_, cells_, kernel_, h_, config_.particles.spacing, config_.physics.g, removedParticles};
+    return FieldView{sets_,
+                     cells_,
+                     kernel_,
+                     h_,
+                     config_.particles.spacing,
+                     config_.physics.g,
+                     removedParticles,
+                     time_,
+                     motionOfSet_};
 }
 
 FluidStatistics Simulation::statistics() const {

@@ -45,10 +45,13 @@ public:
     /// Density, pressure and walls only, so written fields match the written positions.
     void updateFields();
 
+    /// The simulated time of the current state.
+    double time() const { return time_; }
+    /// Set the time of the current state (the start or restart time); moving walls follow.
+    void setTime(double t);
+
     /// Make the accelerations at the current state known (call before stableDeltaT and step).
-    void prepareStep() {
-        integrator_->prepare([this] { evaluate(); });
-    }
+    void prepareStep();
     /// The three bounds on the time step at the current state.
     TimeStepBounds stableDeltaT(double maxCo) const;
     /// Advance the fluid by dt.
@@ -70,6 +73,9 @@ public:
 
 private:
     void searchNeighbours();
+    /// Put every moving wall where its motion has it at time t, with its velocity and
+    /// acceleration.
+    void moveWalls(double t);
     void collectInteractions(std::size_t query, bool fluidOnly,
                              std::vector<Interaction>& with) const;
 
@@ -88,6 +94,15 @@ private:
     // reuses their storage instead of allocating.
     std::vector<std::vector<Interaction>> interactions_;
     std::vector<ParticleSet*> fluids_;
+    struct MovingWall {
+        std::size_t set;
+        RigidMotion motion;
+        std::int64_t firstId; // the set's ids are firstId, firstId + 1, ...
+        std::vector<Vec3> x0; // positions at t = 0, by id - firstId
+    };
+    std::vector<MovingWall> movingWalls_;
+    std::vector<const RigidMotion*> motionOfSet_; // per set, for function objects' frames
+    double time_ = 0.0;
     Vec3 domainMin_, domainMax_;
     std::vector<char> escaped_;
 };

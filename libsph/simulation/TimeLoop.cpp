@@ -149,6 +149,7 @@ RunSummary TimeLoop::run() {
          << sim_.config().particles.supportRadius << " m\n\nStarting time loop\n\n";
 
     double time = startTime_;
+    sim_.setTime(time);
     sim_.updateFields();
     if (!restarted_) { // a restart's time directory is already there
         write(time);

@@ -1,0 +1,69 @@
+#pragma once
+// Prescribed rigid-body motion of a wall set: sinusoidal translation, sinusoidal rotation about
+// an axis through a point, a table of (time, displacement, angle) interpolated linearly, or a
+// sum of these. The pose at time t is computed from t itself, never accumulated step by step:
+//   x(t) = c + d(t) + R(theta(t)) (x0 - c)
+//   v(t) = d'(t) + w x r,   a(t) = d''(t) + w' x r + w x (w x r),   r = x(t) - c - d(t)
+// with x0 a particle's position at t = 0, c the rotation centre at t = 0 (moving with d),
+// w = theta'(t) n and n the rotation axis.
+
+#include "core/Vector.hpp"
+
+#include <optional>
+#include <vector>
+
+namespace sph {
+
+/// d(t) = amplitude sin(omega t + phase)
+struct SinusoidalTranslation {
+    Vec3 amplitude = Vec3::Zero(); ///< [m]
+    double omega = 0.0;            ///< [rad/s]
+    double phase = 0.0;            ///< [rad]
+};
+
+/// theta(t) = amplitude sin(omega t + phase), about the motion's axis through its origin
+struct SinusoidalRotation {
+    double amplitude = 0.0; ///< [rad]
+    double omega = 0.0;     ///< [rad/s]
+    double phase = 0.0;     ///< [rad]
+};
+
+/// Rows (t, d, theta), times ascending; linear in between, held beyond the ends. The velocity
+/// is the slope of the segment, and the acceleration within a segment is zero.
+struct MotionTable {
+    std::vector<double> time;
+    std::vector<Vec3> displacement;
+    std::vector<double> angle; ///< [rad]
+};
+
+struct RigidMotionConfig {
+    Vec3 origin = Vec3::Zero();      ///< rotation centre at t = 0
+    Vec3 axis = Vec3(0.0, 0.0, 1.0); ///< rotation axis (z in 2D)
+    std::optional<SinusoidalTranslation> translation;
+    std::optional<SinusoidalRotation> rotation;
+    std::optional<MotionTable> table;
+};
+
+/// The pose of the body and its rates at one time.
+struct RigidPose {
+    Vec3 displacement = Vec3::Zero(), velocity = Vec3::Zero(), acceleration = Vec3::Zero();
+    double angle = 0.0, angularVelocity = 0.0, angularAcceleration = 0.0;
+};
+
+class RigidMotion {
+public:
+    explicit RigidMotion(const RigidMotionConfig& config);
+
+    RigidPose pose(double t) const;
+
+    /// Where a point of the body that was at x0 at t = 0 is at this pose, and its velocity and
+    /// acceleration.
+    void move(const RigidPose& pose, const Vec3& x0, Vec3& x, Vec3& v, Vec3& a) const;
+    /// A direction fixed in the body (such as its "up"), rotated to this pose.
+    Vec3 rotate(const RigidPose& pose, const Vec3& direction) const;
+
+private:
+    RigidMotionConfig c_;
+};
+
+} // namespace sph
