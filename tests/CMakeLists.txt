@@ -7,6 +7,7 @@ add_executable(unitTests
   testNeighbourSearch.cpp
   testDensityAndState.cpp
   testCaseReading.cpp
+  testMotion.cpp
 )
 target_link_libraries(unitTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(unitTests PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

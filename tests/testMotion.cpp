@@ -1,0 +1,89 @@
+// Prescribed rigid motion: poses exact in time, velocities and accelerations consistent with
+// the positions (central differences), rigid (distances kept), tables interpolated linearly.
+
+#include "motion/RigidMotion.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+using namespace sph;
+
+namespace {
+
+RigidMotionConfig swayAndRoll() {
+    RigidMotionConfig c;
+    c.origin = Vec3(0.5, 0.3, 0.0);
+    c.translation = SinusoidalTranslation{Vec3(0.02, 0.01, 0.0), 3.0, 0.4};
+    c.rotation = SinusoidalRotation{0.1, 4.5, 0.0};
+    return c;
+}
+
+void state(const RigidMotion& m, double t, const Vec3& x0, Vec3& x, Vec3& v, Vec3& a) {
+    m.move(m.pose(t), x0, x, v, a);
+}
+
+} // namespace
+
+TEST(RigidMotion, VelocityAndAccelerationAreDerivativesOfPosition) {
+    const RigidMotion m(swayAndRoll());
+    const Vec3 x0(0.9, 0.05, 0.0);
+    const double e = 1e-5;
+    for (double t = 0.0; t < 3.0; t += 0.173) {
+        Vec3 x, v, a, xm, vm, am, xp, vp, ap;
+        state(m, t, x0, x, v, a);
+        state(m, t - e, x0, xm, vm, am);
+        state(m, t + e, x0, xp, vp, ap);
+        // Central differences are accurate to O(e^2) ~ 1e-10 here; round-off ~1e-16 / e.
+        EXPECT_LT((v - (xp - xm) / (2 * e)).norm(), 1e-7) << "t = " << t;
+        EXPECT_LT((a - (vp - vm) / (2 * e)).norm(), 1e-5) << "t = " << t;
+    }
+}
+
+TEST(RigidMotion, ExactInTimeAndRigid) {
+    const RigidMotion m(swayAndRoll());
+    const Vec3 p0(0.0, 0.0, 0.0), q0(1.0, 0.6, 0.0);
+    for (double t : {0.0, 1.0, 1000.0}) {
+        Vec3 p, q, v, a;
+        state(m, t, p0, p, v, a);
+        state(m, t, q0, q, v, a);
+        EXPECT_NEAR((p - q).norm(), (p0 - q0).norm(), 1e-12) << "t = " << t;
+    }
+    // At t = 1000 s the pose is the formula's, not an accumulation of steps.
+    const RigidPose pose = m.pose(1000.0);
+    EXPECT_DOUBLE_EQ(pose.angle, 0.1 * std::sin(4.5 * 1000.0));
+    EXPECT_DOUBLE_EQ(pose.displacement.x(), 0.02 * std::sin(3.0 * 1000.0 + 0.4));
+}
+
+TEST(RigidMotion, RotationTurnsAboutTheOrigin) {
+    RigidMotionConfig c;
+    c.origin = Vec3(1.0, 1.0, 0.0);
+    c.table = MotionTable{{0.0, 1.0}, {Vec3::Zero(), Vec3::Zero()}, {0.0, std::numbers::pi / 2}};
+    const RigidMotion m(c);
+    Vec3 x, v, a;
+    state(m, 1.0, Vec3(2.0, 1.0, 0.0), x, v, a); // a quarter turn about (1, 1)
+    EXPECT_NEAR(x.x(), 1.0, 1e-12);
+    EXPECT_NEAR(x.y(), 2.0, 1e-12);
+    state(m, 0.5, Vec3(1.0, 1.0, 0.0), x, v, a); // the centre itself does not move
+    EXPECT_LT((x - Vec3(1.0, 1.0, 0.0)).norm(), 1e-12);
+    EXPECT_LT(v.norm(), 1e-12);
+}
+
+TEST(RigidMotion, TableIsInterpolatedLinearlyAndHeldAtTheEnds) {
+    RigidMotionConfig c;
+    c.table = MotionTable{{0.0, 1.0, 3.0},
+                          {Vec3::Zero(), Vec3(0.1, 0.0, 0.0), Vec3(0.1, 0.2, 0.0)},
+                          {0.0, 0.0, 0.0}};
+    const RigidMotion m(c);
+    RigidPose p = m.pose(0.5);
+    EXPECT_NEAR(p.displacement.x(), 0.05, 1e-15);
+    EXPECT_NEAR(p.velocity.x(), 0.1, 1e-15);
+    p = m.pose(2.0);
+    EXPECT_NEAR(p.displacement.y(), 0.1, 1e-15);
+    EXPECT_NEAR(p.velocity.y(), 0.1, 1e-15);
+    EXPECT_NEAR(p.velocity.x(), 0.0, 1e-15);
+    p = m.pose(7.0);
+    EXPECT_EQ(p.displacement, Vec3(0.1, 0.2, 0.0));
+    EXPECT_EQ(p.velocity, Vec3::Zero());
+}
