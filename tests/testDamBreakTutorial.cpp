@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <numbers>
 #include <regex>
 #include <sstream>
 #include <vtkDataArray.h>
@@ -276,4 +277,52 @@ TEST_F(DamBreakTutorial, WriteControlTimeStepAndRunTime) {
         if (e.is_directory() && std::isdigit(e.path().filename().string()[0])) ++written;
     EXPECT_EQ(written, 4) << "0, about 0.004, about 0.008, and endTime 0.01";
     EXPECT_TRUE(fs::exists(dir_ / "0.01" / "water.vtp"));
+}
+
+TEST(SloshingTutorial, TankRollsAndProbesWriteInTheTanksFrame) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("sphFoam-sloshing-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    copyCase(SPH_SOURCE_DIR "/tutorials/sloshing", dir);
+    const fs::path control = dir / "system/controlDict.yaml";
+    replaceInFile(control, "endTime: [0-9.eE+-]+", "endTime: 0.33");
+    replaceInFile(control, "\nwriteInterval: [0-9.eE+-]+", "\nwriteInterval: 0.33");
+    const std::string cmd = std::string(SPH_SOLVER) + " -case " + dir.string() + " > " +
+                            (dir / "log.sphFoam").string() + " 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << readText(dir / "log.sphFoam");
+
+    // A quarter period (0.33 s of 1.3189 s): the tank has rolled by its full 3 degrees about
+    // (0.5, 0.3), so its lower-left corner wall particle has moved up by about 0.5 sin 3 deg.
+    auto tank0 = readPolyData(dir / "0" / "tank.vtp");
+    auto tank1 = readPolyData(dir / "0.33" / "tank.vtp");
+    ASSERT_EQ(tank0->GetNumberOfPoints(), tank1->GetNumberOfPoints());
+    const double* b0 = tank0->GetBounds();
+    const double* b1 = tank1->GetBounds();
+    EXPECT_GT(b1[3] - b0[3], 0.02) << "the tank's top corner rose as it rolled";
+    // The wall particles carry the motion's velocity w x r: at t = 0 the roll rate peaks at
+    // 3 deg x 4.76 rad/s = 0.25 rad/s (0.14 m/s at the corners); a quarter period later it
+    // passes through zero.
+    const double vmax = tank1->GetPointData()->GetArray("velocity")->GetMaxNorm();
+    EXPECT_LT(vmax, 0.05);
+    EXPECT_GT(tank0->GetPointData()->GetArray("velocity")->GetMaxNorm(), 0.1);
+
+    // The water stays inside the rolling tank: in the tank's frame, every particle is within
+    // [0, 1] x [0, 0.6].
+    auto water = readPolyData(dir / "0.33" / "water.vtp");
+    const double theta = 3.0 * std::numbers::pi / 180.0 * std::sin(4.7638 * 0.33);
+    for (vtkIdType i = 0; i < water->GetNumberOfPoints(); ++i) {
+        double p[3];
+        water->GetPoint(i, p);
+        const double dx = p[0] - 0.5, dy = p[1] - 0.3;
+        const double x = 0.5 + std::cos(theta) * dx + std::sin(theta) * dy;
+        const double y = 0.3 - std::sin(theta) * dx + std::cos(theta) * dy;
+        ASSERT_TRUE(x > 0.0 && x < 1.0 && y > 0.0 && y < 0.6)
+            << "particle " << i << " at (" << x << ", " << y << ") in the tank frame";
+    }
+    // Probe and gauge files in OpenFOAM's layout.
+    EXPECT_EQ(readText(dir / "postProcessing/wallPressure/0/p").rfind("# Probe 0 (0 0.05 0)", 0),
+              0u);
+    EXPECT_EQ(readText(dir / "postProcessing/gauges/0/height").rfind("# Gauge 0 (0.05 0 0)", 0),
+              0u);
+    fs::remove_all(dir);
 }

@@ -9,54 +9,73 @@
 
 using namespace sph;
 
-TEST(HydrostaticTank, SettlesToHydrostaticPressureWithoutLeaking) {
-    const CaseConfig config = readCase(SPH_SOURCE_DIR "/cases/hydrostaticTank");
-    Simulation sim(config);
-    const double H = 0.3, rho0 = config.physics.rho0, g = 9.81, dp = config.particles.spacing;
-    const std::size_t n0 = sim.count(ParticleKind::fluid);
-
-    double minY = 1e9, maxAbsX = -1e9;
-    test::advance(sim, 0.0, 2.0, [&](double) {
-        const ParticleSet& f = sim.sets()[0];
-        for (std::size_t i = 0; i < f.size(); ++i) {
-            minY = std::min(minY, f.y[i]);
-            maxAbsX = std::max(maxAbsX, std::max(-f.x[i], f.x[i] - 0.4));
-        }
-    });
-    sim.updateFields();
-    const ParticleSet& f = sim.sets()[0];
-    ASSERT_EQ(sim.removeEscaped(), 0u);
-    EXPECT_EQ(f.size(), n0);
-    // No fluid particle crosses a wall surface (the floor y = 0, the sides x = 0 and 0.4 m) at
-    // any step; the centres start dp/2 inside.
-    EXPECT_GT(minY, 0.0);
-    EXPECT_LT(maxAbsX, 0.0);
-
-    // Mean pressure of the bottom row (centres within dp of the floor), against rho0 g (H - y).
+namespace {
+/// Mean pressure of the bottom row (centres within dp of the floor, away from the side walls)
+/// against rho0 g (H - y): the relative error.
+double bottomPressureError(const ParticleSet& f, double dp, double rho0, double g, double H) {
     double p = 0.0, pExact = 0.0;
-    int count = 0;
     for (std::size_t i = 0; i < f.size(); ++i) {
         if (f.y[i] < dp && f.x[i] > 0.05 && f.x[i] < 0.35) {
             p += f.p[i];
             pExact += rho0 * g * (H - f.y[i]);
-            ++count;
         }
     }
-    ASSERT_GT(count, 10);
-    // Settled: the residual motion is small (the kinetic energy decays through the viscosity).
-    double v2 = 0.0;
-    for (std::size_t i = 0; i < f.size(); ++i) v2 += f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i];
-    const double vRms = std::sqrt(v2 / f.size());
-    EXPECT_LT(vRms, 0.01);
-    const double error = std::abs(p - pExact) / pExact;
-    std::cout << "hydrostatic bottom pressure: " << p / count
-              << " Pa, rho0 g (H - y) = " << pExact / count << " Pa, error " << 100 * error
-              << " %\n";
-    // Tolerance 2 %: WCSPH carries acoustic pressure noise of order rho0 c0 |v|; with the
-    // residual v_rms of ~5 mm/s after 2 s that is ~125 Pa, 4 % of rho0 g H on one particle,
-    // and the mean over the ~30 particles of the bottom row brings it to 1-2 %. A wall that
-    // does not carry the hydrostatic load (no (g - a_w) term) is off by 10 % or more.
-    EXPECT_LT(error, 0.02);
+    return (p - pExact) / pExact;
+}
+
+double kineticEnergy(const ParticleSet& f) {
+    double e = 0.0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+        e += 0.5 * f.mass[i] * (f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i]);
+    return e;
+}
+} // namespace
+
+TEST(HydrostaticTank, LongRunNoDriftNoLeakEnergyDecays) {
+    // Several seconds at rest: 6 s, 40 acoustic periods of the column and 4 of its sloshing.
+    const CaseConfig config = readCase(SPH_SOURCE_DIR "/cases/hydrostaticTank");
+    Simulation sim(config);
+    const double dp = config.particles.spacing, rho0 = config.physics.rho0;
+    const std::size_t n0 = sim.count(ParticleKind::fluid);
+    double minY = 1e9, outside = -1e9, keEarly = 0.0, keLate = 0.0;
+    int nEarly = 0, nLate = 0;
+    auto watch = [&](double t) {
+        const ParticleSet& f = sim.sets()[0];
+        for (std::size_t i = 0; i < f.size(); ++i) {
+            minY = std::min(minY, f.y[i]);
+            outside = std::max({outside, -f.x[i], f.x[i] - 0.4});
+        }
+        if (t > 1.0 && t <= 2.0) keEarly += kineticEnergy(f), ++nEarly;
+        if (t > 5.0) keLate += kineticEnergy(f), ++nLate;
+    };
+    double t = test::advance(sim, 0.0, 2.0, watch);
+    sim.updateFields();
+    const double error2 = bottomPressureError(sim.sets()[0], dp, rho0, 9.81, 0.3);
+    t = test::advance(sim, t, 6.0, watch);
+    sim.updateFields();
+    const double error6 = bottomPressureError(sim.sets()[0], dp, rho0, 9.81, 0.3);
+    keEarly /= nEarly;
+    keLate /= nLate;
+    std::cout << "bottom pressure error: " << 100 * error2 << " % at 2 s, " << 100 * error6
+              << " % at 6 s; mean kinetic energy " << keEarly << " J (1-2 s), " << keLate
+              << " J (5-6 s)\n";
+    EXPECT_EQ(sim.removeEscaped(), 0u);
+    EXPECT_EQ(sim.count(ParticleKind::fluid), n0);
+    EXPECT_GT(minY, 0.0) << "a particle crossed the floor";
+    EXPECT_LT(outside, 0.0) << "a particle crossed a side wall";
+    // Settled at 2 s: tolerance 2 %. WCSPH carries acoustic pressure noise of order rho0 c0 |v|;
+    // with a residual v_rms of ~5 mm/s that is ~125 Pa, 4 % of rho0 g H on one particle, and the
+    // mean over the ~30 particles of the bottom row brings it to 1-2 %. A wall that does not
+    // carry the hydrostatic load (no (g - a_w) term) is off by 10 % or more.
+    EXPECT_LT(std::abs(error2), 0.02);
+    // No drift: the same tolerance at 6 s, and between 2 s and 6 s.
+    EXPECT_LT(std::abs(error6), 0.02);
+    EXPECT_LT(std::abs(error6 - error2), 0.02);
+    // The residual motion decays (viscosity only takes energy out); a growing kinetic energy is
+    // the instability the seed suffered from.
+    EXPECT_LT(keLate, keEarly);
+    const double vRms = std::sqrt(2.0 * keLate / (n0 * sim.sets()[0].mass[0]));
+    EXPECT_LT(vRms, 0.01) << "not settled";
 }
 
 TEST(HydrostaticTank3D, SettlesToHydrostaticPressureWithoutLeaking) {

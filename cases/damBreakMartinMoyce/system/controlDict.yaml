@@ -7,3 +7,11 @@ adjustTimeStep: yes
 maxCo: 0.25
 writeControl: adjustableRunTime
 writeInterval: 0.01
+
+functions:
+  surge:                    # the front along the floor and the column on the left wall
+    type: damBreakFront
+    writeControl: runTime
+    writeInterval: 0.002
+    origin: [0, 0]
+    direction: [1, 0]

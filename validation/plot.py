@@ -1,0 +1,140 @@
+#!/usr/bin/python3
+"""Plot the validation runs of validation/Allrun against their references.
+   plot.py <runs dir> <image dir>   writes validation_*.png and prints each figure's numbers."""
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+runs, images = sys.argv[1], sys.argv[2]
+here = os.path.dirname(os.path.abspath(__file__))
+os.makedirs(images, exist_ok=True)
+g = 9.81
+
+
+def columns(path):
+    """The rows of an OpenFOAM-style post-processing file, nan for dry probes."""
+    rows = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#") or not line.strip():
+                continue
+            rows.append([float(v) for v in line.replace("(", " ").replace(")", " ").split()])
+    return np.array(rows)
+
+
+def reference(set_name):
+    t, z = [], []
+    with open(os.path.join(here, "..", "tests", "data", "dambreak-martin-moyce.csv")) as f:
+        for line in f:
+            p = line.strip().split(",")
+            if p[0] == set_name:
+                t.append(float(p[1]))
+                z.append(float(p[2]))
+    return np.array(t), np.array(z)
+
+
+# 1. Martin & Moyce surge front at two resolutions.
+a = 0.146
+scale = math.sqrt(2 * g / a)
+fig, ax = plt.subplots(figsize=(6.4, 4.4))
+markers = {"martin_moyce_table2": "o", "martin_moyce_a2.25in": "s", "martin_moyce_a1.125in": "^"}
+for name, m in markers.items():
+    T, Z = reference(name)
+    ax.plot(T, Z, m, mfc="none", color="k", label=name.replace("martin_moyce_", "M&M "))
+Tref, Zref = reference("martin_moyce_table2")
+print("Martin & Moyce surge front, T <= 3 (n^2 = 2 table):")
+for res, style in (("a20", "--"), ("a40", "-")):
+    d = columns(os.path.join(runs, "damBreakMartinMoyce-" + res, "postProcessing/surge/0/front"))
+    T, Z = d[:, 0] * scale, d[:, 1] / a
+    ax.plot(T, Z, style, label="sphFoam dp = a/%s" % res[1:])
+    sel = Tref <= 3
+    zsim = np.interp(Tref[sel], T, Z)
+    lead = [Tr - np.interp(Zr, Z, T) for Tr, Zr in zip(Tref[sel], Zref[sel])]
+    fit = lambda TT, ZZ, lo, hi: np.polyfit(TT[(TT >= lo) & (TT <= hi)], ZZ[(TT >= lo) & (TT <= hi)], 1)[0]
+    speed, speed_ref = fit(T, Z, 1.5, 3.0), fit(Tref, Zref, 1.5, 3.0)
+    print("  dp = a/%s: max |Z error| %.1f %%, mean %.1f %%, max lead %.2f in T, speed dZ/dT %.3f "
+          "against %.3f (%.1f %%)" % (res[1:], 100 * np.max(np.abs(zsim / Zref[sel] - 1)),
+                                      100 * np.mean(np.abs(zsim / Zref[sel] - 1)), max(lead),
+                                      speed, speed_ref, 100 * abs(speed / speed_ref - 1)))
+ax.set_xlim(0, 4)
+ax.set_ylim(1, 5.5)
+ax.set_xlabel("T = t sqrt(2g/a)")
+ax.set_ylabel("Z = front / a")
+ax.set_title("Dam break: surge front against Martin & Moyce (1952)")
+ax.legend(fontsize=8)
+ax.grid(alpha=0.3)
+fig.tight_layout()
+fig.savefig(os.path.join(images, "validation_martinMoyce.png"), dpi=110)
+
+# 2. Free sloshing: the gauge 5 cm from the left wall against linear theory.
+L, h, A = 0.6, 0.2, 0.015
+k = math.pi / L
+w = math.sqrt(g * k * math.tanh(k * h))
+d = columns(os.path.join(runs, "freeSloshing/postProcessing/gauges/0/height"))
+t, eta = d[:, 0], d[:, 1]
+# The period from the zero crossings of the gauge about its mean, after the first half period.
+e = eta - np.mean(eta[t > 0.5])
+up = [t[i] - e[i] * (t[i + 1] - t[i]) / (e[i + 1] - e[i]) for i in range(len(t) - 1)
+      if t[i] > 0.25 and e[i] < 0 <= e[i + 1]]
+period = np.mean(np.diff(up)) if len(up) > 1 else float("nan")
+print("Free sloshing, first mode: period %.4f s from %d upward crossings, linear theory %.4f s "
+      "(%.1f %%)" % (period, len(up), 2 * math.pi / w, 100 * (period * w / (2 * math.pi) - 1)))
+fig, ax = plt.subplots(figsize=(6.4, 3.6))
+ax.plot(t, eta, label="sphFoam, gauge at x = 0.05 m")
+ax.plot(t, h + A * math.cos(k * 0.05) * np.cos(w * t), "k--", lw=1,
+        label="linear theory (undamped), T1 = %.3f s" % (2 * math.pi / w))
+ax.set_xlabel("t [s]")
+ax.set_ylabel("surface height [m]")
+ax.set_title("Free sloshing of the first mode (L = 0.6 m, h = 0.2 m)")
+ax.legend(fontsize=8)
+ax.grid(alpha=0.3)
+fig.tight_layout()
+fig.savefig(os.path.join(images, "validation_freeSloshing.png"), dpi=110)
+
+# 3. Hydrostatics over 6 s: the bottom probe against rho0 g (H - y), and the kinetic energy.
+d = columns(os.path.join(runs, "hydrostaticTank/postProcessing/bottomPressure/0/p"))
+ig = columns(os.path.join(runs, "hydrostaticTank/postProcessing/integrals/0/integrals"))
+exact = 1000 * g * (0.3 - 0.005)
+late = d[d[:, 0] > 2, 1]
+print("Hydrostatic tank: probe 5 mm above the floor, 2-6 s: mean %.0f Pa against %.0f Pa "
+      "(%.2f %%), drift %.2f %% of rho0 g H; kinetic energy %.2e J at 1 s, %.2e J at 6 s"
+      % (np.mean(late), exact, 100 * (np.mean(late) / exact - 1),
+         100 * (np.mean(d[d[:, 0] > 5, 1]) - np.mean(d[(d[:, 0] > 2) & (d[:, 0] < 3), 1])) / exact,
+         np.interp(1.0, ig[:, 0], ig[:, 2]), ig[-1, 2]))
+fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(6.4, 5.2), sharex=True)
+ax1.plot(d[:, 0], d[:, 1], label="sphFoam, probe at (0.2, 0.005)")
+ax1.axhline(exact, color="k", ls="--", lw=1, label="rho0 g (H - y)")
+ax1.set_ylabel("p [Pa]")
+ax1.legend(fontsize=8)
+ax1.grid(alpha=0.3)
+ax1.set_title("Hydrostatic tank at rest, 6 s")
+ax2.semilogy(ig[:, 0], np.maximum(ig[:, 2], 1e-12))
+ax2.set_xlabel("t [s]")
+ax2.set_ylabel("kinetic energy [J]")
+ax2.grid(alpha=0.3)
+fig.tight_layout()
+fig.savefig(os.path.join(images, "validation_hydrostatic.png"), dpi=110)
+
+# 4. The damBreak tutorial: pressure on the right wall (no trustworthy reference: a sanity range).
+d = columns(os.path.join(runs, "damBreak/postProcessing/wallPressure/0/p"))
+fig, ax = plt.subplots(figsize=(6.4, 3.6))
+for i, y in enumerate((0.01, 0.05, 0.1)):
+    ax.plot(d[:, 0], d[:, 1 + i], lw=0.8, label="x = 0.584 m, y = %g m" % y)
+ax.set_xlabel("t [s]")
+ax.set_ylabel("p [Pa]")
+ax.set_title("damBreak: pressure on the right wall")
+ax.legend(fontsize=8)
+ax.grid(alpha=0.3)
+fig.tight_layout()
+fig.savefig(os.path.join(images, "validation_damBreakWallPressure.png"), dpi=110)
+wet = d[:, 1][~np.isnan(d[:, 1])]
+first = d[~np.isnan(d[:, 1]), 0][0] if len(wet) else float("nan")
+print("damBreak right-wall pressure at y = 0.01 m: first wet at t = %.3f s, peak %.0f Pa, "
+      "mean over 0.6-1 s %.0f Pa" % (first, np.nanmax(d[:, 1]),
+                                      np.nanmean(d[d[:, 0] > 0.6, 1])))
