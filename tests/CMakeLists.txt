@@ -19,6 +19,7 @@ add_executable(validationTests
   testDamBreakMartinMoyce.cpp
   testDamBreakTutorial.cpp
   testWallSlip.cpp
+  testFreeSloshing.cpp
 )
 target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE
