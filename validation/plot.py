@@ -138,3 +138,20 @@ first = d[~np.isnan(d[:, 1]), 0][0] if len(wet) else float("nan")
 print("damBreak right-wall pressure at y = 0.01 m: first wet at t = %.3f s, peak %.0f Pa, "
       "mean over 0.6-1 s %.0f Pa" % (first, np.nanmax(d[:, 1]),
                                       np.nanmean(d[d[:, 0] > 0.6, 1])))
+
+# 5. The sloshing tutorial: the gauges in the rolling tank build up at resonance.
+path = os.path.join(runs, "sloshing/postProcessing/gauges/0/height")
+if os.path.exists(path):
+    d = columns(path)
+    fig, ax = plt.subplots(figsize=(6.4, 3.6))
+    ax.plot(d[:, 0], d[:, 1], lw=0.9, label="gauge 5 cm from the left wall")
+    ax.plot(d[:, 0], d[:, 2], lw=0.9, label="gauge 5 cm from the right wall")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("surface height [m]")
+    ax.set_title("sloshing tutorial: tank rolled by 3 deg at its first natural frequency")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(images, "sloshing_gauges.png"), dpi=110)
+    print("sloshing tutorial: left gauge between %.3f and %.3f m over the last period"
+          % (np.min(d[d[:, 0] > d[-1, 0] - 1.32, 1]), np.max(d[d[:, 0] > d[-1, 0] - 1.32, 1])))
