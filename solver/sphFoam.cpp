@@ -28,11 +28,16 @@ void printUsage(std::ostream& out) {
 
 void printDryRun(const sph::Simulation& sim, std::ostream& out) {
     const auto& c = sim.config();
+    double mass = 0.0;
+    for (const auto& s : sim.sets())
+        if (!s.isWall() && !s.empty()) mass = s.mass.front();
     const auto b = sim.stableDeltaT(c.control.maxCo);
     out << "Case checked: " << sim.count(sph::ParticleKind::fluid) << " fluid and "
         << sim.count(sph::ParticleKind::wall) << " wall particles\n"
         << "  spacing " << c.particles.spacing << " m, support radius " << c.particles.supportRadius
-        << " m, kernel " << c.schemes.kernel << "\n"
+        << " m, kernel " << c.schemes.kernel << ", " << sim.meanNeighbourCount()
+        << " neighbours per fluid particle\n"
+        << "  particle mass " << mass << " kg\n"
         << "  c0 " << sim.eos().soundSpeed() << " m/s, acoustic time step bound " << b.courant
         << " s\n";
     if (c.control.adjustTimeStep) {

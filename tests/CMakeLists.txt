@@ -11,7 +11,10 @@ add_executable(unitTests
 )
 target_link_libraries(unitTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(unitTests PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(unitTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+# ctest runs tests side by side (-j); each on one OpenMP thread, so that they do not
+# oversubscribe the cores (spinning OpenMP threads slow down many times when they do).
+gtest_discover_tests(unitTests DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 
 # Physics validation and end-to-end tests: whole runs, seconds to minutes each.
 add_executable(validationTests
@@ -27,4 +30,5 @@ target_compile_definitions(validationTests PRIVATE
   SPH_SOLVER="$<TARGET_FILE:sphFoam>"
   SPH_REFERENCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_dependencies(validationTests sphFoam)
-gtest_discover_tests(validationTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS validation TIMEOUT 600)
+gtest_discover_tests(validationTests DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS validation TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)

@@ -326,3 +326,36 @@ TEST(SloshingTutorial, TankRollsAndProbesWriteInTheTanksFrame) {
               0u);
     fs::remove_all(dir);
 }
+
+TEST_F(DamBreakTutorial, FarWallPressureWithinASanityRange) {
+    // No trustworthy measurement exists for this geometry (docs/validation.md): a sanity range.
+    const fs::path control = dir_ / "system/controlDict.yaml";
+    replaceInFile(control, "endTime: 0.02", "endTime: 0.6");
+    replaceInFile(control, "\nwriteInterval: 0.01", "\nwriteInterval: 0.3");
+    ASSERT_EQ(run("log.sphFoam"), 0) << readText(dir_ / "log.sphFoam");
+    std::istringstream rows(readText(dir_ / "postProcessing/wallPressure/0/p"));
+    double firstWet = -1.0, peak = 0.0, late = 0.0;
+    int nLate = 0;
+    for (std::string line; std::getline(rows, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream row(line);
+        std::string t, p0;
+        row >> t >> p0;
+        const double time = std::stod(t), p = std::strtod(p0.c_str(), nullptr);
+        if (std::isnan(p)) continue;
+        if (firstWet < 0.0) firstWet = time;
+        peak = std::max(peak, p);
+        if (time > 0.5) late += p, ++nLate;
+    }
+    // The flow needs at least the free-fall time over the 0.44 m from the column's front to the
+    // wall at the shallow-water front speed 2 sqrt(g H) = 3.4 m/s: 0.13 s; it jumps the obstacle
+    // first, so later still. Impact: of the order of rho U^2 with U between 1.5 and 7 m/s.
+    // Afterwards: the hydrostatic pressure of the water at the wall, at most rho0 g H = 2.9 kPa.
+    EXPECT_GT(firstWet, 0.13);
+    EXPECT_LT(firstWet, 0.6);
+    EXPECT_GT(peak, 1000.0 * 1.5 * 1.5);
+    EXPECT_LT(peak, 1000.0 * 7.0 * 7.0);
+    ASSERT_GT(nLate, 0);
+    EXPECT_GT(late / nLate, 0.0);
+    EXPECT_LT(late / nLate, 1000.0 * 9.81 * 0.292);
+}

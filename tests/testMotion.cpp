@@ -3,9 +3,8 @@
 
 #include "motion/RigidMotion.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 
 using namespace sph;
@@ -72,9 +71,8 @@ TEST(RigidMotion, RotationTurnsAboutTheOrigin) {
 
 TEST(RigidMotion, TableIsInterpolatedLinearlyAndHeldAtTheEnds) {
     RigidMotionConfig c;
-    c.table = MotionTable{{0.0, 1.0, 3.0},
-                          {Vec3::Zero(), Vec3(0.1, 0.0, 0.0), Vec3(0.1, 0.2, 0.0)},
-                          {0.0, 0.0, 0.0}};
+    c.table = MotionTable{
+        {0.0, 1.0, 3.0}, {Vec3::Zero(), Vec3(0.1, 0.0, 0.0), Vec3(0.1, 0.2, 0.0)}, {0.0, 0.0, 0.0}};
     const RigidMotion m(c);
     RigidPose p = m.pose(0.5);
     EXPECT_NEAR(p.displacement.x(), 0.05, 1e-15);

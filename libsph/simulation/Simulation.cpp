@@ -156,6 +156,19 @@ double Simulation::courantNumber(double dt) const {
                               statistics().vMax);
 }
 
+double Simulation::meanNeighbourCount() const {
+    std::size_t pairs = 0, particles = 0;
+    for (std::size_t q = 0; q < sets_.size(); ++q) {
+        if (sets_[q].isWall()) continue;
+        particles += sets_[q].size();
+        for (const Interaction& t : interactions_[q])
+            for (std::size_t i = 0; i < sets_[q].size(); ++i)
+                t.neighbours.forEach(
+                    i, [&](std::uint32_t, double, double, double, double) { ++pairs; });
+    }
+    return particles ? static_cast<double>(pairs) / particles : 0.0;
+}
+
 FieldView Simulation::fieldView(std::size_t removedParticles) const {
     return FieldView{sets_,
                      cells_,

@@ -63,6 +63,9 @@ public:
     void resetIntegrator() { integrator_->reset(); }
 
     FluidStatistics statistics() const;
+    /// Mean number of neighbours (within the support, any set, itself included) of a fluid
+    /// particle, from the last neighbour search.
+    double meanNeighbourCount() const;
     /// What function objects read: the sets and their current cell lists (call updateFields
     /// first, so the fields and the cells match the positions).
     FieldView fieldView(std::size_t removedParticles) const;
