@@ -23,6 +23,7 @@ add_executable(validationTests
   testDamBreakTutorial.cpp
   testWallSlip.cpp
   testFreeSloshing.cpp
+  testDeterminism.cpp
 )
 target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE

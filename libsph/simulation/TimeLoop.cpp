@@ -174,7 +174,7 @@ RunSummary TimeLoop::run() {
         sim_.prepareStep();
         dt = nextDeltaT(time, step == 0 ? control_.deltaT : dt);
         sim_.step(dt);
-        time += dt;
+        time = sim_.time();
         ++step;
         ++stepsSinceWrite_;
 
