@@ -11,6 +11,7 @@ add_library(sph
   io/CsvPoints.cpp
   io/Log.cpp
   io/SeriesFile.cpp
+  io/StopSignals.cpp
   io/VtkParticleIO.cpp
   kernels/Kernels.cpp
   motion/RigidMotion.cpp

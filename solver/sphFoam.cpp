@@ -4,6 +4,7 @@
 #include "case/CaseConfig.hpp"
 #include "core/Error.hpp"
 #include "io/Log.hpp"
+#include "io/StopSignals.hpp"
 #include "simulation/TimeLoop.hpp"
 
 #include <cmath>
@@ -82,6 +83,7 @@ int main(int argc, char** argv) {
             printDryRun(sim, std::cout);
             return 0;
         }
+        const sph::StopSignals stopSignals; // SIGINT, SIGTERM: write and stop cleanly
         sph::TimeLoop loop(sim, std::cout);
         const sph::RunSummary summary = loop.run();
         std::cout << "Series file: " << loop.seriesPath().string() << "\n"

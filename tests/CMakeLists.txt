@@ -24,6 +24,7 @@ add_executable(validationTests
   testWallSlip.cpp
   testFreeSloshing.cpp
   testDeterminism.cpp
+  testStopping.cpp
 )
 target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE

@@ -20,11 +20,14 @@ namespace sph {
 
 enum class StartFrom { startTime, latestTime };
 enum class WriteControl { timeStep, runTime, adjustableRunTime };
+enum class StopAt { endTime, writeNow, noWriteNow, nextWrite };
 
 /// system/controlDict.yaml
 struct ControlDict {
     StartFrom startFrom = StartFrom::startTime;
     double startTime = 0.0; ///< [s]
+    StopAt stopAt = StopAt::endTime;
+    bool runTimeModifiable = true; ///< re-read stopAt and endTime when the file changes
     double endTime = 0.0;   ///< [s], required
     double deltaT = 0.0;    ///< [s], required: the first (or fixed) time step
     bool adjustTimeStep = true;

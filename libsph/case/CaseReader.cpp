@@ -72,6 +72,13 @@ ControlDict readControlDict(const fs::path& file, int dimension) {
                       ? StartFrom::latestTime
                       : StartFrom::startTime;
     c.startTime = d.requireNonNegative("startTime", d.getScalar("startTime", 0.0));
+    const std::string stopAt =
+        d.getChoice("stopAt", {"endTime", "writeNow", "noWriteNow", "nextWrite"}, "endTime");
+    c.stopAt = stopAt == "writeNow"     ? StopAt::writeNow
+               : stopAt == "noWriteNow" ? StopAt::noWriteNow
+               : stopAt == "nextWrite"  ? StopAt::nextWrite
+                                        : StopAt::endTime;
+    c.runTimeModifiable = d.getBool("runTimeModifiable", true);
     c.endTime = d.getScalar("endTime");
     if (!(c.endTime > c.startTime))
         d.fail("endTime", "must be after startTime (" + std::to_string(c.startTime) + " s)");

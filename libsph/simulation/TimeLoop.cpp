@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 #include "core/TimeName.hpp"
 #include "io/Log.hpp"
+#include "io/StopSignals.hpp"
 #include "io/VtkParticleIO.hpp"
 
 #include <algorithm>
@@ -53,6 +54,25 @@ TimeLoop::TimeLoop(Simulation& sim, std::ostream& log)
     : sim_(sim), log_(log), control_(sim.config().control), caseDir_(sim.config().caseDir),
       series_(seriesFileOf(caseDir_), setNames(sim)), startTime_(control_.startTime) {
     if (control_.startFrom == StartFrom::latestTime) restoreLatestTime();
+    std::error_code ec;
+    controlDictTime_ = fs::last_write_time(caseDir_ / "system" / "controlDict.yaml", ec);
+}
+
+void TimeLoop::rereadControlDict() {
+    const fs::path file = caseDir_ / "system" / "controlDict.yaml";
+    std::error_code ec;
+    const auto stamp = fs::last_write_time(file, ec);
+    if (ec || stamp == controlDictTime_) return;
+    controlDictTime_ = stamp;
+    try {
+        const ControlDict changed = readControlDict(file, sim_.config().particles.dimension);
+        if (changed.stopAt != control_.stopAt || changed.endTime != control_.endTime)
+            log_ << "--> " << file.string() << " changed: stopAt and endTime re-read\n";
+        control_.stopAt = changed.stopAt;
+        control_.endTime = std::max(changed.endTime, sim_.time());
+    } catch (const InputError& e) {
+        log_ << "--> Warning: " << e.what() << "; the run goes on with the settings it had\n";
+    }
 }
 
 void TimeLoop::restoreLatestTime() {
@@ -197,12 +217,19 @@ RunSummary TimeLoop::run() {
                  << "))\n";
         }
 
+        // Stop requests: a signal or stopAt (re-read when controlDict.yaml changes).
+        if (control_.runTimeModifiable) rereadControlDict();
+        const int signal = StopSignals::received();
+        const bool stopNow = signal != 0 || control_.stopAt == StopAt::writeNow ||
+                             control_.stopAt == StopAt::noWriteNow;
+        const bool writeBeforeStop = signal != 0 || control_.stopAt == StopAt::writeNow;
+
         const bool writeNow =
             control_.writeControl == WriteControl::timeStep
                 ? stepsSinceWrite_ >= static_cast<std::size_t>(control_.writeInterval)
                 : time >= nextWriteTime_ - eps;
         const bool last = time >= control_.endTime - eps;
-        const bool writing = writeNow || last;
+        const bool writing = writeNow || last || (stopNow && writeBeforeStop);
         if (writing) {
             sim_.updateFields();
             const FluidStatistics now = sim_.statistics();
@@ -225,6 +252,13 @@ RunSummary TimeLoop::run() {
             advanceWriteTime();
         }
         executeFunctionObjects(step, time, writing, summary.removed);
+        if (stopNow || (control_.stopAt == StopAt::nextWrite && writing)) {
+            log_ << "--> stopping at time " << timeName(time, control_.timePrecision) << ": "
+                 << (signal ? std::string(StopSignals::name(signal)) + " received"
+                            : std::string("stopAt in controlDict.yaml"))
+                 << (writing ? ", time directory written" : ", nothing written") << "\n";
+            break;
+        }
     }
     summary.endTime = time;
     summary.steps = step;

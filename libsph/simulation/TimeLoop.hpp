@@ -39,13 +39,16 @@ private:
     void write(double time);
     double nextDeltaT(double time, double previous);
 
+    /// runTimeModifiable: re-read stopAt and endTime when controlDict.yaml has changed.
+    void rereadControlDict();
     void createFunctionObjects();
     void executeFunctionObjects(std::size_t step, double time, bool fieldsWritten,
                                 std::size_t removed);
 
     Simulation& sim_;
     std::ostream& log_;
-    const ControlDict& control_;
+    ControlDict control_; // a copy: stopAt and endTime may change during the run
+    std::filesystem::file_time_type controlDictTime_;
     std::filesystem::path caseDir_;
     SeriesFile series_;
     double startTime_;

@@ -1,0 +1,126 @@
+// Stopping a run cleanly: SIGTERM and SIGINT, and stopAt writeNow edited into controlDict.yaml
+// during the run (runTimeModifiable), each end the step, write a time directory, update the
+// series file and exit 0, leaving every time directory complete.
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <regex>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readText(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+class StoppingARun : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               ("sphFoam-stop-" + std::to_string(::getpid()) + "-" +
+                ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_ / "0");
+        const fs::path from = SPH_SOURCE_DIR "/tutorials/damBreak";
+        fs::copy(from / "system", dir_ / "system", fs::copy_options::recursive);
+        fs::copy(from / "constant", dir_ / "constant", fs::copy_options::recursive);
+        fs::copy_file(from / "0/particles.yaml", dir_ / "0/particles.yaml");
+        std::string control = readText(dir_ / "system/controlDict.yaml");
+        control = std::regex_replace(control, std::regex("\nwriteInterval: [0-9.eE+-]+"),
+                                     "\nwriteInterval: 0.01");
+        std::ofstream(dir_ / "system/controlDict.yaml") << control;
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    /// Start sphFoam on the case (endTime 1 s: far more than the test waits for).
+    pid_t start() {
+        const pid_t pid = fork();
+        if (pid == 0) {
+            const std::string log = (dir_ / "log.sphFoam").string();
+            freopen(log.c_str(), "w", stdout);
+            freopen(log.c_str(), "a", stderr);
+            execl(SPH_SOLVER, SPH_SOLVER, "-case", dir_.c_str(), static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        return pid;
+    }
+
+    /// Wait until the time directory `t` is complete (its series entry is there).
+    bool waitFor(const std::string& t) {
+        const fs::path pvd = dir_ / (dir_.filename().string() + ".pvd");
+        for (int k = 0; k < 1200; ++k) {
+            if (readText(pvd).find("file=\"" + t + "/walls.vtp\"") != std::string::npos)
+                return true;
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        }
+        return false;
+    }
+
+    int wait(pid_t pid) {
+        int status = 0;
+        waitpid(pid, &status, 0);
+        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    }
+
+    /// After a stop: the last time is past 0.01 s and before endTime, it is complete and listed
+    /// in the series file, and the log says why the run stopped.
+    void expectCleanStop(const std::string& why) {
+        const std::string log = readText(dir_ / "log.sphFoam");
+        EXPECT_NE(log.find(why), std::string::npos) << log;
+        EXPECT_NE(log.find("\nEnd\n"), std::string::npos) << log;
+        std::smatch m;
+        ASSERT_TRUE(std::regex_search(log, m, std::regex("stopping at time ([0-9.e-]+)"))) << log;
+        const std::string t = m[1];
+        EXPECT_GT(std::stod(t), 0.01);
+        EXPECT_LT(std::stod(t), 1.0);
+        EXPECT_TRUE(fs::exists(dir_ / t / "water.vtp"));
+        EXPECT_TRUE(fs::exists(dir_ / t / "walls.vtp"));
+        const std::string pvd = readText(dir_ / (dir_.filename().string() + ".pvd"));
+        EXPECT_NE(pvd.find("file=\"" + t + "/water.vtp\""), std::string::npos) << pvd;
+        EXPECT_NE(pvd.find("</VTKFile>"), std::string::npos) << "the series file is complete";
+        for (const auto& e : fs::recursive_directory_iterator(dir_))
+            EXPECT_NE(e.path().extension(), ".tmp") << "a temporary file was left: " << e.path();
+    }
+
+    fs::path dir_;
+};
+
+} // namespace
+
+TEST_F(StoppingARun, SigtermWritesAndStops) {
+    const pid_t pid = start();
+    ASSERT_TRUE(waitFor("0.01"));
+    kill(pid, SIGTERM);
+    EXPECT_EQ(wait(pid), 0);
+    expectCleanStop("SIGTERM received, time directory written");
+}
+
+TEST_F(StoppingARun, SigintWritesAndStops) {
+    const pid_t pid = start();
+    ASSERT_TRUE(waitFor("0.01"));
+    kill(pid, SIGINT);
+    EXPECT_EQ(wait(pid), 0);
+    expectCleanStop("SIGINT received, time directory written");
+}
+
+TEST_F(StoppingARun, StopAtWriteNowEditedDuringTheRun) {
+    const pid_t pid = start();
+    ASSERT_TRUE(waitFor("0.01"));
+    std::string control = readText(dir_ / "system/controlDict.yaml");
+    control =
+        std::regex_replace(control, std::regex("\nstartTime:"), "\nstopAt: writeNow\nstartTime:");
+    std::ofstream(dir_ / "system/controlDict.yaml") << control;
+    EXPECT_EQ(wait(pid), 0);
+    expectCleanStop("stopAt in controlDict.yaml, time directory written");
+}
