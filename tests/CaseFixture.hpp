@@ -4,9 +4,34 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <regex>
+#include <sstream>
 #include <string>
 
 namespace sph::test {
+
+inline std::string readText(const std::filesystem::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+/// Replace every match of a regular expression in a file.
+inline void replaceInFile(const std::filesystem::path& p, const std::string& pattern,
+                          const std::string& with) {
+    const std::string text = std::regex_replace(readText(p), std::regex(pattern), with);
+    std::ofstream(p) << text;
+}
+
+/// Copy a case's input (system/, constant/, 0/particles.yaml) but nothing a run wrote.
+inline void copyCase(const std::filesystem::path& from, const std::filesystem::path& to) {
+    namespace fs = std::filesystem;
+    fs::create_directories(to / "0");
+    fs::copy(from / "system", to / "system", fs::copy_options::recursive);
+    fs::copy(from / "constant", to / "constant", fs::copy_options::recursive);
+    fs::copy_file(from / "0" / "particles.yaml", to / "0" / "particles.yaml");
+}
 
 class TempCase {
 public:

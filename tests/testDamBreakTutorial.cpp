@@ -1,6 +1,8 @@
 // End to end: the sphFoam executable runs tutorials/damBreak to a short endTime, and its
 // time directories and series file read back through VTK's own readers.
 
+#include "CaseFixture.hpp"
+
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -23,25 +25,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string readText(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
-/// Copy a case's input (system/, constant/, 0/particles.yaml) but nothing a run wrote.
-void copyCase(const fs::path& from, const fs::path& to) {
-    fs::create_directories(to / "0");
-    fs::copy(from / "system", to / "system", fs::copy_options::recursive);
-    fs::copy(from / "constant", to / "constant", fs::copy_options::recursive);
-    fs::copy_file(from / "0" / "particles.yaml", to / "0" / "particles.yaml");
-}
-
-void replaceInFile(const fs::path& p, const std::string& pattern, const std::string& with) {
-    const std::string text = std::regex_replace(readText(p), std::regex(pattern), with);
-    std::ofstream(p) << text;
-}
+using sph::test::copyCase;
+using sph::test::readText;
+using sph::test::replaceInFile;
 
 class DamBreakTutorial : public ::testing::Test {
 protected:

@@ -2,6 +2,8 @@
 // during the run (runTimeModifiable), each end the step, write a time directory, update the
 // series file and exit 0, leaving every time directory complete.
 
+#include "CaseFixture.hpp"
+
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -17,12 +19,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string readText(const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using sph::test::copyCase;
+using sph::test::readText;
+using sph::test::replaceInFile;
 
 class StoppingARun : public ::testing::Test {
 protected:
@@ -31,15 +30,9 @@ protected:
                ("sphFoam-stop-" + std::to_string(::getpid()) + "-" +
                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
         fs::remove_all(dir_);
-        fs::create_directories(dir_ / "0");
-        const fs::path from = SPH_SOURCE_DIR "/tutorials/damBreak";
-        fs::copy(from / "system", dir_ / "system", fs::copy_options::recursive);
-        fs::copy(from / "constant", dir_ / "constant", fs::copy_options::recursive);
-        fs::copy_file(from / "0/particles.yaml", dir_ / "0/particles.yaml");
-        std::string control = readText(dir_ / "system/controlDict.yaml");
-        control = std::regex_replace(control, std::regex("\nwriteInterval: [0-9.eE+-]+"),
-                                     "\nwriteInterval: 0.01");
-        std::ofstream(dir_ / "system/controlDict.yaml") << control;
+        copyCase(SPH_SOURCE_DIR "/tutorials/damBreak", dir_);
+        replaceInFile(dir_ / "system/controlDict.yaml", "\nwriteInterval: [0-9.eE+-]+",
+                      "\nwriteInterval: 0.01");
     }
     void TearDown() override { fs::remove_all(dir_); }
 
@@ -117,10 +110,8 @@ TEST_F(StoppingARun, SigintWritesAndStops) {
 TEST_F(StoppingARun, StopAtWriteNowEditedDuringTheRun) {
     const pid_t pid = start();
     ASSERT_TRUE(waitFor("0.01"));
-    std::string control = readText(dir_ / "system/controlDict.yaml");
-    control =
-        std::regex_replace(control, std::regex("\nstartTime:"), "\nstopAt: writeNow\nstartTime:");
-    std::ofstream(dir_ / "system/controlDict.yaml") << control;
+    replaceInFile(dir_ / "system/controlDict.yaml",
+                  "\nstartTime:", "\nstopAt: writeNow\nstartTime:");
     EXPECT_EQ(wait(pid), 0);
     expectCleanStop("stopAt in controlDict.yaml, time directory written");
 }
