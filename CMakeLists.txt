@@ -24,6 +24,7 @@ endif()
 
 add_subdirectory(libsph)
 add_subdirectory(solver)
+add_subdirectory(bench)
 
 if(SPH_BUILD_TESTS)
   enable_testing()

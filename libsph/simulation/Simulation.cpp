@@ -3,10 +3,26 @@
 #include "boundary/AdamiWall.hpp"
 #include "physics/FluidEquations.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 
 namespace sph {
+
+namespace {
+/// Adds the seconds from its construction to its destruction to a phase's total.
+class PhaseTimer {
+public:
+    explicit PhaseTimer(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+    ~PhaseTimer() {
+        total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+
+private:
+    double& total_;
+    std::chrono::steady_clock::time_point start_;
+};
+} // namespace
 
 Simulation::Simulation(const CaseConfig& config)
     : config_(config), dim_(config.particles.dimension), h_(config.particles.supportRadius),
@@ -54,6 +70,7 @@ std::size_t Simulation::count(ParticleKind kind) const {
 }
 
 void Simulation::searchNeighbours() {
+    const PhaseTimer timer(times_.neighbourSearch);
     for (std::size_t s = 0; s < sets_.size(); ++s) cells_[s].sortAndBuild(sets_[s], h_, dim_);
     // Fluid sees every set; a wall sees the fluid only.
     for (std::size_t q = 0; q < sets_.size(); ++q)
@@ -116,11 +133,15 @@ void Simulation::prepareStep() {
 void Simulation::updateFields() {
     moveWalls(time_);
     searchNeighbours();
-    for (std::size_t q = 0; q < sets_.size(); ++q) {
-        if (sets_[q].isWall() || sets_[q].empty()) continue;
-        sumDensity(sets_[q], interactions_[q], kernel_);
-        applyEquationOfState(sets_[q], eos_);
+    {
+        const PhaseTimer timer(times_.density);
+        for (std::size_t q = 0; q < sets_.size(); ++q) {
+            if (sets_[q].isWall() || sets_[q].empty()) continue;
+            sumDensity(sets_[q], interactions_[q], kernel_);
+            applyEquationOfState(sets_[q], eos_);
+        }
     }
+    const PhaseTimer timer(times_.walls);
     for (std::size_t w = 0; w < sets_.size(); ++w)
         if (sets_[w].isWall() && !sets_[w].empty())
             extrapolateWallState(sets_[w], interactions_[w], kernel_, eos_, config_.physics.g);
@@ -128,12 +149,15 @@ void Simulation::updateFields() {
 
 void Simulation::evaluate() {
     updateFields();
+    const PhaseTimer timer(times_.forces);
     for (std::size_t q = 0; q < sets_.size(); ++q)
         if (!sets_[q].isWall() && !sets_[q].empty())
             computeAcceleration(sets_[q], interactions_[q], kernel_, viscosity_, config_.physics.g);
 }
 
 void Simulation::step(double dt) {
+    const double before = times_.neighbourSearch + times_.density + times_.walls + times_.forces;
+    const auto start = std::chrono::steady_clock::now();
     fluids_.clear();
     for (auto& s : sets_)
         if (!s.isWall()) fluids_.push_back(&s);
@@ -143,6 +167,12 @@ void Simulation::step(double dt) {
         evaluate();
     });
     time_ = t1;
+    // Integration: the step's time less the evaluation (leapfrog evaluates inside the step).
+    const double evaluation =
+        times_.neighbourSearch + times_.density + times_.walls + times_.forces - before;
+    times_.integration +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() -
+        evaluation;
 }
 
 TimeStepBounds Simulation::stableDeltaT(double maxCo) const {

@@ -29,6 +29,15 @@ struct FluidStatistics {
     Vec3 badPosition = Vec3::Zero();
 };
 
+/// Wall-clock seconds spent in each phase of the evaluations and steps so far.
+struct PhaseTimes {
+    double neighbourSearch = 0.0; ///< keys, sorting by cell, cell ranges
+    double density = 0.0;         ///< density summation and the equation of state
+    double walls = 0.0;           ///< wall pressure extrapolation
+    double forces = 0.0;          ///< pressure, viscous and gravity accelerations
+    double integration = 0.0;     ///< kicks and drifts (and moving walls)
+};
+
 class Simulation {
 public:
     /// Particle sets are made from the case's specifications (ids numbered in set order).
@@ -63,6 +72,7 @@ public:
     void resetIntegrator() { integrator_->reset(); }
 
     FluidStatistics statistics() const;
+    const PhaseTimes& phaseTimes() const { return times_; }
     /// Mean number of neighbours (within the support, any set, itself included) of a fluid
     /// particle, from the last neighbour search.
     double meanNeighbourCount() const;
@@ -106,6 +116,7 @@ private:
     std::vector<MovingWall> movingWalls_;
     std::vector<const RigidMotion*> motionOfSet_; // per set, for function objects' frames
     double time_ = 0.0;
+    PhaseTimes times_;
     Vec3 domainMin_, domainMax_;
     std::vector<char> escaped_;
 };

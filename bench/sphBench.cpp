@@ -1,0 +1,103 @@
+// sphBench: the speed of sphFoam's WCSPH step on the SPHERIC test 2 dam break in 3D (tank
+// 3.22 x 1 x 1 m, water 1.228 x 1 x 0.55 m, a box obstacle; Kleefsman et al. 2005), with
+// ghost-particle walls, the seed's support radius 2 dp, no output.
+//   sphBench [--spacing dp ...] [--steps N]
+// Prints per spacing: particles (fluid, wall), steps, wall time, fluid particle-steps per
+// second, neighbour pairs per second, the share of time per phase, threads, and the peak
+// memory per particle (getrusage). Run on purpose; CI does not.
+
+#include "case/CaseConfig.hpp"
+#include "geometry/Shapes.hpp"
+#include "simulation/Simulation.hpp"
+
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+using namespace sph;
+
+namespace {
+
+CaseConfig sphericDamBreak(double dp) {
+    CaseConfig c;
+    c.control.endTime = 1.0;
+    c.control.deltaT = 1e-5;
+    c.particles.dimension = 3;
+    c.particles.spacing = dp;
+    c.particles.supportRadius = 2.0 * dp;
+    c.physics.rho0 = 1000.0;
+    c.physics.eos.rho0 = 1000.0;
+    c.physics.eos.stiffness = EquationOfState::stiffnessFor("tait", 1000.0, 35.0, 7.0);
+    c.physics.g = Vec3(0.0, 0.0, -9.81);
+    ParticleSetSpec water;
+    water.name = "water";
+    water.positions = fillBox(Vec3(0, 0, 0), Vec3(1.228, 1, 0.55), dp, 3);
+    ParticleSetSpec walls;
+    walls.name = "walls";
+    walls.kind = ParticleKind::wall;
+    walls.positions =
+        boxWalls(Vec3(0, 0, 0), Vec3(3.22, 1, 1), dp, 2, {true, true, true, true, true, false}, 3);
+    const auto box = fillBox(Vec3(2.42, 0.3, 0), Vec3(2.58, 0.7, 0.161), dp, 3);
+    walls.positions.insert(walls.positions.end(), box.begin(), box.end());
+    c.sets = {water, walls};
+    return c;
+}
+
+double peakMemoryBytes() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return 1024.0 * static_cast<double>(u.ru_maxrss); // ru_maxrss is in KiB on Linux
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::vector<double> spacings;
+    int steps = 50;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--spacing" && i + 1 < argc) {
+            while (i + 1 < argc && argv[i + 1][0] != '-') spacings.push_back(std::atof(argv[++i]));
+        } else if (a == "--steps" && i + 1 < argc) {
+            steps = std::atoi(argv[++i]);
+        } else {
+            std::fprintf(stderr, "usage: sphBench [--spacing dp ...] [--steps N]\n");
+            return 1;
+        }
+    }
+    if (spacings.empty()) spacings = {0.04, 0.025, 0.016};
+
+    std::printf("%-8s %9s %9s %6s %8s %12s %12s %6s %6s %6s %6s %6s %4s %9s\n", "dp[m]", "fluid",
+                "wall", "steps", "time[s]", "fluidPS/s", "pairs/s", "nbr%", "rho%", "wall%",
+                "force%", "int%", "thr", "B/particle");
+    for (const double dp : spacings) {
+        Simulation sim(sphericDamBreak(dp));
+        sim.updateFields();
+        const double neighbours = sim.meanNeighbourCount();
+        const PhaseTimes before = sim.phaseTimes();
+        const auto start = std::chrono::steady_clock::now();
+        double dt = 1e-5;
+        for (int s = 0; s < steps; ++s) {
+            sim.prepareStep();
+            dt = std::min(sim.stableDeltaT(0.25).min(), 1.2 * dt);
+            sim.step(dt);
+        }
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const PhaseTimes t = sim.phaseTimes();
+        const double phases[] = {t.neighbourSearch - before.neighbourSearch,
+                                 t.density - before.density, t.walls - before.walls,
+                                 t.forces - before.forces, t.integration - before.integration};
+        const double nFluid = static_cast<double>(sim.count(ParticleKind::fluid));
+        const double nAll = nFluid + static_cast<double>(sim.count(ParticleKind::wall));
+        std::printf("%-8g %9.0f %9.0f %6d %8.2f %12.3e %12.3e", dp, nFluid, nAll - nFluid, steps,
+                    seconds, nFluid * steps / seconds, neighbours * nFluid * steps / seconds);
+        for (double p : phases) std::printf(" %6.1f", 100.0 * p / seconds);
+        std::printf(" %4d %9.0f\n", omp_get_max_threads(), peakMemoryBytes() / nAll);
+    }
+}
