@@ -345,3 +345,50 @@ TEST_F(DamBreakTutorial, FarWallPressureWithinASanityRange) {
     EXPECT_GT(late / nLate, 0.0);
     EXPECT_LT(late / nLate, 1000.0 * 9.81 * 0.292);
 }
+
+TEST(Restart, ContinuedRunMatchesAnUninterruptedOneBitForBit) {
+    // One run 0 -> 0.04 s; another 0 -> 0.02 s, then startFrom latestTime to 0.04 s. With the
+    // default symplecticEuler (whose state is positions and velocities) and the stored last
+    // time step, the two 0.04 s directories hold the same bits.
+    const std::string tag = std::to_string(::getpid());
+    const fs::path whole = fs::temp_directory_path() / ("sphFoam-restartA-" + tag);
+    const fs::path parts = fs::temp_directory_path() / ("sphFoam-restartB-" + tag);
+    for (const fs::path& d : {whole, parts}) {
+        fs::remove_all(d);
+        copyCase(SPH_SOURCE_DIR "/tutorials/damBreak", d);
+        replaceInFile(d / "system/controlDict.yaml", "\nwriteInterval: [0-9.eE+-]+",
+                      "\nwriteInterval: 0.02");
+    }
+    auto run = [](const fs::path& d) {
+        const std::string cmd = std::string(SPH_SOLVER) + " -case " + d.string() + " >> " +
+                                (d / "log.sphFoam").string() + " 2>&1";
+        return std::system(cmd.c_str());
+    };
+    replaceInFile(whole / "system/controlDict.yaml", "endTime: [0-9.eE+-]+", "endTime: 0.04");
+    ASSERT_EQ(run(whole), 0) << readText(whole / "log.sphFoam");
+    replaceInFile(parts / "system/controlDict.yaml", "endTime: [0-9.eE+-]+", "endTime: 0.02");
+    ASSERT_EQ(run(parts), 0) << readText(parts / "log.sphFoam");
+    replaceInFile(parts / "system/controlDict.yaml", "endTime: 0.02", "endTime: 0.04");
+    replaceInFile(parts / "system/controlDict.yaml", "startFrom: startTime",
+                  "startFrom: latestTime");
+    ASSERT_EQ(run(parts), 0) << readText(parts / "log.sphFoam");
+    ASSERT_NE(readText(parts / "log.sphFoam").find("restarting from time 0.02"), std::string::npos);
+
+    auto a = readPolyData(whole / "0.04" / "water.vtp");
+    auto b = readPolyData(parts / "0.04" / "water.vtp");
+    ASSERT_EQ(a->GetNumberOfPoints(), b->GetNumberOfPoints());
+    int differing = 0;
+    for (vtkIdType i = 0; i < a->GetNumberOfPoints(); ++i) {
+        double pa[3], pb[3], va[3], vb[3];
+        a->GetPoint(i, pa);
+        b->GetPoint(i, pb);
+        a->GetPointData()->GetArray("velocity")->GetTuple(i, va);
+        b->GetPointData()->GetArray("velocity")->GetTuple(i, vb);
+        for (int k = 0; k < 3; ++k) differing += (pa[k] != pb[k]) + (va[k] != vb[k]);
+    }
+    EXPECT_EQ(differing, 0) << "positions and velocities must match to the bit";
+    EXPECT_EQ(a->GetFieldData()->GetArray("TimeValue")->GetComponent(0, 0),
+              b->GetFieldData()->GetArray("TimeValue")->GetComponent(0, 0));
+    fs::remove_all(whole);
+    fs::remove_all(parts);
+}

@@ -51,7 +51,7 @@ std::vector<double> readScalars(vtkPointData* pd, const char* name, vtkIdType n)
 } // namespace
 
 void writeVtp(const ParticleSet& set, const std::filesystem::path& file, double time,
-              WriteFormat format) {
+              WriteFormat format, double deltaT) {
     const auto n = static_cast<vtkIdType>(set.size());
     vtkNew<vtkPolyData> poly;
 
@@ -90,6 +90,10 @@ void writeVtp(const ParticleSet& set, const std::filesystem::path& file, double 
     timeValue->SetName("TimeValue");
     timeValue->InsertNextValue(time);
     poly->GetFieldData()->AddArray(timeValue);
+    vtkNew<vtkDoubleArray> step;
+    step->SetName("deltaT");
+    step->InsertNextValue(deltaT);
+    poly->GetFieldData()->AddArray(step);
 
     std::filesystem::path tmp = file;
     tmp += ".tmp";
@@ -157,6 +161,8 @@ VtpParticles readVtp(const std::filesystem::path& file) {
         out.hasTime = true;
         out.time = t->GetComponent(0, 0);
     }
+    if (vtkDataArray* t = poly->GetFieldData()->GetArray("deltaT"); t && t->GetNumberOfTuples())
+        out.deltaT = t->GetComponent(0, 0);
     return out;
 }
 

@@ -15,8 +15,10 @@ enum class WriteFormat { ascii, binary };
 
 /// Write a set to `file`, through a temporary file renamed into place, so a reader never sees
 /// a half-written file. Throws SimulationError when the file cannot be written.
+/// `deltaT` is the last time step, stored (as the field array deltaT) so that a restart goes on
+/// with the same steps.
 void writeVtp(const ParticleSet& set, const std::filesystem::path& file, double time,
-              WriteFormat format);
+              WriteFormat format, double deltaT = 0.0);
 
 /// The fields of a .vtp written by writeVtp, or only the points of any other .vtp.
 struct VtpParticles {
@@ -26,6 +28,7 @@ struct VtpParticles {
     std::vector<std::int64_t> id;
     bool hasTime = false;
     double time = 0.0;
+    double deltaT = 0.0; ///< 0 when the file has none
 };
 
 /// Read a .vtp; throws InputError naming the file when it cannot be read or holds no points.

@@ -52,7 +52,8 @@ listTimeDirectories(const fs::path& caseDir, const std::vector<std::string>& set
 
 TimeLoop::TimeLoop(Simulation& sim, std::ostream& log)
     : sim_(sim), log_(log), control_(sim.config().control), caseDir_(sim.config().caseDir),
-      series_(seriesFileOf(caseDir_), setNames(sim)), startTime_(control_.startTime) {
+      series_(seriesFileOf(caseDir_), setNames(sim)), startTime_(control_.startTime),
+      lastDeltaT_(control_.deltaT) {
     if (control_.startFrom == StartFrom::latestTime) restoreLatestTime();
     std::error_code ec;
     controlDictTime_ = fs::last_write_time(caseDir_ / "system" / "controlDict.yaml", ec);
@@ -83,9 +84,12 @@ void TimeLoop::restoreLatestTime() {
         return;
     }
     const auto& [time, name] = times.back();
+    double exactTime = time;
     for (ParticleSet& s : sim_.sets()) {
         const fs::path file = caseDir_ / name / (s.name() + ".vtp");
         const VtpParticles in = readVtp(file);
+        if (in.deltaT > 0.0) lastDeltaT_ = in.deltaT;
+        if (in.hasTime) exactTime = in.time; // the directory's name is rounded
         if (in.velocity.size() != in.points.size() || in.density.size() != in.points.size() ||
             in.mass.size() != in.points.size() || in.id.size() != in.points.size())
             throw InputError(file.string(), 0, "",
@@ -97,7 +101,7 @@ void TimeLoop::restoreLatestTime() {
         s = std::move(restored);
     }
     sim_.resetIntegrator();
-    startTime_ = time;
+    startTime_ = exactTime;
     restarted_ = true;
     log_ << "--> startFrom latestTime: restarting from time " << name << "\n";
 }
@@ -110,7 +114,7 @@ void TimeLoop::write(double time) {
     if (ec)
         throw SimulationError("cannot create time directory " + dir.string() + ": " + ec.message());
     for (const ParticleSet& s : sim_.sets())
-        writeVtp(s, dir / (s.name() + ".vtp"), time, control_.writeFormat);
+        writeVtp(s, dir / (s.name() + ".vtp"), time, control_.writeFormat, lastDeltaT_);
     series_.add(time, name);
 }
 
@@ -188,12 +192,13 @@ RunSummary TimeLoop::run() {
     createFunctionObjects();
     executeFunctionObjects(0, time, true, 0);
 
-    double dt = control_.deltaT;
     std::size_t step = 0;
     while (time < control_.endTime - eps) {
         sim_.prepareStep();
-        dt = nextDeltaT(time, step == 0 ? control_.deltaT : dt);
+        // The step grows from the last one: deltaT at a fresh start, the stored one at a restart.
+        const double dt = nextDeltaT(time, lastDeltaT_);
         sim_.step(dt);
+        lastDeltaT_ = dt;
         time = sim_.time();
         ++step;
         ++stepsSinceWrite_;

@@ -53,6 +53,7 @@ private:
     SeriesFile series_;
     double startTime_;
     bool restarted_ = false;
+    double lastDeltaT_; // the step before the current state (stored with every write)
     double nextWriteTime_ = 0.0;
     std::size_t stepsSinceWrite_ = 0;
     std::vector<std::unique_ptr<FunctionObject>> functions_;
