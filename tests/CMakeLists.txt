@@ -25,6 +25,7 @@ add_executable(validationTests
   testFreeSloshing.cpp
   testDeterminism.cpp
   testStopping.cpp
+  testBadInput.cpp
 )
 target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE

@@ -1,0 +1,126 @@
+// Bad input, end to end: sphFoam on a broken copy of the damBreak tutorial stops before
+// writing anything, exits 1, and names the file, the line and what was expected.
+
+#include "CaseFixture.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <gtest/gtest.h>
+
+namespace fs = std::filesystem;
+using sph::test::copyCase;
+using sph::test::readText;
+using sph::test::replaceInFile;
+
+namespace {
+
+struct BadInput {
+    const char* name;
+    const char* file;    // relative to the case
+    const char* pattern; // regular expression to replace in it ("" = delete the file)
+    const char* with;
+    const char* expect; // in the message: "file:line: 'key': what"
+};
+
+void PrintTo(const BadInput& b, std::ostream* os) {
+    *os << b.name;
+}
+
+class BadInputs : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputs, FailCleanlyAndWriteNothing) {
+    const BadInput& b = GetParam();
+    const fs::path dir =
+        fs::temp_directory_path() / ("sphFoam-bad-" + std::to_string(::getpid()) + "-" + b.name);
+    fs::remove_all(dir);
+    copyCase(SPH_SOURCE_DIR "/tutorials/damBreak", dir);
+    if (std::string(b.pattern).empty())
+        fs::remove(dir / b.file);
+    else
+        replaceInFile(dir / b.file, b.pattern, b.with);
+    const std::string cmd = std::string(SPH_SOLVER) + " -case " + dir.string() + " > " +
+                            (dir / "log").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    const std::string log = readText(dir / "log");
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << log;
+    EXPECT_NE(log.find(b.expect), std::string::npos) << "expected '" << b.expect << "' in\n" << log;
+    // Nothing written: no time directory, no .vtp in 0/, no series file, no postProcessing.
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+        const std::string ext = e.path().extension().string();
+        EXPECT_TRUE(ext != ".vtp" && ext != ".pvd" && ext != ".tmp") << e.path();
+        EXPECT_NE(e.path().filename(), "postProcessing") << e.path();
+    }
+    fs::remove_all(dir);
+}
+
+const char* control = "system/controlDict.yaml";
+const char* schemes = "system/sphSchemes.yaml";
+const char* physics = "constant/physicalProperties.yaml";
+const char* particleProps = "constant/particleProperties.yaml";
+const char* sets = "0/particles.yaml";
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BadInputs,
+    ::testing::Values(
+        BadInput{"missingControlDict", control, "", "", "controlDict.yaml: file not found"},
+        BadInput{"missingParticles", sets, "", "", "particles.yaml: file not found"},
+        BadInput{"emptyFile", schemes, "[^]*", "", "sphSchemes.yaml: the file is empty"},
+        BadInput{"brokenYaml", control, "endTime: 1", "endTime: [1, 2", "YAML syntax error"},
+        BadInput{"textForNumber", control, "endTime: 1", "endTime: soon",
+                 "controlDict.yaml:5: 'endTime': expected a number, found 'soon'"},
+        BadInput{"scalarForVector", "constant/g.yaml", "\\[0, -9.81\\]", "-9.81",
+                 "g.yaml:1: 'value': expected a vector of 2 numbers"},
+        BadInput{"vectorTooLong", "constant/g.yaml", "\\[0, -9.81\\]", "[0, -9.81, 0]",
+                 "the case is 2D), found 3 components"},
+        BadInput{"misspeltKey", control,
+                 "endTime:", "endTme:", "'endTme': unknown key (did you mean 'endTime'?)"},
+        BadInput{"unknownKey", schemes,
+                 "kernel:", "colour: blue\nkernel:", "'colour': unknown key"},
+        BadInput{"unknownKernel", schemes, "kernel: cubicSpline", "kernel: gaussian",
+                 "Valid values are: cubicSpline wendlandC2"},
+        BadInput{"unknownIntegrator", schemes, "integrator: symplecticEuler",
+                 "integrator: rungeKutta", "Valid values are: leapfrog symplecticEuler"},
+        BadInput{"unknownViscosity", schemes, "model: artificial", "model: sps",
+                 "Valid values are: artificial laplacian"},
+        BadInput{"unknownEos", physics, "model: tait", "model: cole",
+                 "Valid values are: linear tait"},
+        BadInput{"negativeSpacing", particleProps, "spacing: 0.00365", "spacing: -0.00365",
+                 "'spacing': must be positive"},
+        BadInput{"zeroSpacing", particleProps, "spacing: 0.00365", "spacing: 0",
+                 "'spacing': must be positive"},
+        BadInput{"zeroDensity", physics, "rho0: 1000", "rho0: 0", "'rho0': must be positive"},
+        BadInput{"supportBelowSpacing", particleProps, "supportRadiusRatio: 3",
+                 "supportRadius: 0.002", "'supportRadius': must be larger than the spacing"},
+        BadInput{"ratioBelowOne", particleProps, "supportRadiusRatio: 3", "supportRadiusRatio: 0.5",
+                 "'supportRadiusRatio': must be larger than 1"},
+        BadInput{"zeroDeltaT", control, "deltaT: 1.0e-5", "deltaT: 0",
+                 "'deltaT': must be positive"},
+        BadInput{"endBeforeStart", control, "startTime: 0", "startTime: 2",
+                 "'endTime': must be after startTime"},
+        BadInput{"zeroWriteInterval", control, "\nwriteInterval: 0.05", "\nwriteInterval: 0",
+                 "'writeInterval': must be positive"},
+        BadInput{"noFluid", sets, "type: fluid", "type: wall",
+                 "no fluid particles: add a set with type fluid"},
+        BadInput{"badDimension", particleProps, "dimension: 2", "dimension: 4",
+                 "'dimension': must be 2 or 3"},
+        BadInput{"bothC0AndStiffness", physics, "c0: 25", "c0: 25\n  stiffness: 1e5",
+                 "give either c0"},
+        BadInput{"unknownShape", sets, "- box: \\{min: \\[0, 0\\], max: \\[0.1461",
+                 "- cylinder: {min: [0, 0], max: [0.1461", "each shape is one of: box"},
+        BadInput{"unknownFace", sets, "faces: \\[xMin, xMax, yMin\\]", "faces: [left, xMax]",
+                 "unknown value 'left'"},
+        BadInput{"missingCsv", sets, "- box: \\{min: \\[0, 0\\], max: \\[0.1461, 0.292\\]\\}",
+                 "- file: constant/none.csv", "none.csv: file not found"},
+        BadInput{"maxBelowMin", sets, "max: \\[0.1461, 0.292\\]", "max: [-0.1, 0.292]",
+                 "'water.shapes[0].box.max': must be above min"},
+        BadInput{"unknownFunctionObject", control, "type: probes", "type: probe",
+                 "did you mean 'probes'?"},
+        BadInput{"probeVectorLength", control, "\\[0.584, 0.01\\]", "[0.584, 0.01, 0]",
+                 "'functions.wallPressure.probeLocations[0]'"},
+        BadInput{"duplicateKey", control, "endTime: 1", "endTime: 1\nendTime: 2", "duplicate key"},
+        BadInput{"wrongStopAt", control, "startFrom: startTime",
+                 "startFrom: startTime\nstopAt: now",
+                 "Valid values are: endTime writeNow noWriteNow nextWrite"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+} // namespace
