@@ -76,6 +76,7 @@ int main(int argc, char** argv) {
     try {
         const sph::CaseConfig config = sph::readCase(caseDir);
         sph::printBanner(std::cout, argv[0], caseDir);
+        for (const std::string& w : config.warnings) std::cout << "--> Warning: " << w << "\n";
         sph::Simulation sim(config);
         if (dryRun) {
             sim.updateFields();

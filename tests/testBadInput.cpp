@@ -118,9 +118,37 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"probeVectorLength", control, "\\[0.584, 0.01\\]", "[0.584, 0.01, 0]",
                  "'functions.wallPressure.probeLocations[0]'"},
         BadInput{"duplicateKey", control, "endTime: 1", "endTime: 1\nendTime: 2", "duplicate key"},
+        BadInput{"fluidInsideWall", sets, "max: \\[0.1461, 0.292\\]", "max: [0.3, 0.292]",
+                 "the fluid overlaps the wall set 'walls'"},
+        BadInput{"outsideDomain", particleProps, "dimension: 2",
+                 "dimension: 2\ndomain: {min: [0, 0], max: [0.1, 0.1]}", "lies outside the domain"},
         BadInput{"wrongStopAt", control, "startFrom: startTime",
                  "startFrom: startTime\nstopAt: now",
                  "Valid values are: endTime writeNow noWriteNow nextWrite"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Warnings, LegalButLikelyWrongInputWarnsAndRuns) {
+    // A slow speed of sound, walls thinner than the support, a fixed step above the CFL bound:
+    // the case still runs (here -dry-run), and the log says what is likely wrong.
+    const fs::path dir = fs::temp_directory_path() / ("sphFoam-warn-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    copyCase(SPH_SOURCE_DIR "/tutorials/damBreak", dir);
+    replaceInFile(dir / physics, "c0: 25", "c0: 5");
+    replaceInFile(dir / sets, "faces: \\[xMin, xMax, yMin\\]",
+                  "faces: [xMin, xMax, yMin], layers: 1");
+    replaceInFile(dir / control, "adjustTimeStep: yes", "adjustTimeStep: no");
+    replaceInFile(dir / control, "deltaT: 1.0e-5", "deltaT: 1.0e-3");
+    const std::string cmd = std::string(SPH_SOLVER) + " -case " + dir.string() + " -dry-run > " +
+                            (dir / "log").string() + " 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0);
+    const std::string log = readText(dir / "log");
+    EXPECT_NE(log.find("is below 10 sqrt(2 g H)"), std::string::npos) << log;
+    EXPECT_NE(log.find("particles.yaml:12: 1 wall layers are thinner than the kernel's support (3"),
+              std::string::npos)
+        << log;
+    EXPECT_NE(log.find("is above the acoustic (CFL) bound"), std::string::npos) << log;
+    EXPECT_NE(log.find("the run may blow up"), std::string::npos) << log;
+    fs::remove_all(dir);
+}
 
 } // namespace

@@ -46,14 +46,9 @@ TEST(FreeSloshing, FirstModePeriodAgainstLinearTheory) {
     const double error = measured / period - 1.0;
     std::cout << "free sloshing: period " << measured << " s, linear theory " << period << " s ("
               << 100 * error << " %), from " << crossings.size() << " crossings\n";
-    // The amplitude (kA = 0.08) shifts the period by (kA)^2 terms, under 0.1 %, and the depth is
-    // known to dp/2, 0.7 % of the period. What is left is sphFoam's own free-surface error: the
-    // surface layer, one support radius thick, lacks neighbours in the density sum and carries
-    // no pressure (the seed's clamp), which makes the mode fast. Measured at dp = 0.01 m: -3.2 %
-    // from the zero crossings (a damped-sine fit says -3.6 to -4.6 %); at dp = 0.005 m the fit
-    // says -3.3 %. This tolerance characterises that
-    // known error, so that it cannot grow unnoticed; it is not yet the 1-2 % that a corrected
-    // free surface (delta-SPH, a free-surface pressure treatment) should reach.
-    EXPECT_LT(error, 0.0) << "the known error makes the mode fast";
-    EXPECT_GT(error, -0.06);
+    // Tolerance 2 %: the amplitude (kA = 0.08) shifts the period by (kA)^2 terms, under 0.1 %;
+    // the depth is known to dp/2, 0.7 % of the period; the rest is the resolution (20
+    // particles over the depth). Measured -0.6 %. With c0 = 20 m/s, below the 10 sqrt(2 g h) =
+    // 20.3 m/s that sphFoam warns about, the same case runs 3.2 % fast.
+    EXPECT_LT(std::abs(error), 0.02);
 }

@@ -84,6 +84,8 @@ struct CaseConfig {
     PhysicalProperties physics;
     ParticleProperties particles;
     std::vector<ParticleSetSpec> sets;
+    /// What is legal but likely wrong, "file[:line]: what", for the log.
+    std::vector<std::string> warnings;
 };
 
 /// Read and validate every file of a case directory. Throws InputError on the first problem.
@@ -96,6 +98,9 @@ SphSchemes readSphSchemes(const std::filesystem::path& file);
 PhysicalProperties readPhysicalProperties(const std::filesystem::path& file,
                                           const std::filesystem::path& gFile, int dim);
 ParticleProperties readParticleProperties(const std::filesystem::path& file);
+std::vector<ParticleSetSpec> readParticleSets(const std::filesystem::path& file,
+                                              const ParticleProperties& particles,
+                                              std::vector<std::string>& warnings);
 std::vector<ParticleSetSpec> readParticleSets(const std::filesystem::path& file,
                                               const ParticleProperties& particles);
 

@@ -5,10 +5,12 @@
 #include "geometry/Shapes.hpp"
 #include "io/CsvPoints.hpp"
 #include "kernels/Kernels.hpp"
+#include "neighbors/CellList.hpp"
 #include "time/Integrator.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace sph {
@@ -205,7 +207,7 @@ void readBoxCorners(Dictionary& box, int dim, Vec3& min, Vec3& max) {
 
 /// One entry of a set's `shapes` list: exactly one of box, boxWalls, file.
 std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
-                            const fs::path& caseDir) {
+                            const fs::path& caseDir, std::vector<std::string>& warnings) {
     const int dim = pp.dimension;
     const double dp = pp.spacing;
     const std::vector<std::string> keys = entry.keys();
@@ -242,6 +244,11 @@ std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
             const int cover = static_cast<int>(std::ceil(pp.supportRadius / dp - 1e-9));
             const int layers = box.getInt("layers", cover);
             if (layers < 1) box.fail("layers", "must be at least 1");
+            if (layers < cover)
+                warnings.push_back(entry.file() + ":" + std::to_string(box.line("layers")) +
+                                   ": " + std::to_string(layers) +
+                                   " wall layers are thinner than the kernel's support (" +
+                                   std::to_string(cover) + " layers): fluid may leak");
             points = boxWalls(min, max, dp, layers, readFaces(box, dim), dim);
         }
         box.finish();
@@ -299,7 +306,8 @@ RigidMotionConfig readMotion(Dictionary& m, int dim, const fs::path& caseDir) {
 }
 } // namespace
 
-std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const ParticleProperties& pp) {
+std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const ParticleProperties& pp,
+                                              std::vector<std::string>& warnings) {
     Dictionary d = Dictionary::load(file);
     const fs::path caseDir = file.parent_path().parent_path();
     std::vector<ParticleSetSpec> sets;
@@ -322,7 +330,7 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
             }
         }
         for (Dictionary& entry : s.subDictList("shapes")) {
-            std::vector<Vec3> pts = readShape(entry, pp, caseDir);
+            std::vector<Vec3> pts = readShape(entry, pp, caseDir, warnings);
             spec.positions.insert(spec.positions.end(), pts.begin(), pts.end());
         }
         s.finish();
@@ -336,6 +344,84 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
     return sets;
 }
 
+std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const ParticleProperties& pp) {
+    std::vector<std::string> warnings;
+    return readParticleSets(file, pp, warnings);
+}
+
+namespace {
+/// Particle sets that make no sense together: outside the domain, fluid inside a wall.
+void checkSets(const CaseConfig& c, const fs::path& file) {
+    const ParticleProperties& pp = c.particles;
+    const auto show = [](const Vec3& x) {
+        std::ostringstream s;
+        s << "(" << x.x() << " " << x.y() << " " << x.z() << ")";
+        return s.str();
+    };
+    if (pp.domainMin)
+        for (const ParticleSetSpec& s : c.sets)
+            for (const Vec3& x : s.positions)
+                for (int k = 0; k < pp.dimension; ++k)
+                    if (x[k] < (*pp.domainMin)[k] || x[k] > (*pp.domainMax)[k])
+                        throw InputError(file.string(), 0, s.name,
+                                         "a particle at " + show(x) +
+                                             " lies outside the domain of "
+                                             "constant/particleProperties.yaml");
+    // A fluid particle closer than dp/2 to a wall particle sits inside the wall.
+    const double dp = pp.spacing;
+    for (const ParticleSetSpec& w : c.sets) {
+        if (w.kind != ParticleKind::wall || w.positions.empty()) continue;
+        ParticleSet walls(w.name, ParticleKind::wall);
+        for (const Vec3& x : w.positions) walls.add(x, Vec3::Zero(), 0.0, 0.0, 0);
+        CellList cells;
+        cells.sortAndBuild(walls, dp, pp.dimension);
+        for (const ParticleSetSpec& f : c.sets) {
+            if (f.kind != ParticleKind::fluid) continue;
+            for (const Vec3& x : f.positions) {
+                bool inside = false;
+                cells.forEachNear(walls, x, 0.5 * dp,
+                                  [&](std::uint32_t, double, double, double, double) {
+                                      inside = true;
+                                  });
+                if (inside)
+                    throw InputError(file.string(), 0, f.name,
+                                     "the fluid overlaps the wall set '" + w.name +
+                                         "': a fluid particle at " + show(x) +
+                                         " is closer than dp/2 to a wall particle");
+            }
+        }
+    }
+}
+
+/// Legal but likely wrong: a slow speed of sound, a first step above the acoustic bound.
+void addWarnings(CaseConfig& c) {
+    const Vec3 up = c.physics.g.norm() > 0 ? Vec3(-c.physics.g.normalized()) : Vec3::UnitY();
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const ParticleSetSpec& s : c.sets)
+        if (s.kind == ParticleKind::fluid)
+            for (const Vec3& x : s.positions) {
+                lo = std::min(lo, x.dot(up));
+                hi = std::max(hi, x.dot(up));
+            }
+    const double H = hi - lo + c.particles.spacing;
+    const double c0 = EquationOfState(c.physics.eos).soundSpeed();
+    const double uMax = std::sqrt(2.0 * c.physics.g.norm() * H);
+    const std::string physics = (c.caseDir / "constant" / "physicalProperties.yaml").string();
+    if (c0 < 10.0 * uMax)
+        c.warnings.push_back(physics + ": the speed of sound c0 = " + std::to_string(c0) +
+                             " m/s is below 10 sqrt(2 g H) = " + std::to_string(10.0 * uMax) +
+                             " m/s for the H = " + std::to_string(H) +
+                             " m of fluid: density errors may exceed 1 %");
+    const double bound = c.control.maxCo * c.particles.smoothingLength() / c0;
+    if (c.control.deltaT > bound)
+        c.warnings.push_back((c.caseDir / "system" / "controlDict.yaml").string() +
+                             ": deltaT = " + std::to_string(c.control.deltaT) +
+                             " s is above the acoustic (CFL) bound " + std::to_string(bound) +
+                             " s" + (c.control.adjustTimeStep ? " (adjustTimeStep lowers it)"
+                                                              : ": the run may blow up"));
+}
+} // namespace
+
 CaseConfig readCase(const fs::path& caseDir) {
     std::error_code ec;
     if (!fs::is_directory(caseDir, ec))
@@ -348,7 +434,9 @@ CaseConfig readCase(const fs::path& caseDir) {
     c.schemes = readSphSchemes(caseDir / "system" / "sphSchemes.yaml");
     c.physics = readPhysicalProperties(caseDir / "constant" / "physicalProperties.yaml",
                                        caseDir / "constant" / "g.yaml", c.particles.dimension);
-    c.sets = readParticleSets(caseDir / "0" / "particles.yaml", c.particles);
+    c.sets = readParticleSets(caseDir / "0" / "particles.yaml", c.particles, c.warnings);
+    checkSets(c, caseDir / "0" / "particles.yaml");
+    addWarnings(c);
     // A function object's frame must be a wall set.
     for (const FunctionObjectConfig& f : c.control.functions) {
         std::string frame;
