@@ -78,8 +78,10 @@ k = math.pi / L
 w = math.sqrt(g * k * math.tanh(k * h))
 d = columns(os.path.join(runs, "freeSloshing/postProcessing/gauges/0/height"))
 t, eta = d[:, 0], d[:, 1]
-# The period from the zero crossings of the gauge about its mean, after the first half period.
-e = eta - np.mean(eta[t > 0.5])
+# The period from the upward crossings of the gauge about a straight line fitted to it after
+# the first quarter period (the mean level drifts down slowly as the particles settle).
+sel = t > 0.25
+e = eta - np.polyval(np.polyfit(t[sel], eta[sel], 1), t)
 up = [t[i] - e[i] * (t[i + 1] - t[i]) / (e[i + 1] - e[i]) for i in range(len(t) - 1)
       if t[i] > 0.25 and e[i] < 0 <= e[i + 1]]
 period = np.mean(np.diff(up)) if len(up) > 1 else float("nan")
