@@ -1,6 +1,7 @@
 #pragma once
 // Test helper: a throw-away case directory with files written from strings.
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -22,6 +23,16 @@ inline void replaceInFile(const std::filesystem::path& p, const std::string& pat
                           const std::string& with) {
     const std::string text = std::regex_replace(readText(p), std::regex(pattern), with);
     std::ofstream(p) << text;
+}
+
+/// Run a solver executable on a case, its standard output and error going to `log`
+/// (appended when `append`); returns std::system's status (0 when it exited 0).
+inline int runSolver(const std::string& solver, const std::filesystem::path& caseDir,
+                     const std::filesystem::path& log, const std::string& options = "",
+                     bool append = false) {
+    const std::string cmd = solver + " -case " + caseDir.string() + options +
+                            (append ? " >> " : " > ") + log.string() + " 2>&1";
+    return std::system(cmd.c_str());
 }
 
 /// Copy a case's input (system/, constant/, 0/particles.yaml) but nothing a run wrote.

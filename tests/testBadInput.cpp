@@ -11,6 +11,7 @@ namespace fs = std::filesystem;
 using sph::test::copyCase;
 using sph::test::readText;
 using sph::test::replaceInFile;
+using sph::test::runSolver;
 
 namespace {
 
@@ -38,9 +39,7 @@ TEST_P(BadInputs, FailCleanlyAndWriteNothing) {
         fs::remove(dir / b.file);
     else
         replaceInFile(dir / b.file, b.pattern, b.with);
-    const std::string cmd = std::string(SPH_SOLVER) + " -case " + dir.string() + " > " +
-                            (dir / "log").string() + " 2>&1";
-    const int status = std::system(cmd.c_str());
+    const int status = runSolver(SPH_SOLVER, dir, dir / "log");
     const std::string log = readText(dir / "log");
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << log;
     EXPECT_NE(log.find(b.expect), std::string::npos) << "expected '" << b.expect << "' in\n" << log;
@@ -138,9 +137,7 @@ TEST(Warnings, LegalButLikelyWrongInputWarnsAndRuns) {
                   "faces: [xMin, xMax, yMin], layers: 1");
     replaceInFile(dir / control, "adjustTimeStep: yes", "adjustTimeStep: no");
     replaceInFile(dir / control, "deltaT: 1.0e-5", "deltaT: 1.0e-3");
-    const std::string cmd = std::string(SPH_SOLVER) + " -case " + dir.string() + " -dry-run > " +
-                            (dir / "log").string() + " 2>&1";
-    EXPECT_EQ(std::system(cmd.c_str()), 0);
+    EXPECT_EQ(runSolver(SPH_SOLVER, dir, dir / "log", " -dry-run"), 0);
     const std::string log = readText(dir / "log");
     EXPECT_NE(log.find("is below 10 sqrt(2 g H)"), std::string::npos) << log;
     EXPECT_NE(log.find("particles.yaml:12: 1 wall layers are thinner than the kernel's support (3"),

@@ -28,6 +28,7 @@ namespace {
 using sph::test::copyCase;
 using sph::test::readText;
 using sph::test::replaceInFile;
+using sph::test::runSolver;
 
 class DamBreakTutorial : public ::testing::Test {
 protected:
@@ -41,11 +42,7 @@ protected:
     }
     void TearDown() override { fs::remove_all(dir_); }
 
-    int run(const std::string& log) const {
-        const std::string cmd = std::string(SPH_SOLVER) + " -case " + dir_.string() + " > " +
-                                (dir_ / log).string() + " 2>&1";
-        return std::system(cmd.c_str());
-    }
+    int run(const std::string& log) const { return runSolver(SPH_SOLVER, dir_, dir_ / log); }
 
     fs::path dir_;
 };
@@ -221,9 +218,7 @@ TEST(DamBreak3D, RunsAFewStepsAndWrites3DParticles) {
     const fs::path control = dir / "system/controlDict.yaml";
     replaceInFile(control, "endTime: [0-9.eE+-]+", "endTime: 0.002");
     replaceInFile(control, "\nwriteInterval: [0-9.eE+-]+", "\nwriteInterval: 0.001");
-    const std::string cmd = std::string(SPH_SOLVER) + " -case " + dir.string() + " > " +
-                            (dir / "log.sphFoam").string() + " 2>&1";
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << readText(dir / "log.sphFoam");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log.sphFoam"), 0) << readText(dir / "log.sphFoam");
     auto water = readPolyData(dir / "0.002" / "water.vtp");
     expectParticleArrays(water, 49 * 40 * 22);
     const double* b = water->GetBounds();
@@ -273,9 +268,7 @@ TEST(SloshingTutorial, TankRollsAndProbesWriteInTheTanksFrame) {
     const fs::path control = dir / "system/controlDict.yaml";
     replaceInFile(control, "endTime: [0-9.eE+-]+", "endTime: 0.33");
     replaceInFile(control, "\nwriteInterval: [0-9.eE+-]+", "\nwriteInterval: 0.33");
-    const std::string cmd = std::string(SPH_SOLVER) + " -case " + dir.string() + " > " +
-                            (dir / "log.sphFoam").string() + " 2>&1";
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << readText(dir / "log.sphFoam");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log.sphFoam"), 0) << readText(dir / "log.sphFoam");
 
     // A quarter period (0.33 s of 1.3189 s): the tank has rolled by its full 3 degrees about
     // (0.5, 0.3), so its lower-left corner wall particle has moved up by about 0.5 sin 3 deg.
@@ -360,9 +353,7 @@ TEST(Restart, ContinuedRunMatchesAnUninterruptedOneBitForBit) {
                       "\nwriteInterval: 0.02");
     }
     auto run = [](const fs::path& d) {
-        const std::string cmd = std::string(SPH_SOLVER) + " -case " + d.string() + " >> " +
-                                (d / "log.sphFoam").string() + " 2>&1";
-        return std::system(cmd.c_str());
+        return runSolver(SPH_SOLVER, d, d / "log.sphFoam", "", true);
     };
     replaceInFile(whole / "system/controlDict.yaml", "endTime: [0-9.eE+-]+", "endTime: 0.04");
     ASSERT_EQ(run(whole), 0) << readText(whole / "log.sphFoam");
