@@ -2,9 +2,12 @@
 // writing anything, exits 1, and names the file, the line and what was expected.
 
 #include "CaseFixture.hpp"
+#include "io/VtkParticleIO.hpp"
+#include "particles/ParticleSet.hpp"
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <gtest/gtest.h>
 
 namespace fs = std::filesystem;
@@ -21,7 +24,28 @@ struct BadInput {
     const char* pattern; // regular expression to replace in it ("" = delete the file)
     const char* with;
     const char* expect; // in the message: "file:line: 'key': what"
+    /// Writes a file the broken case needs (a particle file), relative to the case; or none.
+    const char* newFile = "";
+    void (*create)(const fs::path& file) = nullptr;
 };
+
+/// A .vtp that VTK writes and reads, with no point in it.
+void emptyVtp(const fs::path& file) {
+    sph::writeVtp(sph::ParticleSet("water", sph::ParticleKind::fluid), file, 0.0,
+                  sph::WriteFormat::ascii);
+}
+void textFile(const fs::path& file) {
+    std::ofstream(file) << "This is not a VTK file\n";
+}
+/// A VTK XML file cut off in the middle (a copy that did not finish).
+void truncatedVtp(const fs::path& file) {
+    std::ofstream(file) << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" "
+                           "version=\"1.0\">\n<PolyData><Piece NumberOfPoints=\"3\"";
+}
+/// A CSV particle file whose third line is not two numbers.
+void csvWithBadRow(const fs::path& file) {
+    std::ofstream(file) << "x,y\n0.01,0.01\n0.02;0.01\n0.03,0.01\n";
+}
 
 void PrintTo(const BadInput& b, std::ostream* os) {
     *os << b.name;
@@ -39,12 +63,17 @@ TEST_P(BadInputs, FailCleanlyAndWriteNothing) {
         fs::remove(dir / b.file);
     else
         replaceInFile(dir / b.file, b.pattern, b.with);
+    if (b.create) b.create(dir / b.newFile);
     const int status = runSolver(SPH_SOLVER, dir, dir / "log");
     const std::string log = readText(dir / "log");
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1) << log;
     EXPECT_NE(log.find(b.expect), std::string::npos) << "expected '" << b.expect << "' in\n" << log;
+    // One message: no second error, and none of VTK's own (its logger marks them "ERR|").
+    EXPECT_EQ(log.find("FATAL"), log.rfind("FATAL")) << log;
+    EXPECT_EQ(log.find("ERR|"), std::string::npos) << log;
     // Nothing written: no time directory, no .vtp in 0/, no series file, no postProcessing.
     for (const auto& e : fs::recursive_directory_iterator(dir)) {
+        if (b.create && e.path() == dir / b.newFile) continue; // the test's own input
         const std::string ext = e.path().extension().string();
         EXPECT_TRUE(ext != ".vtp" && ext != ".pvd" && ext != ".tmp") << e.path();
         EXPECT_NE(e.path().filename(), "postProcessing") << e.path();
@@ -57,6 +86,7 @@ const char* schemes = "system/sphSchemes.yaml";
 const char* physics = "constant/physicalProperties.yaml";
 const char* particleProps = "constant/particleProperties.yaml";
 const char* sets = "0/particles.yaml";
+const char* waterBox = "- box: \\{min: \\[0, 0\\], max: \\[0.1461, 0.292\\]\\}";
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadInputs,
@@ -123,7 +153,24 @@ INSTANTIATE_TEST_SUITE_P(
                  "dimension: 2\ndomain: {min: [0, 0], max: [0.1, 0.1]}", "lies outside the domain"},
         BadInput{"wrongStopAt", control, "startFrom: startTime",
                  "startFrom: startTime\nstopAt: now",
-                 "Valid values are: endTime writeNow noWriteNow nextWrite"}),
+                 "Valid values are: endTime writeNow noWriteNow nextWrite"},
+        BadInput{"vtpWithoutPoints", sets, waterBox, "- file: constant/water.vtp",
+                 "water.vtp: the file holds no points (the particle file of "
+                 "'water.shapes[0].file' at ",
+                 "constant/water.vtp", emptyVtp},
+        BadInput{"vtpNotVtk", sets, waterBox, "- file: constant/water.vtp",
+                 "water.vtp: not a VTK XML PolyData (.vtp) file (the particle file of "
+                 "'water.shapes[0].file' at ",
+                 "constant/water.vtp", textFile},
+        BadInput{"vtpTruncated", sets, waterBox, "- file: constant/water.vtp",
+                 "water.vtp: not a valid VTK XML PolyData (.vtp) file (VTK: Error parsing XML",
+                 "constant/water.vtp", truncatedVtp},
+        BadInput{"vtpReferencedFromLine", sets, waterBox, "- file: constant/water.vtp",
+                 "0/particles.yaml:7)", "constant/water.vtp", emptyVtp},
+        BadInput{"csvBadRow", sets, waterBox, "- file: constant/water.csv",
+                 "water.csv:3: row 3 is not 2 comma-separated numbers (x,y): '0.02;0.01' (the "
+                 "particle file of 'water.shapes[0].file' at ",
+                 "constant/water.csv", csvWithBadRow}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Warnings, LegalButLikelyWrongInputWarnsAndRuns) {

@@ -108,6 +108,7 @@ TEST(CaseReading, ControlDictMinimalGetsDefaults) {
     EXPECT_DOUBLE_EQ(d.writeInterval, 0.1);
     EXPECT_EQ(d.writeFormat, WriteFormat::binary);
     EXPECT_EQ(d.timePrecision, 6);
+    EXPECT_DOUBLE_EQ(d.maxDensityError, 0.1);
 }
 
 TEST(CaseReading, ControlDictReadsEveryKey) {
@@ -123,7 +124,8 @@ TEST(CaseReading, ControlDictReadsEveryKey) {
                                        "writeControl: timeStep\n"
                                        "writeInterval: 100\n"
                                        "writeFormat: ascii\n"
-                                       "timePrecision: 8\n");
+                                       "timePrecision: 8\n"
+                                       "maxDensityError: 0.05\n");
     const ControlDict d = readControlDict(c.path("system/controlDict.yaml"));
     EXPECT_EQ(d.startFrom, StartFrom::latestTime);
     EXPECT_DOUBLE_EQ(d.startTime, 0.5);
@@ -136,6 +138,7 @@ TEST(CaseReading, ControlDictReadsEveryKey) {
     EXPECT_DOUBLE_EQ(d.writeInterval, 100.0);
     EXPECT_EQ(d.writeFormat, WriteFormat::ascii);
     EXPECT_EQ(d.timePrecision, 8);
+    EXPECT_DOUBLE_EQ(d.maxDensityError, 0.05);
 }
 
 TEST(CaseReading, SphSchemesEmptyMappingGetsDefaults) {
@@ -598,6 +601,19 @@ TEST(CaseReading, ZeroDeltaT) {
     c.write("system/controlDict.yaml", "endTime: 1\ndeltaT: 0\nwriteInterval: 0.1\n");
     EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml")), "controlDict.yaml", 2,
                        "deltaT", "must be positive");
+}
+
+TEST(CaseReading, MaxDensityErrorMustBePositive) {
+    TempCase c("cr");
+    for (const char* bad : {"0", "-0.1"}) {
+        c.write("system/controlDict.yaml",
+                std::string(minimalControlDict) + "maxDensityError: " + bad + "\n");
+        EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml")), "controlDict.yaml",
+                           4, "maxDensityError", "must be positive");
+    }
+    c.write("system/controlDict.yaml", std::string(minimalControlDict) + "maxDensityError: x\n");
+    EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml")), "controlDict.yaml", 4,
+                       "maxDensityError", "expected a number");
 }
 
 TEST(CaseReading, SupportRadiusNotAboveSpacing) {

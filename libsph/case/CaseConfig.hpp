@@ -28,8 +28,8 @@ struct ControlDict {
     double startTime = 0.0; ///< [s]
     StopAt stopAt = StopAt::endTime;
     bool runTimeModifiable = true; ///< re-read stopAt and endTime when the file changes
-    double endTime = 0.0;   ///< [s], required
-    double deltaT = 0.0;    ///< [s], required: the first (or fixed) time step
+    double endTime = 0.0;          ///< [s], required
+    double deltaT = 0.0;           ///< [s], required: the first (or fixed) time step
     bool adjustTimeStep = true;
     double maxCo = 0.25;    ///< Courant number bound, on the smoothing length
     double maxDeltaT = 1.0; ///< [s]
@@ -37,6 +37,8 @@ struct ControlDict {
     double writeInterval = 0.0; ///< [s], or steps for timeStep; required
     WriteFormat writeFormat = WriteFormat::binary;
     int timePrecision = 6;
+    /// The run stops (a blow-up) when the fluid's compression max (rho/rho0 - 1) exceeds it.
+    double maxDensityError = 0.1;
     std::vector<FunctionObjectConfig> functions; ///< under `functions`, in file order
 };
 

@@ -18,6 +18,13 @@ namespace sph {
 namespace fs = std::filesystem;
 
 namespace {
+/// What an InputError says without its "file:line: 'key': " prefix.
+std::string bareMessage(const InputError& e) {
+    const std::string prefix = InputError(e.file(), e.line(), e.key(), "").what();
+    const std::string all = e.what();
+    return all.compare(0, prefix.size(), prefix) == 0 ? all.substr(prefix.size()) : all;
+}
+
 std::vector<std::string> words(const std::string& s) {
     std::vector<std::string> out;
     std::istringstream in(s);
@@ -103,6 +110,7 @@ ControlDict readControlDict(const fs::path& file, int dimension) {
     c.timePrecision = d.getInt("timePrecision", 6);
     if (c.timePrecision < 1 || c.timePrecision > 17)
         d.fail("timePrecision", "must be between 1 and 17 significant digits");
+    c.maxDensityError = d.requirePositive("maxDensityError", d.getScalar("maxDensityError", 0.1));
     if (auto functions = d.optionalSubDict("functions")) {
         for (const std::string& name : functions->keys()) {
             Dictionary f = functions->subDict(name);
@@ -226,12 +234,20 @@ std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
     if (keys[0] == "file") {
         const fs::path name = entry.getWord("file");
         const fs::path file = name.is_absolute() ? name : caseDir / name;
-        if (file.extension() == ".vtp") {
-            points = readVtp(file).points;
-            for (auto& p : points)
-                for (int k = dim; k < 3; ++k) p[k] = 0.0;
-        } else {
-            points = readCsvPoints(file, dim);
+        try {
+            if (file.extension() == ".vtp") {
+                points = readVtp(file).points;
+                for (auto& p : points)
+                    for (int k = dim; k < 3; ++k) p[k] = 0.0;
+            } else {
+                points = readCsvPoints(file, dim);
+            }
+        } catch (const InputError& e) {
+            // The particle file's own error (its file and row), and where the case names it.
+            throw InputError(e.file(), e.line(), e.key(),
+                             bareMessage(e) + " (the particle file of '" + entry.prefix() +
+                                 "file' at " + entry.file() + ":" +
+                                 std::to_string(entry.line("file")) + ")");
         }
     } else {
         Dictionary box = entry.subDict(keys[0]);
@@ -245,8 +261,8 @@ std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
             const int layers = box.getInt("layers", cover);
             if (layers < 1) box.fail("layers", "must be at least 1");
             if (layers < cover)
-                warnings.push_back(entry.file() + ":" + std::to_string(box.line("layers")) +
-                                   ": " + std::to_string(layers) +
+                warnings.push_back(entry.file() + ":" + std::to_string(box.line("layers")) + ": " +
+                                   std::to_string(layers) +
                                    " wall layers are thinner than the kernel's support (" +
                                    std::to_string(cover) + " layers): fluid may leak");
             points = boxWalls(min, max, dp, layers, readFaces(box, dim), dim);
@@ -379,10 +395,9 @@ void checkSets(const CaseConfig& c, const fs::path& file) {
             if (f.kind != ParticleKind::fluid) continue;
             for (const Vec3& x : f.positions) {
                 bool inside = false;
-                cells.forEachNear(walls, x, 0.5 * dp,
-                                  [&](std::uint32_t, double, double, double, double) {
-                                      inside = true;
-                                  });
+                cells.forEachNear(
+                    walls, x, 0.5 * dp,
+                    [&](std::uint32_t, double, double, double, double) { inside = true; });
                 if (inside)
                     throw InputError(file.string(), 0, f.name,
                                      "the fluid overlaps the wall set '" + w.name +
@@ -414,11 +429,11 @@ void addWarnings(CaseConfig& c) {
                              " m of fluid: density errors may exceed 1 %");
     const double bound = c.control.maxCo * c.particles.smoothingLength() / c0;
     if (c.control.deltaT > bound)
-        c.warnings.push_back((c.caseDir / "system" / "controlDict.yaml").string() +
-                             ": deltaT = " + std::to_string(c.control.deltaT) +
-                             " s is above the acoustic (CFL) bound " + std::to_string(bound) +
-                             " s" + (c.control.adjustTimeStep ? " (adjustTimeStep lowers it)"
-                                                              : ": the run may blow up"));
+        c.warnings.push_back(
+            (c.caseDir / "system" / "controlDict.yaml").string() +
+            ": deltaT = " + std::to_string(c.control.deltaT) +
+            " s is above the acoustic (CFL) bound " + std::to_string(bound) + " s" +
+            (c.control.adjustTimeStep ? " (adjustTimeStep lowers it)" : ": the run may blow up"));
 }
 } // namespace
 

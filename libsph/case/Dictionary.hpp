@@ -23,6 +23,8 @@ public:
     Dictionary(YAML::Node node, std::string file, std::string prefix);
 
     const std::string& file() const { return file_; }
+    /// The full key of this mapping with a trailing dot ("water.shapes[0]."), "" at the top.
+    const std::string& prefix() const { return prefix_; }
     bool has(const std::string& key) const;
 
     /// A required value; missing or of the wrong type throws InputError.

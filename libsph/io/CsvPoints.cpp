@@ -24,8 +24,13 @@ bool parseNumber(std::string s, double& v) {
 std::vector<std::vector<double>> readCsvTable(const std::filesystem::path& file, int columns,
                                               const std::string& columnNames) {
     const std::string name = file.string();
+    std::error_code ec;
+    if (!std::filesystem::exists(file, ec)) throw InputError(name, 0, "", "file not found");
+    // Not a device or a pipe: /dev/zero would be read forever, a fifo would block.
+    if (!std::filesystem::is_regular_file(file, ec))
+        throw InputError(name, 0, "", "not a regular file");
     std::ifstream in(file);
-    if (!in) throw InputError(name, 0, "", "file not found or not readable");
+    if (!in) throw InputError(name, 0, "", "file not readable");
     std::vector<std::vector<double>> rows;
     std::string row;
     int line = 0;

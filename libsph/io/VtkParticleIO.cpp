@@ -6,10 +6,13 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
+#include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkStringOutputWindow.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
@@ -38,6 +41,19 @@ vtkNew<vtkDoubleArray> vectorArray(const char* name, const std::vector<double>& 
         out[3 * i + 2] = z[i];
     }
     return a;
+}
+
+/// The first error VTK reported, without the object's address: "Error parsing XML in stream at
+/// line 3, column 10, byte index 72: unclosed token".
+std::string firstVtkError(const std::string& text) {
+    const std::size_t at = text.find("ERROR");
+    if (at == std::string::npos) return "";
+    const std::size_t next = text.find('\n', at);
+    if (next == std::string::npos) return text.substr(at);
+    std::string line = text.substr(next + 1, text.find('\n', next + 1) - next - 1);
+    if (const std::size_t colon = line.find("): "); colon != std::string::npos)
+        line = line.substr(colon + 3);
+    return line;
 }
 
 std::vector<double> readScalars(vtkPointData* pd, const char* name, vtkIdType n) {
@@ -126,8 +142,23 @@ VtpParticles readVtp(const std::filesystem::path& file) {
     if (!reader->CanReadFile(name.c_str()))
         throw InputError(name, 0, "", "not a VTK XML PolyData (.vtp) file");
     reader->SetFileName(name.c_str());
+    // VTK prints its own errors (a broken file gives a dozen lines from the XML parser and the
+    // pipeline): catch them, keep them off the log and give one message instead.
+    vtkNew<vtkStringOutputWindow> vtkMessages;
+    const vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
+    vtkOutputWindow::SetInstance(vtkMessages);
+    const vtkLogger::Verbosity verbosity = vtkLogger::GetCurrentVerbosityCutoff();
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
     reader->Update();
+    vtkLogger::SetStderrVerbosity(verbosity);
+    vtkOutputWindow::SetInstance(previous);
     vtkPolyData* poly = reader->GetOutput();
+    const std::string vtkError = firstVtkError(vtkMessages->GetOutput());
+    const bool noPoints = vtkError.find("No Points element") != std::string::npos;
+    if ((!vtkError.empty() && !noPoints) || reader->GetErrorCode() != 0)
+        throw InputError(name, 0, "",
+                         "not a valid VTK XML PolyData (.vtp) file" +
+                             (vtkError.empty() ? std::string() : " (VTK: " + vtkError + ")"));
     if (!poly || !poly->GetPoints() || poly->GetNumberOfPoints() == 0)
         throw InputError(name, 0, "", "the file holds no points");
 
