@@ -26,6 +26,7 @@ add_executable(validationTests
   testDeterminism.cpp
   testStopping.cpp
   testBadInput.cpp
+  testBlowUp.cpp
 )
 target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE

@@ -23,6 +23,21 @@ std::vector<std::string> setNames(const Simulation& sim) {
     return names;
 }
 
+/// The first fluid particle with a value, or the square of its speed or acceleration, that is
+/// not finite (the test statistics() makes); id -1 when there is none.
+std::pair<std::int64_t, Vec3> firstNonFinite(const Simulation& sim) {
+    for (const ParticleSet& s : sim.sets()) {
+        if (s.isWall()) continue;
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
+            const double a2 = s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i];
+            if (!std::isfinite(v2 + a2 + s.rho[i] + s.x[i] + s.y[i] + s.z[i]))
+                return {s.id[i], s.position(i)};
+        }
+    }
+    return {-1, Vec3::Zero()};
+}
+
 fs::path seriesFileOf(const fs::path& caseDir) {
     const fs::path abs = fs::absolute(caseDir).lexically_normal();
     std::string name = abs.filename().string();
@@ -139,6 +154,36 @@ void TimeLoop::executeFunctionObjects(std::size_t step, double time, bool fields
     }
 }
 
+SimulationError TimeLoop::densityErrorTooLarge(double time, std::size_t step) const {
+    // The most compressed fluid particle (statistics() gives only the maximum).
+    const double rho0 = sim_.eos().rho0();
+    double worst = -1.0;
+    std::int64_t id = -1;
+    Vec3 position = Vec3::Zero();
+    for (const ParticleSet& s : sim_.sets()) {
+        if (s.isWall()) continue;
+        for (std::size_t i = 0; i < s.size(); ++i)
+            if (s.rho[i] / rho0 - 1.0 > worst) {
+                worst = s.rho[i] / rho0 - 1.0;
+                id = s.id[i];
+                position = s.position(i);
+            }
+    }
+    const FluidStatistics st = sim_.statistics();
+    std::ostringstream msg;
+    msg << "the density error exceeded maxDensityError = " << control_.maxDensityError
+        << " at time " << time << " s (step " << step << "): particle " << id << " near ("
+        << position.transpose() << ") is compressed by rho/rho0 - 1 = " << worst
+        << " (rho = " << rho0 * (1.0 + worst) << " kg/m^3, |U| max " << st.vMax
+        << " m/s). Likely causes: the time step is too large (lower maxCo or deltaT), or the "
+           "speed of sound c0 = "
+        << sim_.eos().soundSpeed()
+        << " m/s (the stiffness) is too low for this flow: weakly compressible SPH needs c0 of "
+           "about 10 times the largest velocity (10 sqrt(2 g H) for a column of height H). The "
+           "time directories written so far are intact.";
+    return SimulationError(msg.str());
+}
+
 double TimeLoop::nextDeltaT(double time, double previous) {
     double dt = control_.deltaT;
     if (control_.adjustTimeStep) {
@@ -205,14 +250,19 @@ RunSummary TimeLoop::run() {
 
         const FluidStatistics st = sim_.statistics();
         if (!st.finite) {
+            // statistics() flags a velocity or acceleration whose square overflows, but names a
+            // particle only when a value itself is not finite: find it then.
+            const auto [badId, badPosition] =
+                st.badId >= 0 ? std::pair(st.badId, st.badPosition) : firstNonFinite(sim_);
             std::ostringstream msg;
             msg << "the solution blew up at time " << time << " s (step " << step << "): particle "
-                << st.badId << " near (" << st.badPosition.transpose()
+                << badId << " near (" << badPosition.transpose()
                 << ") has a non-finite value. Likely causes: the time step is too large (lower "
                    "maxCo or deltaT) or the stiffness (c0) is too low for this flow. The time "
                    "directories written so far are intact.";
             throw SimulationError(msg.str());
         }
+        if (st.compression > control_.maxDensityError) throw densityErrorTooLarge(time, step);
         std::int64_t goneId = -1;
         Vec3 gonePosition;
         if (const std::size_t gone = sim_.removeEscaped(&goneId, &gonePosition)) {

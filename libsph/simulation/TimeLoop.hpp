@@ -2,6 +2,7 @@
 // The run: time control (adjustable time step, write times), time directories, the series file
 // and the log, over a Simulation.
 
+#include "core/Error.hpp"
 #include "io/SeriesFile.hpp"
 #include "simulation/Simulation.hpp"
 
@@ -38,6 +39,8 @@ private:
     void restoreLatestTime();
     void write(double time);
     double nextDeltaT(double time, double previous);
+    /// The error for a density error beyond maxDensityError, naming the worst particle.
+    SimulationError densityErrorTooLarge(double time, std::size_t step) const;
 
     /// runTimeModifiable: re-read stopAt and endTime when controlDict.yaml has changed.
     void rereadControlDict();
