@@ -10,6 +10,16 @@ endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SPH_BUILD_TESTS "Build the GoogleTest suite" ON)
+# The pair loops are vectorised (omp simd); -march=native lets them use the widest vectors and
+# the gathers of the CPU that builds (AVX2, AVX-512). Turn it off for a binary that must run on
+# another, older CPU.
+option(SPH_NATIVE "Build for this machine's CPU (-march=native)" ON)
+# Sanitizers (bin/sanitizerCheck): a comma-separated list for -fsanitize=, such as
+# address,undefined; undefined behaviour then aborts (no recovery), so a test fails on it.
+set(SPH_SANITIZE "" CACHE STRING "Build everything with -fsanitize=<list> (empty: none)")
+# The libFuzzer target on the case reader (bin/fuzzCheck), with clang: everything is built for
+# coverage (-fsanitize=fuzzer-no-link) and tests/fuzz is added.
+option(SPH_FUZZ "Build the libFuzzer target on the case reader (clang only)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -17,9 +27,30 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(SPH_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native SPH_HAS_MARCH_NATIVE)
+  if(SPH_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
 # GCC 12's libstdc++ raises a false -Wrestrict on std::string concatenation (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-Wno-restrict)
+endif()
+
+if(SPH_SANITIZE)
+  add_compile_options(-fsanitize=${SPH_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SPH_SANITIZE})
+  if(SPH_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
+if(SPH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SPH_FUZZ needs clang (libFuzzer): configure with CXX=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 add_subdirectory(libsph)
@@ -29,4 +60,7 @@ add_subdirectory(bench)
 if(SPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SPH_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

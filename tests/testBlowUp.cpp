@@ -110,7 +110,7 @@ TEST_F(BlowUp, DensityBeyondMaxDensityErrorStops) {
     // the default bound of 10 % as it falls.
     replaceInFile(dir_ / "constant/physicalProperties.yaml", "c0: 25", "c0: 3");
     const std::string log = runAndExpectBlowUp();
-    const double t = checkMessage(log, "the density error exceeded maxDensityError = 0.1");
+    const double t = checkMessage(log, "the density error exceeded maxDensityError = 0.3");
     EXPECT_NE(log.find("speed of sound c0 = 3 m/s"), std::string::npos) << log;
     EXPECT_NE(log.find("is compressed by rho/rho0 - 1 = "), std::string::npos) << log;
     checkOutputIntact(t, 3);

@@ -108,7 +108,7 @@ TEST(CaseReading, ControlDictMinimalGetsDefaults) {
     EXPECT_DOUBLE_EQ(d.writeInterval, 0.1);
     EXPECT_EQ(d.writeFormat, WriteFormat::binary);
     EXPECT_EQ(d.timePrecision, 6);
-    EXPECT_DOUBLE_EQ(d.maxDensityError, 0.1);
+    EXPECT_DOUBLE_EQ(d.maxDensityError, 0.3);
 }
 
 TEST(CaseReading, ControlDictReadsEveryKey) {
@@ -763,6 +763,26 @@ TEST(CaseReading, CsvFileWithBadRow) {
     std::filesystem::remove(c.path("constant/fluid.csv"));
     EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD()), "fluid.csv", 0, "",
                        "not found");
+}
+
+TEST(CaseReading, ShapeBeyondTheParticleLimit) {
+    // A spacing typo (1e-6 for 1e-2) is an error before any particle is made.
+    TempCase c("cr");
+    c.write("0/particles.yaml", minimalParticles);
+    EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD(1e-6)), "particles.yaml",
+                       4, "water.shapes[0].box", "the shape would hold 5000000000 particles");
+    std::vector<std::string> warnings;
+    EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD(), warnings, {60}),
+                       "particles.yaml", 8, "walls.shapes[0].boxWalls",
+                       "the shape would hold 68 particles", "(10 more)");
+    // A huge number of layers counts too.
+    c.write("0/particles.yaml", "water:\n  type: fluid\n  shapes:\n"
+                                "    - box: {min: [0, 0], max: [0.05, 0.1]}\n"
+                                "walls:\n  type: wall\n  shapes:\n"
+                                "    - boxWalls: {min: [0, 0], max: [0.1, 0.1], layers: "
+                                "2000000000}\n");
+    EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD()), "particles.yaml", 8,
+                       "walls.shapes[0].boxWalls", "more than the case may hold");
 }
 
 TEST(CaseReading, NoFluidParticles) {

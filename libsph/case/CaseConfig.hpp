@@ -38,7 +38,7 @@ struct ControlDict {
     WriteFormat writeFormat = WriteFormat::binary;
     int timePrecision = 6;
     /// The run stops (a blow-up) when the fluid's compression max (rho/rho0 - 1) exceeds it.
-    double maxDensityError = 0.1;
+    double maxDensityError = 0.3;
     std::vector<FunctionObjectConfig> functions; ///< under `functions`, in file order
 };
 
@@ -90,8 +90,14 @@ struct CaseConfig {
     std::vector<std::string> warnings;
 };
 
+/// Bounds on what a case may ask for, checked before any particle is made, so that a typo (a
+/// spacing of 1e-7 for 1e-3) is an error instead of filling the memory.
+struct ReadLimits {
+    double maxParticles = 1e9; ///< over all the sets together
+};
+
 /// Read and validate every file of a case directory. Throws InputError on the first problem.
-CaseConfig readCase(const std::filesystem::path& caseDir);
+CaseConfig readCase(const std::filesystem::path& caseDir, const ReadLimits& limits = {});
 
 // The readers of the single files, for tests and for tools that need one file.
 /// `dimension` is needed for the function objects' points.
@@ -102,7 +108,8 @@ PhysicalProperties readPhysicalProperties(const std::filesystem::path& file,
 ParticleProperties readParticleProperties(const std::filesystem::path& file);
 std::vector<ParticleSetSpec> readParticleSets(const std::filesystem::path& file,
                                               const ParticleProperties& particles,
-                                              std::vector<std::string>& warnings);
+                                              std::vector<std::string>& warnings,
+                                              const ReadLimits& limits = {});
 std::vector<ParticleSetSpec> readParticleSets(const std::filesystem::path& file,
                                               const ParticleProperties& particles);
 

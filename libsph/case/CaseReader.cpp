@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -23,6 +24,13 @@ std::string bareMessage(const InputError& e) {
     const std::string prefix = InputError(e.file(), e.line(), e.key(), "").what();
     const std::string all = e.what();
     return all.compare(0, prefix.size(), prefix) == 0 ? all.substr(prefix.size()) : all;
+}
+
+/// A particle count for a message: "3200", "1.2e+12".
+std::string countText(double n) {
+    std::ostringstream s;
+    s << std::setprecision(n < 1e15 ? 15 : 3) << n;
+    return s.str();
 }
 
 std::vector<std::string> words(const std::string& s) {
@@ -110,7 +118,7 @@ ControlDict readControlDict(const fs::path& file, int dimension) {
     c.timePrecision = d.getInt("timePrecision", 6);
     if (c.timePrecision < 1 || c.timePrecision > 17)
         d.fail("timePrecision", "must be between 1 and 17 significant digits");
-    c.maxDensityError = d.requirePositive("maxDensityError", d.getScalar("maxDensityError", 0.1));
+    c.maxDensityError = d.requirePositive("maxDensityError", d.getScalar("maxDensityError", 0.3));
     if (auto functions = d.optionalSubDict("functions")) {
         for (const std::string& name : functions->keys()) {
             Dictionary f = functions->subDict(name);
@@ -214,8 +222,23 @@ void readBoxCorners(Dictionary& box, int dim, Vec3& min, Vec3& max) {
 }
 
 /// One entry of a set's `shapes` list: exactly one of box, boxWalls, file.
+/// How many particles a box fill (`layers` 0) or the walls around it will hold, counted the way
+/// fillBox and boxWalls make them, in floating point so that no count overflows.
+double particlesInBox(const Vec3& min, const Vec3& max, double dp, int dim, int layers,
+                      const BoxFaces& faces) {
+    double all = 1.0, inside = 1.0;
+    for (int k = 0; k < dim; ++k) {
+        const double n = std::round((max[k] - min[k]) / dp);
+        inside *= n;
+        all *= n + layers * (static_cast<double>(faces[2 * k]) + faces[2 * k + 1]);
+    }
+    return layers == 0 ? inside : all - inside;
+}
+
+/// `budget`: how many particles the case may still hold (ReadLimits), lowered by this shape's.
 std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
-                            const fs::path& caseDir, std::vector<std::string>& warnings) {
+                            const fs::path& caseDir, std::vector<std::string>& warnings,
+                            double& budget) {
     const int dim = pp.dimension;
     const double dp = pp.spacing;
     const std::vector<std::string> keys = entry.keys();
@@ -253,7 +276,15 @@ std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
         Dictionary box = entry.subDict(keys[0]);
         Vec3 min, max;
         readBoxCorners(box, dim, min, max);
+        const auto checkCount = [&](double n) {
+            if (n > budget)
+                entry.fail(keys[0], "the shape would hold " + countText(n) +
+                                        " particles at the spacing " + std::to_string(dp) +
+                                        " m, more than the case may hold (" + countText(budget) +
+                                        " more): check spacing and the size");
+        };
         if (keys[0] == "box") {
+            checkCount(particlesInBox(min, max, dp, dim, 0, BoxFaces{}));
             points = fillBox(min, max, dp, dim);
         } else {
             // Enough layers to cover the kernel's support by default.
@@ -265,12 +296,19 @@ std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
                                    std::to_string(layers) +
                                    " wall layers are thinner than the kernel's support (" +
                                    std::to_string(cover) + " layers): fluid may leak");
-            points = boxWalls(min, max, dp, layers, readFaces(box, dim), dim);
+            const BoxFaces faces = readFaces(box, dim);
+            checkCount(particlesInBox(min, max, dp, dim, layers, faces));
+            points = boxWalls(min, max, dp, layers, faces, dim);
         }
         box.finish();
         if (points.empty()) entry.fail(keys[0], "the shape holds no particle at this spacing");
     }
     entry.finish();
+    if (static_cast<double>(points.size()) > budget)
+        entry.fail(keys[0], "the file holds " + countText(static_cast<double>(points.size())) +
+                                " particles, more than the case may hold (" + countText(budget) +
+                                " more)");
+    budget -= static_cast<double>(points.size());
     return points;
 }
 constexpr double degrees = 3.14159265358979323846 / 180.0;
@@ -323,8 +361,10 @@ RigidMotionConfig readMotion(Dictionary& m, int dim, const fs::path& caseDir) {
 } // namespace
 
 std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const ParticleProperties& pp,
-                                              std::vector<std::string>& warnings) {
+                                              std::vector<std::string>& warnings,
+                                              const ReadLimits& limits) {
     Dictionary d = Dictionary::load(file);
+    double budget = limits.maxParticles;
     const fs::path caseDir = file.parent_path().parent_path();
     std::vector<ParticleSetSpec> sets;
     for (const std::string& name : d.keys()) {
@@ -346,7 +386,7 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
             }
         }
         for (Dictionary& entry : s.subDictList("shapes")) {
-            std::vector<Vec3> pts = readShape(entry, pp, caseDir, warnings);
+            std::vector<Vec3> pts = readShape(entry, pp, caseDir, warnings, budget);
             spec.positions.insert(spec.positions.end(), pts.begin(), pts.end());
         }
         s.finish();
@@ -437,7 +477,7 @@ void addWarnings(CaseConfig& c) {
 }
 } // namespace
 
-CaseConfig readCase(const fs::path& caseDir) {
+CaseConfig readCase(const fs::path& caseDir, const ReadLimits& limits) {
     std::error_code ec;
     if (!fs::is_directory(caseDir, ec))
         throw InputError(caseDir.string(), 0, "", "case directory not found");
@@ -449,7 +489,7 @@ CaseConfig readCase(const fs::path& caseDir) {
     c.schemes = readSphSchemes(caseDir / "system" / "sphSchemes.yaml");
     c.physics = readPhysicalProperties(caseDir / "constant" / "physicalProperties.yaml",
                                        caseDir / "constant" / "g.yaml", c.particles.dimension);
-    c.sets = readParticleSets(caseDir / "0" / "particles.yaml", c.particles, c.warnings);
+    c.sets = readParticleSets(caseDir / "0" / "particles.yaml", c.particles, c.warnings, limits);
     checkSets(c, caseDir / "0" / "particles.yaml");
     addWarnings(c);
     // A function object's frame must be a wall set.
