@@ -27,6 +27,9 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# sqrt without errno (sphFoam never reads errno): otherwise every sqrt carries a branch to the
+# library call, and the pair loops cannot be vectorised.
+add_compile_options(-fno-math-errno)
 if(SPH_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native SPH_HAS_MARCH_NATIVE)
@@ -44,6 +47,11 @@ if(SPH_SANITIZE)
   add_link_options(-fsanitize=${SPH_SANITIZE})
   if(SPH_SANITIZE MATCHES "undefined")
     add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+  # GCC 12 with -fsanitize=address warns falsely that std::regex's and std::function's
+  # internals may be used uninitialized (in libstdc++'s headers).
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
   endif()
 endif()
 if(SPH_FUZZ)
