@@ -639,6 +639,43 @@ TEST(CaseReading, SupportRadiusNotAboveSpacing) {
                        "particleProperties.yaml", 4, "supportRadiusRatio", "not both");
 }
 
+// Found by the fuzzer (tests/fuzz): supportRadiusRatio 1e300 made the default wall layers an
+// int out of range (undefined behaviour); a step count beyond size_t would have been the same.
+TEST(CaseReading, SupportRadiusAtMostTenSpacings) {
+    TempCase c("cr");
+    for (const char* ratio : {"1e300", "10.5"}) {
+        c.write("constant/particleProperties.yaml",
+                std::string("dimension: 2\nspacing: 0.01\nsupportRadiusRatio: ") + ratio + "\n");
+        EXPECT_INPUT_ERROR(readParticleProperties(c.path("constant/particleProperties.yaml")),
+                           "particleProperties.yaml", 3, "supportRadiusRatio",
+                           "must be at most 10 spacings");
+    }
+    c.write("constant/particleProperties.yaml",
+            "dimension: 2\nspacing: 1e-300\nsupportRadius: 1e300\n");
+    EXPECT_INPUT_ERROR(readParticleProperties(c.path("constant/particleProperties.yaml")),
+                       "particleProperties.yaml", 3, "supportRadius",
+                       "must be at most 10 spacings");
+    c.write("constant/particleProperties.yaml",
+            "dimension: 2\nspacing: 0.01\nsupportRadius: 0.1\n");
+    EXPECT_DOUBLE_EQ(
+        readParticleProperties(c.path("constant/particleProperties.yaml")).supportRadius, 0.1);
+}
+
+TEST(CaseReading, StepWriteIntervalWithinRange) {
+    TempCase c("cr");
+    c.write("system/controlDict.yaml",
+            "endTime: 1\ndeltaT: 1.0e-4\nwriteControl: timeStep\nwriteInterval: 1e300\n");
+    EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml")), "controlDict.yaml", 4,
+                       "writeInterval", "at most 1e15");
+    c.write("system/controlDict.yaml", std::string(minimalControlDict) +
+                                           "functions:\n"
+                                           "  i:\n"
+                                           "    type: integrals\n"
+                                           "    writeInterval: 1e20\n");
+    EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml")), "controlDict.yaml", 7,
+                       "functions.i.writeInterval", "at most 1e15");
+}
+
 TEST(CaseReading, EndTimeBeforeStartTime) {
     TempCase c("cr");
     c.write("system/controlDict.yaml", "startTime: 2\n"

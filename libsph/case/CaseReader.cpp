@@ -19,6 +19,11 @@ namespace sph {
 namespace fs = std::filesystem;
 
 namespace {
+constexpr double maxSupportRatio = 10.0;
+/// The most steps a writeInterval with writeControl timeStep may count (it is used as an
+/// integer).
+constexpr double maxStepInterval = 1e15;
+
 /// What an InputError says without its "file:line: 'key': " prefix.
 std::string bareMessage(const InputError& e) {
     const std::string prefix = InputError(e.file(), e.line(), e.key(), "").what();
@@ -55,8 +60,9 @@ FunctionObjectConfig readFunctionObject(const std::string& name, Dictionary& d, 
     if (c.writeControl != FunctionObjectConfig::Control::writeTime) {
         c.writeInterval = d.requirePositive("writeInterval", d.getScalar("writeInterval", 1.0));
         if (c.writeControl == FunctionObjectConfig::Control::timeStep &&
-            c.writeInterval != std::floor(c.writeInterval))
-            d.fail("writeInterval", "must be a whole number of steps with writeControl timeStep");
+            (c.writeInterval != std::floor(c.writeInterval) || c.writeInterval > maxStepInterval))
+            d.fail("writeInterval", "must be a whole number of steps, at most 1e15, with "
+                                    "writeControl timeStep");
     }
     if (type == "probes") {
         ProbesConfig p;
@@ -110,8 +116,10 @@ ControlDict readControlDict(const fs::path& file, int dimension) {
                      : wc == "runTime" ? WriteControl::runTime
                                        : WriteControl::adjustableRunTime;
     c.writeInterval = d.requirePositive("writeInterval", d.getScalar("writeInterval"));
-    if (c.writeControl == WriteControl::timeStep && c.writeInterval != std::floor(c.writeInterval))
-        d.fail("writeInterval", "must be a whole number of steps with writeControl timeStep");
+    if (c.writeControl == WriteControl::timeStep &&
+        (c.writeInterval != std::floor(c.writeInterval) || c.writeInterval > maxStepInterval))
+        d.fail("writeInterval",
+               "must be a whole number of steps, at most 1e15, with writeControl timeStep");
     c.writeFormat = d.getChoice("writeFormat", {"ascii", "binary"}, "binary") == "ascii"
                         ? WriteFormat::ascii
                         : WriteFormat::binary;
@@ -163,6 +171,12 @@ ParticleProperties readParticleProperties(const fs::path& file) {
         if (!(ratio > 1.0)) d.fail("supportRadiusRatio", "must be larger than 1");
         p.supportRadius = ratio * p.spacing;
     }
+    // A wider support is a typo, not a kernel (about 300 neighbours in 2D, 4000 in 3D), and the
+    // wall layers it asks for are counted in integers.
+    if (!(p.supportRadius <= maxSupportRatio * p.spacing))
+        d.fail(d.has("supportRadius") ? "supportRadius" : "supportRadiusRatio",
+               "must be at most " + std::to_string(static_cast<int>(maxSupportRatio)) +
+                   " spacings");
     if (auto dom = d.optionalSubDict("domain")) {
         p.domainMin = dom->getVector("min", p.dimension);
         p.domainMax = dom->getVector("max", p.dimension);

@@ -279,10 +279,9 @@ RunSummary TimeLoop::run() {
                              control_.stopAt == StopAt::noWriteNow;
         const bool writeBeforeStop = signal != 0 || control_.stopAt == StopAt::writeNow;
 
-        const bool writeNow =
-            control_.writeControl == WriteControl::timeStep
-                ? stepsSinceWrite_ >= static_cast<std::size_t>(control_.writeInterval)
-                : time >= nextWriteTime_ - eps;
+        const bool writeNow = control_.writeControl == WriteControl::timeStep
+                                  ? static_cast<double>(stepsSinceWrite_) >= control_.writeInterval
+                                  : time >= nextWriteTime_ - eps;
         const bool last = time >= control_.endTime - eps;
         const bool writing = writeNow || last || (stopNow && writeBeforeStop);
         if (writing) {
