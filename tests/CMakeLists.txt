@@ -27,6 +27,7 @@ add_executable(validationTests
   testStopping.cpp
   testBadInput.cpp
   testBlowUp.cpp
+  testFaults.cpp
 )
 target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE
