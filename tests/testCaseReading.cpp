@@ -639,8 +639,9 @@ TEST(CaseReading, SupportRadiusNotAboveSpacing) {
                        "particleProperties.yaml", 4, "supportRadiusRatio", "not both");
 }
 
-// Found by the fuzzer (tests/fuzz): supportRadiusRatio 1e300 made the default wall layers an
-// int out of range (undefined behaviour); a step count beyond size_t would have been the same.
+// Found through the fuzz target (tests/fuzz, an input replayed under UBSan): supportRadiusRatio
+// 1e300 made the default wall layer count an int out of range (undefined behaviour); a step
+// count beyond size_t would have been the same.
 TEST(CaseReading, SupportRadiusAtMostTenSpacings) {
     TempCase c("cr");
     for (const char* ratio : {"1e300", "10.5"}) {
@@ -800,6 +801,21 @@ TEST(CaseReading, CsvFileWithBadRow) {
     std::filesystem::remove(c.path("constant/fluid.csv"));
     EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD()), "fluid.csv", 0, "",
                        "not found");
+
+    // Not a regular file: /dev/zero was read forever, a directory read as no rows.
+    c.write("0/particles.yaml", "water:\n"
+                                "  type: fluid\n"
+                                "  shapes:\n"
+                                "    - file: /dev/zero\n");
+    EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD()), "/dev/zero", 0, "",
+                       "not a regular file", "(the particle file of 'water.shapes[0].file' at ",
+                       "particles.yaml:4)");
+    c.write("0/particles.yaml", "water:\n"
+                                "  type: fluid\n"
+                                "  shapes:\n"
+                                "    - file: constant\n");
+    EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD()), "constant", 0, "",
+                       "not a regular file");
 }
 
 TEST(CaseReading, ShapeBeyondTheParticleLimit) {
