@@ -15,7 +15,9 @@ add_library(sph
   io/VtkParticleIO.cpp
   kernels/Kernels.cpp
   motion/RigidMotion.cpp
+  neighbors/CellGrid.cpp
   neighbors/CellList.cpp
+  neighbors/NeighbourList.cpp
   particles/ParticleSet.cpp
   physics/EquationOfState.cpp
   physics/FluidEquations.cpp

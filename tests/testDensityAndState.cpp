@@ -41,12 +41,11 @@ TEST_P(LatticeDensity, InteriorParticleHasRestDensity) {
 
     CellList cells;
     cells.sortAndBuild(s, h, dim);
-    NeighbourRanges ranges;
-    ranges.build(cells, cells);
+    NeighbourLists lists;
+    lists.build(s, {&cells}, h);
     const Kernel kernel = makeKernel(name, dim, h);
-    sumDensity(
-        s, {Interaction{s, Neighbourhood(s, cells, s, ranges, h), nullptr, nullptr, nullptr, true}},
-        kernel);
+    sumDensity(s, {Interaction{s, Neighbourhood(s, s, lists, 0), nullptr, nullptr, nullptr, true}},
+               kernel);
     const auto it = std::find(s.id.begin(), s.id.end(), centre);
     ASSERT_NE(it, s.id.end());
     EXPECT_NEAR(s.rho[it - s.id.begin()] / rho0, 1.0, tolerance);

@@ -6,8 +6,10 @@
 #include "case/CaseConfig.hpp"
 #include "functionObjects/SurfaceElevation.hpp"
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <limits>
 #include <numbers>
 
 using namespace sph;
@@ -29,39 +31,49 @@ TEST(FreeSloshing, FirstModePeriodAgainstLinearTheory) {
         eta.push_back(
             SurfaceElevation::height(sim.fieldView(0), Vec3(0.05, 0.0, 0.0), Vec3(0.0, 1.0, 0.0)));
     }
-    // Upward zero crossings of the gauge about a straight line fitted to it after the first
-    // quarter period: the mean level drifts down slowly as the particles settle, and a crossing
-    // of a fixed mean would be biased by that drift.
-    double n = 0, st = 0, se = 0, stt = 0, ste = 0;
-    for (std::size_t i = 0; i < t.size(); ++i) {
-        if (t[i] <= 0.25) continue;
-        n += 1;
-        st += t[i];
-        se += eta[i];
-        stt += t[i] * t[i];
-        ste += t[i] * eta[i];
+    // The period of a damped sine fitted to the gauge after the first quarter period,
+    // eta = a + b t + exp(-lambda t) (C cos wt + S sin wt): linear least squares in a, b, C, S
+    // for each (w, lambda) of a fine grid, the best fit kept. The line a + b t takes the slow
+    // drift of the mean level as the particles settle. Every sample counts, so the estimate
+    // does not hinge on a few zero crossings of the late, small (3 mm) oscillation, which the
+    // gauge's particle-scale noise moves by several percent of a period.
+    double bestResidual = std::numeric_limits<double>::max(), bestW = 0.0;
+    for (int iw = 0; iw <= 600; ++iw) {
+        const double ww = w * (0.85 + 0.3 * iw / 600.0);
+        for (int il = 0; il <= 80; ++il) {
+            const double lambda = 2.0 * il / 80.0;
+            Eigen::Matrix4d normal = Eigen::Matrix4d::Zero();
+            Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
+            double ee = 0.0;
+            for (std::size_t i = 0; i < t.size(); ++i) {
+                if (t[i] <= 0.25) continue;
+                const double env = std::exp(-lambda * t[i]);
+                const Eigen::Vector4d basis(1.0, t[i], env * std::cos(ww * t[i]),
+                                            env * std::sin(ww * t[i]));
+                normal += basis * basis.transpose();
+                rhs += basis * eta[i];
+                ee += eta[i] * eta[i];
+            }
+            const Eigen::Vector4d c = normal.ldlt().solve(rhs);
+            const double residual = ee - c.dot(rhs); // |A c - eta|^2 at the optimum
+            if (residual < bestResidual) {
+                bestResidual = residual;
+                bestW = ww;
+            }
+        }
     }
-    const double slope = (n * ste - st * se) / (n * stt - st * st);
-    const double offset = (se - slope * st) / n;
-    std::vector<double> crossings;
-    for (std::size_t i = 0; i + 1 < t.size(); ++i) {
-        const double a = eta[i] - (offset + slope * t[i]);
-        const double b = eta[i + 1] - (offset + slope * t[i + 1]);
-        if (t[i] > 0.25 && a < 0.0 && b >= 0.0)
-            crossings.push_back(t[i] - a * (t[i + 1] - t[i]) / (b - a));
-    }
-    ASSERT_GE(crossings.size(), 2u) << "the surface must oscillate";
-    const double measured = (crossings.back() - crossings.front()) / (crossings.size() - 1);
+    ASSERT_GT(bestW, 0.0) << "the surface must oscillate";
+    const double measured = 2.0 * std::numbers::pi / bestW;
     const double error = measured / period - 1.0;
     std::cout << "free sloshing: period " << measured << " s, linear theory " << period << " s ("
-              << 100 * error << " %), from " << crossings.size() << " crossings\n";
+              << 100 * error << " %), damped-sine fit over 0.25 .. 4 s\n";
     // The amplitude (kA = 0.08) shifts the period by (kA)^2 terms, under 0.1 %, and the depth is
     // known to dp/2, 0.7 % of the period. What is left is sphFoam's own free-surface error: the
     // surface layer, one support radius thick, lacks neighbours in the density sum and carries
-    // no pressure (the seed's clamp), which makes the mode fast. Measured here: see the output;
-    // a damped-sine fit to validation/Allrun's gauge says -4.3 % (dp = 0.01 m), -3.3 % at
-    // dp = 0.005 m. This tolerance characterises that known error, so that it cannot grow
-    // unnoticed; it is not the 1-2 % a corrected free surface should reach.
+    // no pressure (the seed's clamp), which makes the mode fast. Measured here: see the output
+    // (-2.1 %); the same fit to validation/Allrun's gauge (the solver's own time steps) says
+    // -3.9 % (dp = 0.01 m), -3.3 % at dp = 0.005 m. This tolerance characterises that known error,
+    // so that it cannot grow unnoticed; it is not the 1-2 % a corrected free surface should reach.
     EXPECT_LT(error, 0.0) << "the known error makes the mode fast";
     EXPECT_GT(error, -0.06);
 }

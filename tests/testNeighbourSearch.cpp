@@ -2,6 +2,7 @@
 // points, in 2D and 3D, between two different sets, with points far outside the initial box.
 
 #include "neighbors/CellList.hpp"
+#include "neighbors/NeighbourList.hpp"
 
 #include <gtest/gtest.h>
 #include <map>
@@ -38,13 +39,22 @@ PairSet bruteForce(const ParticleSet& q, const ParticleSet& t, double h) {
     return pairs;
 }
 
+// Both sets binned on one grid, as the solver does, with cells of h/2 (searched 2 cells out).
 PairSet cellList(ParticleSet& q, ParticleSet& t, double h, int dim) {
+    Vec3 lo = Vec3::Constant(1e30), hi = -lo;
+    for (const ParticleSet* s : {&q, &t})
+        for (std::size_t i = 0; i < s->size(); ++i) {
+            lo = lo.cwiseMin(s->position(i));
+            hi = hi.cwiseMax(s->position(i));
+        }
+    // Few cells allowed: the points far outside make the grid coarsen, which must stay exact.
+    const CellGrid grid(lo, hi, 0.5 * h, dim, 20000);
     CellList qc, tc;
-    qc.sortAndBuild(q, h, dim);
-    tc.sortAndBuild(t, h, dim);
-    NeighbourRanges ranges;
-    ranges.build(qc, tc);
-    const Neighbourhood nb(q, qc, t, ranges, h);
+    qc.sortAndBuild(q, grid);
+    tc.build(t, grid);
+    NeighbourLists lists;
+    lists.build(q, {&tc}, h);
+    const Neighbourhood nb(q, t, lists, 0);
     PairSet pairs;
     for (std::size_t i = 0; i < q.size(); ++i)
         nb.forEach(i, [&](std::uint32_t j, double dx, double dy, double dz, double r) {
@@ -86,9 +96,15 @@ TEST_P(NeighbourSearch, SortingKeepsEveryParticleAndItsFields) {
     c.sortAndBuild(a, 0.05, dim);
     ASSERT_EQ(a.size(), before.size());
     for (std::size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a.position(i), before.at(a.id[i]));
-    // Sorted: cell keys ascend along the arrays.
-    for (std::size_t i = 1; i < a.size(); ++i)
-        EXPECT_LE(c.keyOf(a.x[i - 1], a.y[i - 1], a.z[i - 1]), c.keyOf(a.x[i], a.y[i], a.z[i]));
+    // Sorted: cell numbers ascend along the arrays, ids within a cell, and the binned order is
+    // the memory order.
+    const CellGrid& g = c.grid();
+    for (std::size_t i = 1; i < a.size(); ++i) {
+        const auto prev = g.indexOf(a.x[i - 1], a.y[i - 1], a.z[i - 1]);
+        const auto cell = g.indexOf(a.x[i], a.y[i], a.z[i]);
+        EXPECT_TRUE(prev < cell || (prev == cell && a.id[i - 1] < a.id[i])) << i;
+    }
+    for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(c.order()[k], k);
 }
 
 TEST_P(NeighbourSearch, PointQueriesMatchBruteForce) {

@@ -1,5 +1,7 @@
 #include "boundary/AdamiWall.hpp"
 
+#include <cmath>
+
 namespace sph {
 
 void extrapolateWallState(ParticleSet& wall, const std::vector<Interaction>& fluids,
@@ -13,20 +15,26 @@ void extrapolateWallState(ParticleSet& wall, const std::vector<Interaction>& flu
                 double sumRx = 0.0, sumRy = 0.0, sumRz = 0.0; // sum_f rho_f r_wf W_wf
                 double sumVx = 0.0, sumVy = 0.0, sumVz = 0.0; // sum_f v_f W_wf
                 for (const Interaction& t : fluids) {
-                    const ParticleSet& f = t.target;
-                    t.neighbours.forEach(
-                        w, [&](std::uint32_t j, double dx, double dy, double dz, double r) {
-                            const double Wwf = W.W(r);
-                            sumW += Wwf;
-                            sumPW += f.p[j] * Wwf;
-                            const double rhoW = f.rho[j] * Wwf;
-                            sumRx += rhoW * dx;
-                            sumRy += rhoW * dy;
-                            sumRz += rhoW * dz;
-                            sumVx += f.vx[j] * Wwf;
-                            sumVy += f.vy[j] * Wwf;
-                            sumVz += f.vz[j] * Wwf;
-                        });
+                    const double *p = t.target.p.data(), *rho = t.target.rho.data();
+                    const double *vx = t.target.vx.data(), *vy = t.target.vy.data(),
+                                 *vz = t.target.vz.data();
+                    const NeighbourRange nb = t.neighbours.of(w);
+                    // Not `omp simd`: a wall particle has few fluid neighbours (none, for
+                    // most), and eight vector sums cost more to set up than they save.
+                    for (std::size_t k = 0; k < nb.n; ++k) {
+                        const std::uint32_t j = nb.j[k];
+                        const double dx = nb.dx(j), dy = nb.dy(j), dz = nb.dz(j);
+                        const double Wwf = W.W(std::sqrt(dx * dx + dy * dy + dz * dz));
+                        sumW += Wwf;
+                        sumPW += p[j] * Wwf;
+                        const double rhoW = rho[j] * Wwf;
+                        sumRx += rhoW * dx;
+                        sumRy += rhoW * dy;
+                        sumRz += rhoW * dz;
+                        sumVx += vx[j] * Wwf;
+                        sumVy += vy[j] * Wwf;
+                        sumVz += vz[j] * Wwf;
+                    }
                 }
                 if (sumW > 0.0) {
                     // eq. 27, with (g - a_w): the wall's own acceleration a_w is stored in ax.

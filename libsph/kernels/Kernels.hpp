@@ -3,6 +3,7 @@
 // r >= h. Each kernel gives W(r) and F(r) = (1/r) dW/dr, so that grad_i W_ij = F(r_ij) x_ij with
 // x_ij = x_i - x_j. The constants are precomputed once per run.
 
+#include <algorithm>
 #include <numbers>
 #include <string>
 #include <variant>
@@ -17,27 +18,30 @@ public:
         sigma_ = dim == 1   ? 4.0 / (3.0 * h)
                  : dim == 2 ? 40.0 / (7.0 * pi * h * h)
                             : 8.0 / (pi * h * h * h);
+        c_ = sigma_ * invH_ * invH_;
     }
     static constexpr const char* typeName = "cubicSpline";
     double supportRadius() const { return h_; }
 
+    // Written without branches (max and select), so that pair loops vectorise:
+    // W = sigma (2 max(0, 1 - q)^3 - 8 max(0, 1/2 - q)^3) is the piecewise form above.
     double W(double r) const {
         const double q = r * invH_;
-        if (q <= 0.5) return sigma_ * (6.0 * (q * q * q - q * q) + 1.0);
-        if (q < 1.0) return sigma_ * 2.0 * (1.0 - q) * (1.0 - q) * (1.0 - q);
-        return 0.0;
+        const double a = std::max(0.0, 1.0 - q), b = std::max(0.0, 0.5 - q);
+        return sigma_ * (2.0 * a * a * a - 8.0 * b * b * b);
     }
-    /// (1/r) dW/dr = sigma/h^2 * (1/q) dW/dq, the 1/q cancelled by hand so r = 0 is safe.
+    /// (1/r) dW/dr = sigma/h^2 * (1/q) dW/dq, the 1/q cancelled by hand on the inner piece so
+    /// that r = 0 is safe: 6 (3q - 2) for q <= 1/2, -6 (1 - q)^2 / q up to q = 1, then 0.
     double F(double r) const {
         const double q = r * invH_;
-        const double c = sigma_ * invH_ * invH_;
-        if (q <= 0.5) return c * 6.0 * (3.0 * q - 2.0);
-        if (q < 1.0) return -c * 6.0 * (1.0 - q) * (1.0 - q) / q;
-        return 0.0;
+        const double a = std::max(0.0, 1.0 - q);
+        const double inner = 6.0 * (3.0 * q - 2.0);
+        const double outer = -6.0 * a * a / std::max(q, 0.25);
+        return c_ * (q <= 0.5 ? inner : outer);
     }
 
 private:
-    double h_, invH_, sigma_;
+    double h_, invH_, sigma_, c_;
 };
 
 /// Wendland C2: W = sigma_d (1 - q)^4 (1 + 4q) in 2D and 3D, sigma_d (1 - q)^3 (1 + 3q) in 1D.
@@ -52,21 +56,19 @@ public:
     static constexpr const char* typeName = "wendlandC2";
     double supportRadius() const { return h_; }
 
+    // Written without branches on r (u = max(0, 1 - q)), so that pair loops vectorise.
     double W(double r) const {
         const double q = r * invH_;
-        if (q >= 1.0) return 0.0;
-        const double u = 1.0 - q;
-        if (dim_ == 1) return sigma_ * u * u * u * (1.0 + 3.0 * q);
-        return sigma_ * u * u * u * u * (1.0 + 4.0 * q);
+        const double u = std::max(0.0, 1.0 - q);
+        const double u3 = u * u * u;
+        return sigma_ * u3 * (dim_ == 1 ? 1.0 + 3.0 * q : u * (1.0 + 4.0 * q));
     }
     /// (1/r) dW/dr: -20 (1 - q)^3 sigma/h^2 in 2D/3D, -12 (1 - q)^2 sigma/h^2 in 1D.
     double F(double r) const {
         const double q = r * invH_;
-        if (q >= 1.0) return 0.0;
-        const double u = 1.0 - q;
+        const double u = std::max(0.0, 1.0 - q);
         const double c = sigma_ * invH_ * invH_;
-        if (dim_ == 1) return -12.0 * c * u * u;
-        return -20.0 * c * u * u * u;
+        return dim_ == 1 ? -12.0 * c * u * u : -20.0 * c * u * u * u;
     }
 
 private:

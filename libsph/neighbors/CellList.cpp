@@ -1,112 +1,62 @@
 #include "neighbors/CellList.hpp"
 
-#include <algorithm>
+#include <limits>
 
 namespace sph {
 
-std::uint64_t CellList::packKey(std::int64_t cx, std::int64_t cy, std::int64_t cz) {
-    auto axis = [](std::int64_t c) {
-        const std::int64_t max = (std::int64_t{1} << bitsPerAxis) - 1;
-        return static_cast<std::uint64_t>(std::clamp<std::int64_t>(c + axisOffset, 0, max));
-    };
-    return (axis(cz) << (2 * bitsPerAxis)) | (axis(cy) << bitsPerAxis) | axis(cx);
-}
-
-std::uint64_t CellList::keyOf(double px, double py, double pz) const {
-    const auto c = cellOfPoint(px, py, pz);
-    return packKey(c[0], c[1], c[2]);
-}
-
-std::array<std::int64_t, 3> CellList::cellOfPoint(double px, double py, double pz) const {
-    auto cell = [this](double v) -> std::int64_t {
-        const double c = std::floor(v * invCellSize_);
-        // Out-of-range (or NaN) coordinates land in an edge cell instead of overflowing.
-        const double lim = static_cast<double>(axisOffset);
-        if (!(c > -lim)) return -axisOffset;
-        if (!(c < lim)) return axisOffset - 1;
-        return static_cast<std::int64_t>(c);
-    };
-    return {cell(px), dim_ >= 2 ? cell(py) : 0, dim_ >= 3 ? cell(pz) : 0};
-}
-
-std::pair<std::uint32_t, std::uint32_t> CellList::rowRange(std::int64_t cx, std::int64_t cy,
-                                                           std::int64_t cz) const {
-    const auto first =
-        std::lower_bound(cellKeys_.begin(), cellKeys_.end(), packKey(cx - 1, cy, cz));
-    const auto last = std::upper_bound(first, cellKeys_.end(), packKey(cx + 1, cy, cz));
-    return {cellStart_[first - cellKeys_.begin()], cellStart_[last - cellKeys_.begin()]};
-}
-
-void CellList::computeKeys(const ParticleSet& set) {
+void CellList::build(const ParticleSet& set, const CellGrid& grid) {
+    grid_ = grid;
     const std::size_t n = set.size();
-    keys_.resize(n);
+    const std::size_t nCells = grid.nCells();
+    cellOf_.resize(n);
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) keys_[i] = keyOf(set.x[i], set.y[i], set.z[i]);
+    for (std::size_t i = 0; i < n; ++i) cellOf_[i] = grid.indexOf(set.x[i], set.y[i], set.z[i]);
+
+    // Counting sort: count each cell's particles and turn the counts into cell ends.
+    cellStart_.assign(nCells + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) ++cellStart_[cellOf_[i] + 1];
+    for (std::size_t c = 0; c < nCells; ++c) cellStart_[c + 1] += cellStart_[c];
+    order_.resize(n);
+    // cellStart_[c + 1] is the end of cell c: fill each cell downwards from it, after which
+    // cellStart_[c + 1] is the start of cell c; shift by one so that cellStart_[c] is.
+    for (std::size_t i = n; i-- > 0;)
+        order_[--cellStart_[cellOf_[i] + 1]] = static_cast<std::uint32_t>(i);
+    for (std::size_t c = 0; c < nCells; ++c) cellStart_[c] = cellStart_[c + 1];
+    cellStart_[nCells] = static_cast<std::uint32_t>(n);
+    // Within a cell, by id: an insertion sort, linear when memory is already in cell order.
+    const std::int64_t* id = set.id.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t c = 0; c < nCells; ++c) {
+        const std::uint32_t b = cellStart_[c], e = cellStart_[c + 1];
+        for (std::uint32_t k = b + 1; k < e; ++k) {
+            const std::uint32_t v = order_[k];
+            std::uint32_t m = k;
+            for (; m > b && id[order_[m - 1]] > id[v]; --m) order_[m] = order_[m - 1];
+            order_[m] = v;
+        }
+    }
+    binned_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t i = order_[k];
+        binned_[k] = {set.x[i], set.y[i], set.z[i], i};
+    }
+}
+
+void CellList::sortAndBuild(ParticleSet& set, const CellGrid& grid) {
+    build(set, grid);
+    set.permute(order_, scratch_, idScratch_);
+    build(set, grid);
 }
 
 void CellList::sortAndBuild(ParticleSet& set, double cellSize, int dim) {
-    cellSize_ = cellSize;
-    invCellSize_ = 1.0 / cellSize;
-    dim_ = dim;
-    computeKeys(set);
-    const std::size_t n = set.size();
-    if (!std::is_sorted(keys_.begin(), keys_.end())) {
-        // (key, old index) pairs: equal keys keep their old order, so the sort is deterministic.
-        sortBuffer_.resize(n);
-        for (std::size_t i = 0; i < n; ++i)
-            sortBuffer_[i] = {keys_[i], static_cast<std::uint32_t>(i)};
-        std::sort(sortBuffer_.begin(), sortBuffer_.end());
-        order_.resize(n);
-        for (std::size_t k = 0; k < n; ++k) {
-            order_[k] = sortBuffer_[k].second;
-            keys_[k] = sortBuffer_[k].first;
-        }
-        set.permute(order_, scratch_, idScratch_);
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        lo = lo.cwiseMin(set.position(i));
+        hi = hi.cwiseMax(set.position(i));
     }
-    indexCells();
-}
-
-void CellList::indexCells() {
-    const std::size_t n = keys_.size();
-    cellKeys_.clear();
-    cellStart_.clear();
-    cellOf_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        if (i == 0 || keys_[i] != keys_[i - 1]) {
-            cellKeys_.push_back(keys_[i]);
-            cellStart_.push_back(static_cast<std::uint32_t>(i));
-        }
-        cellOf_[i] = static_cast<std::uint32_t>(cellKeys_.size() - 1);
-    }
-    cellStart_.push_back(static_cast<std::uint32_t>(n));
-}
-
-void NeighbourRanges::build(const CellList& query, const CellList& target) {
-    const int dim = query.dim();
-    rows_ = dim == 1 ? 1 : dim == 2 ? 3 : 9;
-    const std::size_t nCells = query.nCells();
-    begin_.resize(nCells * rows_);
-    end_.resize(nCells * rows_);
-    const std::uint64_t mask = (std::uint64_t{1} << CellList::bitsPerAxis) - 1;
-    const int dyMax = dim >= 2 ? 1 : 0, dzMax = dim >= 3 ? 1 : 0;
-
-#pragma omp parallel for schedule(static)
-    for (std::size_t c = 0; c < nCells; ++c) {
-        const std::uint64_t key = query.cellKeys()[c];
-        const auto cx = static_cast<std::int64_t>(key & mask) - CellList::axisOffset;
-        const auto cy =
-            static_cast<std::int64_t>((key >> CellList::bitsPerAxis) & mask) - CellList::axisOffset;
-        const auto cz = static_cast<std::int64_t>((key >> (2 * CellList::bitsPerAxis)) & mask) -
-                        CellList::axisOffset;
-        int row = 0;
-        for (int dz = -dzMax; dz <= dzMax; ++dz) {
-            for (int dy = -dyMax; dy <= dyMax; ++dy, ++row) {
-                const auto [b, e] = target.rowRange(cx, cy + dy, cz + dz);
-                begin_[c * rows_ + row] = b;
-                end_[c * rows_ + row] = e;
-            }
-        }
-    }
+    if (set.empty()) lo = hi = Vec3::Zero();
+    sortAndBuild(set, CellGrid(lo, hi, cellSize, dim, 4 * set.size() + 1024));
 }
 
 } // namespace sph

@@ -2,20 +2,32 @@
 
 #include "physics/SphTerms.hpp"
 
+#include <cmath>
+
 namespace sph {
+
+// The pair loops below are written out over each particle's neighbour range with
+// `omp simd reduction`, so that the compiler vectorises them (gathering the neighbours'
+// fields). The vector lanes' partial sums are added in a fixed order: the result depends on
+// the build, never on the number of threads.
 
 void sumDensity(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel) {
     std::visit(
-        [&](const auto& W) {
+        [&](const auto& kernelRef) {
+            const auto W = kernelRef; // a local copy: its constants stay in registers
             const std::size_t n = fluid.size();
 #pragma omp parallel for schedule(static)
             for (std::size_t i = 0; i < n; ++i) {
                 double rho = 0.0;
                 for (const Interaction& t : with) {
                     const double* m = t.target.mass.data();
-                    t.neighbours.forEach(i, [&](std::uint32_t j, double, double, double, double r) {
-                        rho += densityTerm(m[j], W.W(r));
-                    });
+                    const NeighbourRange nb = t.neighbours.of(i);
+#pragma omp simd reduction(+ : rho)
+                    for (std::size_t k = 0; k < nb.n; ++k) {
+                        const std::uint32_t j = nb.j[k];
+                        const double dx = nb.dx(j), dy = nb.dy(j), dz = nb.dz(j);
+                        rho += densityTerm(m[j], W.W(std::sqrt(dx * dx + dy * dy + dz * dz)));
+                    }
                 }
                 fluid.rho[i] = rho;
             }
@@ -32,37 +44,45 @@ void applyEquationOfState(ParticleSet& fluid, const EquationOfState& eos) {
 void computeAcceleration(ParticleSet& fluid, const std::vector<Interaction>& with,
                          const Kernel& kernel, const ViscosityModel& viscosity, const Vec3& g) {
     std::visit(
-        [&](const auto& W) {
-            const std::size_t n = fluid.size();
+        [&](const auto& kernelRef) {
+            viscosity.visit([&](const auto& viscousFactor) {
+                const auto W = kernelRef; // local copies: their constants stay in registers
+                const auto K = viscousFactor;
+                const std::size_t n = fluid.size();
 #pragma omp parallel for schedule(static)
-            for (std::size_t i = 0; i < n; ++i) {
-                const double rhoI = fluid.rho[i];
-                const double pI = fluid.p[i] / (rhoI * rhoI);
-                const double vxi = fluid.vx[i], vyi = fluid.vy[i], vzi = fluid.vz[i];
-                double ax = g.x(), ay = g.y(), az = g.z();
-                for (const Interaction& t : with) {
-                    const double* m = t.target.mass.data();
-                    const double* rho = t.target.rho.data();
-                    const double* p = t.target.p.data();
-                    t.neighbours.forEach(i, [&](std::uint32_t j, double dx, double dy, double dz,
-                                                double r) {
-                        const double F = W.F(r);
-                        double s = pressureTerm(m[j], pI, p[j] / (rho[j] * rho[j]), F);
-                        if (t.viscous) {
+                for (std::size_t i = 0; i < n; ++i) {
+                    const double rhoI = fluid.rho[i];
+                    const double pI = fluid.p[i] / (rhoI * rhoI);
+                    const double vxi = fluid.vx[i], vyi = fluid.vy[i], vzi = fluid.vz[i];
+                    double ax = g.x(), ay = g.y(), az = g.z();
+                    for (const Interaction& t : with) {
+                        const double* m = t.target.mass.data();
+                        const double* rho = t.target.rho.data();
+                        const double* p = t.target.p.data();
+                        const double *ux = t.ux, *uy = t.uy, *uz = t.uz;
+                        const NeighbourRange nb = t.neighbours.of(i);
+                        const double viscous = t.viscous ? 1.0 : 0.0; // a slip wall: none
+#pragma omp simd reduction(+ : ax, ay, az)
+                        for (std::size_t k = 0; k < nb.n; ++k) {
+                            const std::uint32_t j = nb.j[k];
+                            const double dx = nb.dx(j), dy = nb.dy(j), dz = nb.dz(j);
+                            const double r2 = dx * dx + dy * dy + dz * dz;
+                            const double F = W.F(std::sqrt(r2));
                             const double vDotX =
-                                (vxi - t.ux[j]) * dx + (vyi - t.uy[j]) * dy + (vzi - t.uz[j]) * dz;
-                            s += viscousTerm(m[j], viscosity.pairFactor(vDotX, r * r, rhoI, rho[j]),
-                                             F);
+                                viscous *
+                                ((vxi - ux[j]) * dx + (vyi - uy[j]) * dy + (vzi - uz[j]) * dz);
+                            const double s = pressureTerm(m[j], pI, p[j] / (rho[j] * rho[j]), F) +
+                                             viscousTerm(m[j], K(vDotX, r2, rhoI, rho[j]), F);
+                            ax += s * dx;
+                            ay += s * dy;
+                            az += s * dz;
                         }
-                        ax += s * dx;
-                        ay += s * dy;
-                        az += s * dz;
-                    });
+                    }
+                    fluid.ax[i] = ax;
+                    fluid.ay[i] = ay;
+                    fluid.az[i] = az;
                 }
-                fluid.ax[i] = ax;
-                fluid.ay[i] = ay;
-                fluid.az[i] = az;
-            }
+            });
         },
         kernel);
 }

@@ -2,7 +2,7 @@
 // What one particle set sees of another in the pair loops: the target's particles, the
 // neighbour lists into it, and the velocity it shows in the viscous term.
 
-#include "neighbors/CellList.hpp"
+#include "neighbors/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
 
 namespace sph {

@@ -57,8 +57,18 @@ Simulation::Simulation(const CaseConfig& config)
     }
     motionOfSet_.assign(sets_.size(), nullptr);
     for (const MovingWall& m : movingWalls_) motionOfSet_[m.set] = &m.motion;
-    cells_.resize(sets_.size());
-    ranges_.assign(sets_.size(), std::vector<NeighbourRanges>(sets_.size()));
+    cells_.resize(sets_.size()); // not resized again: targetCells_ points into it
+    cellsVersion_.assign(sets_.size(), -1);
+    lists_.resize(sets_.size());
+    // Fluid sees every set; a wall sees the fluid only.
+    targets_.resize(sets_.size());
+    targetCells_.resize(sets_.size());
+    for (std::size_t q = 0; q < sets_.size(); ++q)
+        for (std::size_t t = 0; t < sets_.size(); ++t)
+            if (!sets_[q].isWall() || !sets_[t].isWall()) {
+                targets_[q].push_back(t);
+                targetCells_[q].push_back(&cells_[t]);
+            }
     interactions_.resize(sets_.size());
 }
 
@@ -69,24 +79,60 @@ std::size_t Simulation::count(ParticleKind kind) const {
     return n;
 }
 
-void Simulation::searchNeighbours() {
-    const PhaseTimer timer(times_.neighbourSearch);
-    for (std::size_t s = 0; s < sets_.size(); ++s) cells_[s].sortAndBuild(sets_[s], h_, dim_);
-    // Fluid sees every set; a wall sees the fluid only.
-    for (std::size_t q = 0; q < sets_.size(); ++q)
-        for (std::size_t t = 0; t < sets_.size(); ++t)
-            if (!sets_[q].isWall() || !sets_[t].isWall()) ranges_[q][t].build(cells_[q], cells_[t]);
-    for (std::size_t q = 0; q < sets_.size(); ++q)
-        collectInteractions(q, sets_[q].isWall(), interactions_[q]);
+void Simulation::updateGrid() {
+    double lx = std::numeric_limits<double>::max(), ly = lx, lz = lx;
+    double hx = -lx, hy = -lx, hz = -lx;
+    std::size_t n = 0;
+    for (const ParticleSet& s : sets_) {
+        const std::size_t m = s.size();
+        n += m;
+#pragma omp parallel for schedule(static) reduction(min : lx, ly, lz) reduction(max : hx, hy, hz)
+        for (std::size_t i = 0; i < m; ++i) {
+            lx = std::min(lx, s.x[i]);
+            ly = std::min(ly, s.y[i]);
+            lz = std::min(lz, s.z[i]);
+            hx = std::max(hx, s.x[i]);
+            hy = std::max(hy, s.y[i]);
+            hz = std::max(hz, s.z[i]);
+        }
+    }
+    if (n == 0) return;
+    const Vec3 lo(lx, ly, lz), hi(hx, hy, hz);
+    if (grid_.covers(lo, hi)) return;
+    // Cells of half the support, searched two cells out: the stencil then follows the
+    // support sphere closely. A margin keeps the grid through small excursions.
+    const Vec3 margin = Vec3::Constant(h_) + 0.05 * (hi - lo);
+    grid_ = CellGrid(lo - margin, hi + margin, h_, dim_, 8 * n + 4096);
+    ++gridVersion_;
 }
 
-void Simulation::collectInteractions(std::size_t q, bool fluidOnly,
-                                     std::vector<Interaction>& with) const {
+void Simulation::searchNeighbours() {
+    const PhaseTimer timer(times_.neighbourSearch);
+    updateGrid();
+    const bool sortNow = stale_ || searchesSinceSort_ == 0 || searchesSinceSort_ >= sortInterval;
+    searchesSinceSort_ = sortNow ? 1 : searchesSinceSort_ + 1;
+    for (std::size_t s = 0; s < sets_.size(); ++s) {
+        if (isStatic(s) && cellsVersion_[s] == gridVersion_ && !stale_) continue;
+        if (sortNow || isStatic(s))
+            cells_[s].sortAndBuild(sets_[s], grid_);
+        else
+            cells_[s].build(sets_[s], grid_);
+        cellsVersion_[s] = gridVersion_;
+    }
+    stale_ = false;
+    for (std::size_t q = 0; q < sets_.size(); ++q) {
+        lists_[q].build(sets_[q], targetCells_[q], h_);
+        collectInteractions(q, interactions_[q]);
+    }
+}
+
+void Simulation::collectInteractions(std::size_t q, std::vector<Interaction>& with) const {
     with.clear();
-    for (std::size_t t = 0; t < sets_.size(); ++t) {
+    for (std::size_t k = 0; k < targets_[q].size(); ++k) {
+        const std::size_t t = targets_[q][k];
         const ParticleSet& target = sets_[t];
-        if (target.empty() || (fluidOnly && target.isWall())) continue;
-        Neighbourhood nb(sets_[q], cells_[q], target, ranges_[q][t], h_);
+        if (target.empty()) continue;
+        const Neighbourhood nb(sets_[q], target, lists_[q], k);
         if (target.isWall())
             with.push_back({target, nb, target.gx.data(), target.gy.data(), target.gz.data(),
                             conditions_[t] == WallCondition::noSlip});
@@ -98,6 +144,7 @@ void Simulation::collectInteractions(std::size_t q, bool fluidOnly,
 
 void Simulation::setTime(double t) {
     time_ = t;
+    fieldsCurrent_ = false;
     moveWalls(t);
 }
 
@@ -133,6 +180,7 @@ void Simulation::prepareStep() {
 void Simulation::updateFields() {
     moveWalls(time_);
     searchNeighbours();
+    fieldsCurrent_ = true;
     {
         const PhaseTimer timer(times_.density);
         for (std::size_t q = 0; q < sets_.size(); ++q) {
@@ -148,7 +196,7 @@ void Simulation::updateFields() {
 }
 
 void Simulation::evaluate() {
-    updateFields();
+    if (!fieldsCurrent_ || stale_) updateFields();
     const PhaseTimer timer(times_.forces);
     for (std::size_t q = 0; q < sets_.size(); ++q)
         if (!sets_[q].isWall() && !sets_[q].empty())
@@ -162,11 +210,14 @@ void Simulation::step(double dt) {
     for (auto& s : sets_)
         if (!s.isWall()) fluids_.push_back(&s);
     const double t1 = time_ + dt;
+    fieldsCurrent_ = false; // the integrator moves the particles
     integrator_->advance(fluids_, dt, [this, t1] {
         moveWalls(t1);
+        fieldsCurrent_ = false;
         evaluate();
     });
     time_ = t1;
+    fieldsCurrent_ = false;
     // Integration: the step's time less the evaluation (leapfrog evaluates inside the step).
     const double evaluation =
         times_.neighbourSearch + times_.density + times_.walls + times_.forces - before;
@@ -191,10 +242,7 @@ double Simulation::meanNeighbourCount() const {
     for (std::size_t q = 0; q < sets_.size(); ++q) {
         if (sets_[q].isWall()) continue;
         particles += sets_[q].size();
-        for (const Interaction& t : interactions_[q])
-            for (std::size_t i = 0; i < sets_[q].size(); ++i)
-                t.neighbours.forEach(
-                    i, [&](std::uint32_t, double, double, double, double) { ++pairs; });
+        for (std::size_t k = 0; k < lists_[q].nTargets(); ++k) pairs += lists_[q].pairs(k);
     }
     return particles ? static_cast<double>(pairs) / particles : 0.0;
 }
@@ -273,7 +321,10 @@ std::size_t Simulation::removeEscaped(std::int64_t* lastId, Vec3* lastPosition) 
         }
         if (any) removed += s.removeFlagged(escaped_);
     }
-    if (removed) integrator_->reset();
+    if (removed) {
+        integrator_->reset();
+        stale_ = true;
+    }
     return removed;
 }
 

@@ -6,7 +6,9 @@
 #include "case/CaseConfig.hpp"
 #include "functionObjects/FunctionObject.hpp"
 #include "kernels/Kernels.hpp"
+#include "neighbors/CellGrid.hpp"
 #include "neighbors/CellList.hpp"
+#include "neighbors/NeighbourList.hpp"
 #include "physics/EquationOfState.hpp"
 #include "physics/Interaction.hpp"
 #include "physics/Viscosity.hpp"
@@ -31,7 +33,7 @@ struct FluidStatistics {
 
 /// Wall-clock seconds spent in each phase of the evaluations and steps so far.
 struct PhaseTimes {
-    double neighbourSearch = 0.0; ///< keys, sorting by cell, cell ranges
+    double neighbourSearch = 0.0; ///< binning by cell, reordering, neighbour lists
     double density = 0.0;         ///< density summation and the equation of state
     double walls = 0.0;           ///< wall pressure extrapolation
     double forces = 0.0;          ///< pressure, viscous and gravity accelerations
@@ -44,15 +46,24 @@ public:
     explicit Simulation(const CaseConfig& config);
 
     const CaseConfig& config() const { return config_; }
-    std::vector<ParticleSet>& sets() { return sets_; }
+    /// The sets, to change them (a restart reads particles back): the next evaluation then
+    /// searches and sums everything afresh.
+    std::vector<ParticleSet>& sets() {
+        stale_ = true;
+        return sets_;
+    }
     const std::vector<ParticleSet>& sets() const { return sets_; }
     std::size_t count(ParticleKind kind) const;
 
     /// Density, pressure, walls and accelerations at the current state (the integrator's
-    /// evaluation).
+    /// evaluation); the first three are reused when updateFields already made them.
     void evaluate();
     /// Density, pressure and walls only, so written fields match the written positions.
     void updateFields();
+
+    /// Every this many neighbour searches, the moving sets are reordered in memory by cell, so
+    /// that neighbours stay close in memory; the sums do not depend on it (CellList.hpp).
+    static constexpr int sortInterval = 16;
 
     /// The simulated time of the current state.
     double time() const { return time_; }
@@ -86,11 +97,14 @@ public:
 
 private:
     void searchNeighbours();
+    /// Make the grid cover every particle (kept while it does, so static walls stay binned).
+    void updateGrid();
+    /// A wall set that never moves: binned and sorted once per grid.
+    bool isStatic(std::size_t set) const { return sets_[set].isWall() && !motionOfSet_[set]; }
     /// Put every moving wall where its motion has it at time t, with its velocity and
     /// acceleration.
     void moveWalls(double t);
-    void collectInteractions(std::size_t query, bool fluidOnly,
-                             std::vector<Interaction>& with) const;
+    void collectInteractions(std::size_t query, std::vector<Interaction>& with) const;
 
     CaseConfig config_;
     int dim_;
@@ -100,9 +114,17 @@ private:
     ViscosityModel viscosity_;
     std::unique_ptr<Integrator> integrator_;
     std::vector<ParticleSet> sets_;
-    std::vector<CellList> cells_;                      // one per set
-    std::vector<std::vector<NeighbourRanges>> ranges_; // [query][target]
-    std::vector<WallCondition> conditions_;            // per set (walls only)
+    CellGrid grid_;
+    int gridVersion_ = 0;
+    std::vector<int> cellsVersion_;                 // per set: the grid version it is binned on
+    std::vector<CellList> cells_;                   // one per set
+    std::vector<std::vector<std::size_t>> targets_; // [query]: the sets it sees
+    std::vector<std::vector<const CellList*>> targetCells_; // [query]: their cell lists
+    std::vector<NeighbourLists> lists_;                     // [query]
+    int searchesSinceSort_ = 0;
+    bool stale_ = true;                     // the sets were changed from outside: rebin everything
+    bool fieldsCurrent_ = false;            // density, pressure and walls match the positions
+    std::vector<WallCondition> conditions_; // per set (walls only)
     // What each set sees of the others, remade after every search; kept so that the time loop
     // reuses their storage instead of allocating.
     std::vector<std::vector<Interaction>> interactions_;

@@ -1,0 +1,131 @@
+#include "neighbors/NeighbourList.hpp"
+
+#include <omp.h>
+
+namespace sph {
+
+namespace {
+/// Make room for `more` entries after `used`: 25 % spare so that lists settle quickly.
+inline std::uint32_t* roomFor(std::vector<std::uint32_t>& out, std::uint32_t used,
+                              std::uint32_t more) {
+    if (out.size() < std::size_t{used} + more) {
+        const std::size_t size = (std::size_t{used} + more) * 5 / 4 + 64;
+        out.reserve(size); // exactly this much, not the doubling resize would pick
+        out.resize(size);
+    }
+    return out.data();
+}
+} // namespace
+
+void NeighbourLists::build(const ParticleSet& query, const std::vector<const CellList*>& targets,
+                           double radius) {
+    n_ = query.size();
+    const std::size_t nBlocks = (n_ + blockMask) >> blockShift;
+    const std::size_t nTargets = targets.size();
+    lists_.resize(nTargets);
+    for (List& l : lists_) {
+        l.end.resize(n_);
+        if (l.blocks.size() < nBlocks) l.blocks.resize(nBlocks);
+    }
+    const double r2 = radius * radius;
+    const CellGrid* grid = nullptr;
+    for (const CellList* t : targets)
+        if (t->size() > 0) grid = &t->grid();
+    if (!grid) { // no target particle at all
+        for (List& l : lists_) std::fill(l.end.begin(), l.end.end(), 0u);
+        return;
+    }
+
+    // Particles in one cell share their candidates: the particles of the 3^d cells around it,
+    // gathered once into a contiguous per-thread buffer (target after target, each in the
+    // cell list's order: rows, cells, ids) and scanned for each particle of the cell. Memory
+    // is kept in cell order (Simulation), so consecutive particles mostly share a cell.
+    const auto nThreads = static_cast<std::size_t>(omp_get_max_threads());
+    if (scratch_.size() < nThreads) scratch_.resize(nThreads);
+    const int dim = grid->dim();
+    const auto& extent = grid->extent();
+    const auto reach = static_cast<std::int64_t>(std::ceil(radius / grid->cellSize()));
+
+#pragma omp parallel for schedule(dynamic, 4)
+    for (std::size_t b = 0; b < nBlocks; ++b) {
+        Candidates& cand = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+        const std::size_t iBegin = b << blockShift, iEnd = std::min(n_, iBegin + blockMask + 1);
+        std::uint32_t lastCell = ~0u;
+        for (std::size_t i = iBegin; i < iEnd; ++i) {
+            const double xi = query.x[i], yi = query.y[i], zi = query.z[i];
+            const auto c = grid->cellOf(xi, yi, zi);
+            const std::uint32_t cell = grid->index(c[0], c[1], c[2]);
+            if (cell != lastCell) {
+                lastCell = cell;
+                cand.gather(targets, *grid, c, reach, dim, extent);
+            }
+            const std::size_t nc = cand.x.size();
+            double* r2k = cand.r2.data();
+            const double *cx = cand.x.data(), *cy = cand.y.data(), *cz = cand.z.data();
+#pragma omp simd
+            for (std::size_t k = 0; k < nc; ++k) {
+                const double dx = xi - cx[k], dy = yi - cy[k], dz = zi - cz[k];
+                r2k[k] = dx * dx + dy * dy + dz * dz;
+            }
+            for (std::size_t t = 0; t < nTargets; ++t) {
+                std::uint32_t used = i == iBegin ? 0u : lists_[t].end[i - 1];
+                const std::size_t kb = cand.targetBegin[t], ke = cand.targetBegin[t + 1];
+                // Room for every candidate, so the compaction needs no check: it writes each
+                // candidate and keeps it (moves on) only when it is a neighbour.
+                std::uint32_t* o =
+                    roomFor(lists_[t].blocks[b], used, static_cast<std::uint32_t>(ke - kb));
+                const std::uint32_t* index = cand.index.data();
+                for (std::size_t k = kb; k < ke; ++k) {
+                    o[used] = index[k];
+                    used += r2k[k] < r2 ? 1u : 0u;
+                }
+                lists_[t].end[i] = used;
+            }
+        }
+    }
+}
+
+void NeighbourLists::Candidates::gather(const std::vector<const CellList*>& targets,
+                                        const CellGrid& grid, const std::array<std::int64_t, 3>& c,
+                                        std::int64_t reach, int dim,
+                                        const std::array<std::int64_t, 3>& extent) {
+    x.clear();
+    y.clear();
+    z.clear();
+    index.clear();
+    targetBegin.clear();
+    const std::int64_t x0 = std::max<std::int64_t>(c[0] - reach, 0);
+    const std::int64_t x1 = std::min(c[0] + reach, extent[0] - 1);
+    const std::int64_t y0 = dim >= 2 ? std::max<std::int64_t>(c[1] - reach, 0) : 0;
+    const std::int64_t y1 = dim >= 2 ? std::min(c[1] + reach, extent[1] - 1) : 0;
+    const std::int64_t z0 = dim >= 3 ? std::max<std::int64_t>(c[2] - reach, 0) : 0;
+    const std::int64_t z1 = dim >= 3 ? std::min(c[2] + reach, extent[2] - 1) : 0;
+    for (const CellList* t : targets) {
+        targetBegin.push_back(x.size());
+        if (t->size() == 0) continue;
+        const std::uint32_t* start = t->cellStart();
+        const CellList::Binned* p = t->binned();
+        for (std::int64_t cz = z0; cz <= z1; ++cz)
+            for (std::int64_t cy = y0; cy <= y1; ++cy) {
+                const std::uint32_t row = grid.index(0, cy, cz);
+                for (std::uint32_t k = start[row + x0], e = start[row + x1 + 1]; k < e; ++k) {
+                    x.push_back(p[k].x);
+                    y.push_back(p[k].y);
+                    z.push_back(p[k].z);
+                    index.push_back(p[k].index);
+                }
+            }
+    }
+    targetBegin.push_back(x.size());
+    if (r2.size() < x.size()) r2.resize(x.size());
+}
+
+std::size_t NeighbourLists::pairs(std::size_t t) const {
+    std::size_t total = 0;
+    const List& l = lists_[t];
+    for (std::size_t b = 0; b << blockShift < n_; ++b)
+        total += l.end[std::min(n_, (b + 1) << blockShift) - 1];
+    return total;
+}
+
+} // namespace sph
