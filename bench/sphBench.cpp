@@ -3,20 +3,23 @@
 // ghost-particle walls, the seed's support radius 2 dp, no output.
 //   sphBench [--spacing dp ...] [--steps N]
 // Prints per spacing: particles (fluid, wall), steps, wall time, fluid particle-steps per
-// second, neighbour pairs per second, the share of time per phase, threads, and the peak
-// memory per particle (getrusage). Run on purpose; CI does not.
+// second, neighbour pairs per second, the share of time per phase, threads, the peak memory
+// per particle (getrusage), and the cost of writing one time directory (every set as binary
+// .vtp, as the solver writes it) in steps. Run on purpose; CI does not.
 
 #include "case/CaseConfig.hpp"
 #include "geometry/Shapes.hpp"
+#include "io/VtkParticleIO.hpp"
 #include "simulation/Simulation.hpp"
-
-#include <omp.h>
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <omp.h>
 #include <string>
+#include <sys/resource.h>
+#include <unistd.h>
 #include <vector>
 
 using namespace sph;
@@ -72,9 +75,9 @@ int main(int argc, char** argv) {
     }
     if (spacings.empty()) spacings = {0.04, 0.025, 0.016};
 
-    std::printf("%-8s %9s %9s %6s %8s %12s %12s %6s %6s %6s %6s %6s %4s %9s\n", "dp[m]", "fluid",
-                "wall", "steps", "time[s]", "fluidPS/s", "pairs/s", "nbr%", "rho%", "wall%",
-                "force%", "int%", "thr", "B/particle");
+    std::printf("%-8s %9s %9s %6s %8s %12s %12s %6s %6s %6s %6s %6s %4s %10s %7s %7s\n", "dp[m]",
+                "fluid", "wall", "steps", "time[s]", "fluidPS/s", "pairs/s", "nbr%", "rho%",
+                "wall%", "force%", "int%", "thr", "B/particle", "write[s]", "w/steps");
     for (const double dp : spacings) {
         Simulation sim(sphericDamBreak(dp));
         sim.updateFields();
@@ -98,6 +101,19 @@ int main(int argc, char** argv) {
         std::printf("%-8g %9.0f %9.0f %6d %8.2f %12.3e %12.3e", dp, nFluid, nAll - nFluid, steps,
                     seconds, nFluid * steps / seconds, neighbours * nFluid * steps / seconds);
         for (double p : phases) std::printf(" %6.1f", 100.0 * p / seconds);
-        std::printf(" %4d %9.0f\n", omp_get_max_threads(), peakMemoryBytes() / nAll);
+        const double memory = peakMemoryBytes() / nAll; // before writing: VTK's copies are not
+                                                        // the solver's memory
+        // One time directory, binary, as TimeLoop writes it.
+        const auto dir =
+            std::filesystem::temp_directory_path() / ("sphBench-" + std::to_string(::getpid()));
+        std::filesystem::create_directories(dir);
+        const auto w0 = std::chrono::steady_clock::now();
+        for (const ParticleSet& set : sim.sets())
+            writeVtp(set, dir / (set.name() + ".vtp"), sim.time(), WriteFormat::binary, dt);
+        const double write =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+        std::filesystem::remove_all(dir);
+        std::printf(" %4d %10.0f %8.3f %7.1f\n", omp_get_max_threads(), memory, write,
+                    write / (seconds / steps));
     }
 }

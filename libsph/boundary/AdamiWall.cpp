@@ -9,7 +9,7 @@ void extrapolateWallState(ParticleSet& wall, const std::vector<Interaction>& flu
     std::visit(
         [&](const auto& W) {
             const std::size_t n = wall.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 256)
             for (std::size_t w = 0; w < n; ++w) {
                 double sumW = 0.0, sumPW = 0.0;
                 double sumRx = 0.0, sumRy = 0.0, sumRz = 0.0; // sum_f rho_f r_wf W_wf

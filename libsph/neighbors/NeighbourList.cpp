@@ -2,6 +2,10 @@
 
 #include <omp.h>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 namespace sph {
 
 namespace {
@@ -14,6 +18,39 @@ inline std::uint32_t* roomFor(std::vector<std::uint32_t>& out, std::uint32_t use
         out.resize(size);
     }
     return out.data();
+}
+
+/// Append to `out` the index of each candidate k < n closer than sqrt(r2) to (xi, yi, zi), in
+/// order, and return how many. `out` has room for n. With AVX-512, eight candidates at a time
+/// (compare, then compress-store the kept indices); otherwise one at a time without a branch
+/// (each is written, and kept only when it is a neighbour). Both give the same list.
+inline std::uint32_t keepWithin(double xi, double yi, double zi, double r2, const double* cx,
+                                const double* cy, const double* cz, const std::uint32_t* index,
+                                std::size_t n, std::uint32_t* out) {
+    std::uint32_t used = 0;
+    std::size_t k = 0;
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+    const __m512d x = _mm512_set1_pd(xi), y = _mm512_set1_pd(yi), z = _mm512_set1_pd(zi);
+    const __m512d limit = _mm512_set1_pd(r2);
+    for (; k + 8 <= n; k += 8) {
+        const __m512d dx = _mm512_sub_pd(x, _mm512_loadu_pd(cx + k));
+        const __m512d dy = _mm512_sub_pd(y, _mm512_loadu_pd(cy + k));
+        const __m512d dz = _mm512_sub_pd(z, _mm512_loadu_pd(cz + k));
+        // The same operations, in the same order, as the scalar loop below.
+        const __m512d d2 = _mm512_add_pd(
+            _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
+        const __mmask8 keep = _mm512_cmp_pd_mask(d2, limit, _CMP_LT_OQ);
+        _mm256_mask_compressstoreu_epi32(
+            out + used, keep, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(index + k)));
+        used += static_cast<std::uint32_t>(__builtin_popcount(keep));
+    }
+#endif
+    for (; k < n; ++k) {
+        const double dx = xi - cx[k], dy = yi - cy[k], dz = zi - cz[k];
+        out[used] = index[k];
+        used += (dx * dx + dy * dy + dz * dz < r2) ? 1u : 0u;
+    }
+    return used;
 }
 } // namespace
 
@@ -59,26 +96,13 @@ void NeighbourLists::build(const ParticleSet& query, const std::vector<const Cel
                 lastCell = cell;
                 cand.gather(targets, *grid, c, reach, dim, extent);
             }
-            const std::size_t nc = cand.x.size();
-            double* r2k = cand.r2.data();
-            const double *cx = cand.x.data(), *cy = cand.y.data(), *cz = cand.z.data();
-#pragma omp simd
-            for (std::size_t k = 0; k < nc; ++k) {
-                const double dx = xi - cx[k], dy = yi - cy[k], dz = zi - cz[k];
-                r2k[k] = dx * dx + dy * dy + dz * dz;
-            }
             for (std::size_t t = 0; t < nTargets; ++t) {
                 std::uint32_t used = i == iBegin ? 0u : lists_[t].end[i - 1];
                 const std::size_t kb = cand.targetBegin[t], ke = cand.targetBegin[t + 1];
-                // Room for every candidate, so the compaction needs no check: it writes each
-                // candidate and keeps it (moves on) only when it is a neighbour.
                 std::uint32_t* o =
                     roomFor(lists_[t].blocks[b], used, static_cast<std::uint32_t>(ke - kb));
-                const std::uint32_t* index = cand.index.data();
-                for (std::size_t k = kb; k < ke; ++k) {
-                    o[used] = index[k];
-                    used += r2k[k] < r2 ? 1u : 0u;
-                }
+                used += keepWithin(xi, yi, zi, r2, cand.x.data() + kb, cand.y.data() + kb,
+                                   cand.z.data() + kb, cand.index.data() + kb, ke - kb, o + used);
                 lists_[t].end[i] = used;
             }
         }
@@ -117,7 +141,6 @@ void NeighbourLists::Candidates::gather(const std::vector<const CellList*>& targ
             }
     }
     targetBegin.push_back(x.size());
-    if (r2.size() < x.size()) r2.resize(x.size());
 }
 
 std::size_t NeighbourLists::pairs(std::size_t t) const {

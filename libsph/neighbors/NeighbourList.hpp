@@ -55,7 +55,7 @@ private:
     /// One cell's candidates in every target (per thread; reused, so it stops allocating once
     /// it has reached the largest cell's size).
     struct Candidates {
-        std::vector<double> x, y, z, r2;
+        std::vector<double> x, y, z;
         std::vector<std::uint32_t> index;
         std::vector<std::size_t> targetBegin; // per target, then the end
         void gather(const std::vector<const CellList*>& targets, const CellGrid& grid,

@@ -33,9 +33,11 @@ void ParticleSet::permute(const std::vector<std::uint32_t>& order, std::vector<d
     scratch.resize(n);
     idScratch.resize(n);
     forEachRealField([&](std::vector<double>& a) {
+#pragma omp parallel for schedule(static)
         for (std::size_t k = 0; k < n; ++k) scratch[k] = a[order[k]];
         a.swap(scratch);
     });
+#pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < n; ++k) idScratch[k] = id[order[k]];
     id.swap(idScratch);
 }

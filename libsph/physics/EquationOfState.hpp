@@ -23,7 +23,7 @@ public:
     /// both clamped at p >= 0 unless clampNegativePressure is off.
     double pressure(double rho) const {
         const double ratio = rho * invRho0_;
-        return clampPressure(stiffness_ * ((tait_ ? std::pow(ratio, exponent_) : ratio) - 1.0));
+        return clampPressure(stiffness_ * (power(ratio) - 1.0));
     }
     /// The seed's clamp p = max(0, p), applied wherever a pressure is made (walls too).
     double clampPressure(double p) const { return clamp_ && p < 0.0 ? 0.0 : p; }
@@ -41,9 +41,19 @@ public:
     static const char* validModels() { return "linear tait"; }
 
 private:
+    /// (rho/rho0)^k2: by repeated multiplication for a whole exponent up to 8 (Tait's 7), which
+    /// is several times faster than std::pow and vectorises; std::pow otherwise.
+    double power(double ratio) const {
+        if (wholeExponent_ == 0) return std::pow(ratio, exponent_);
+        double result = ratio;
+        for (int k = 1; k < wholeExponent_; ++k) result *= ratio;
+        return result;
+    }
+
     bool tait_;
     double rho0_, invRho0_, stiffness_, exponent_, invExponent_, c0_;
     bool clamp_;
+    int wholeExponent_; // k2 when it is a whole number from 1 to 8, else 0
 };
 
 } // namespace sph

@@ -9,14 +9,15 @@ namespace sph {
 // The pair loops below are written out over each particle's neighbour range with
 // `omp simd reduction`, so that the compiler vectorises them (gathering the neighbours'
 // fields). The vector lanes' partial sums are added in a fixed order: the result depends on
-// the build, never on the number of threads.
+// the build, never on the number of threads. Particles are shared out in chunks on demand
+// (dynamic): near the free surface and the walls they have fewer neighbours.
 
 void sumDensity(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel) {
     std::visit(
         [&](const auto& kernelRef) {
             const auto W = kernelRef; // a local copy: its constants stay in registers
             const std::size_t n = fluid.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 256)
             for (std::size_t i = 0; i < n; ++i) {
                 double rho = 0.0;
                 for (const Interaction& t : with) {
@@ -49,7 +50,7 @@ void computeAcceleration(ParticleSet& fluid, const std::vector<Interaction>& wit
                 const auto W = kernelRef; // local copies: their constants stay in registers
                 const auto K = viscousFactor;
                 const std::size_t n = fluid.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 256)
                 for (std::size_t i = 0; i < n; ++i) {
                     const double rhoI = fluid.rho[i];
                     const double pI = fluid.p[i] / (rhoI * rhoI);

@@ -23,7 +23,7 @@ struct ArtificialViscosity {
     double operator()(double vDotX, double r2, double rhoI, double rhoJ) const {
         // Computed for every pair, then selected: a division under a condition is not
         // vectorised.
-        const double approaching = coeff * 2.0 / (rhoI + rhoJ) * vDotX / (r2 + eps2);
+        const double approaching = 2.0 * coeff * vDotX / ((rhoI + rhoJ) * (r2 + eps2));
         return vDotX < 0.0 ? approaching : 0.0;
     }
 };
