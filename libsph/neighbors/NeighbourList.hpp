@@ -53,8 +53,9 @@ private:
     std::vector<List> lists_;
     std::size_t n_ = 0;
     /// One cell's candidates in every target (per thread; reused, so it stops allocating once
-    /// it has reached the largest cell's size).
-    struct Candidates {
+    /// it has reached the largest cell's size). A cache line of its own: the threads' buffers
+    /// are side by side, and their vectors' ends change with every candidate.
+    struct alignas(64) Candidates {
         std::vector<double> x, y, z;
         std::vector<std::uint32_t> index;
         std::vector<std::size_t> targetBegin; // per target, then the end
