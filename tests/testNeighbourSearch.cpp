@@ -3,6 +3,7 @@
 
 #include "neighbors/CellList.hpp"
 #include "neighbors/NeighbourList.hpp"
+#include "simulation/Simulation.hpp"
 
 #include <gtest/gtest.h>
 #include <map>
@@ -39,16 +40,24 @@ PairSet bruteForce(const ParticleSet& q, const ParticleSet& t, double h) {
     return pairs;
 }
 
-// Both sets binned on one grid, as the solver does, with cells of h/2 (searched 2 cells out).
-PairSet cellList(ParticleSet& q, ParticleSet& t, double h, int dim) {
+enum class GridKind {
+    coarsened, // over every point, with few cells allowed: the far points make the cells large
+    bulk,      // over the random box only, cells of h: the far points sit in its edge cells
+};
+
+// Both sets binned on one grid, as the solver does.
+PairSet cellList(ParticleSet& q, ParticleSet& t, double h, int dim,
+                 GridKind kind = GridKind::coarsened) {
     Vec3 lo = Vec3::Constant(1e30), hi = -lo;
     for (const ParticleSet* s : {&q, &t})
         for (std::size_t i = 0; i < s->size(); ++i) {
             lo = lo.cwiseMin(s->position(i));
             hi = hi.cwiseMax(s->position(i));
         }
-    // Few cells allowed: the points far outside make the grid coarsen, which must stay exact.
-    const CellGrid grid(lo, hi, 0.5 * h, dim, 20000);
+    const CellGrid grid =
+        kind == GridKind::coarsened
+            ? CellGrid(lo, hi, 0.5 * h, dim, 20000)
+            : CellGrid(Vec3::Constant(-0.2), Vec3::Constant(1.0), h, dim, 1u << 30);
     CellList qc, tc;
     qc.sortAndBuild(q, grid);
     tc.build(t, grid);
@@ -85,6 +94,19 @@ TEST_P(NeighbourSearch, MatchesBruteForceBetweenSets) {
     const double h = 0.083;
     const PairSet expected = bruteForce(a, b, h);
     EXPECT_EQ(cellList(a, b, h, dim), expected);
+}
+
+TEST_P(NeighbourSearch, ExactWhenTheGridCoversOnlyTheBulk) {
+    // The solver clips the grid to the bulk when a few particles are far away; those sit in the
+    // edge cells, and clamping never separates two neighbours by more than one cell.
+    const int dim = GetParam();
+    ParticleSet a = randomSet("a", 2000, dim, 29);
+    ParticleSet b = randomSet("b", 1500, dim, 31);
+    const double h = 0.083;
+    const PairSet expected = bruteForce(a, b, h);
+    EXPECT_EQ(cellList(a, b, h, dim, GridKind::bulk), expected);
+    const PairSet expectedSelf = bruteForce(a, a, h);
+    EXPECT_EQ(cellList(a, a, h, dim, GridKind::bulk), expectedSelf);
 }
 
 TEST_P(NeighbourSearch, SortingKeepsEveryParticleAndItsFields) {
@@ -125,6 +147,43 @@ TEST_P(NeighbourSearch, PointQueriesMatchBruteForce) {
         });
         EXPECT_EQ(found, expected) << "point " << p.transpose();
     }
+}
+
+// A simulation with one particle far from the rest, inside a large domain: the grid covers the
+// bulk with cells of the support radius (not a grid stretched to the far particle, nor cells
+// grown to keep it small), and the bulk's densities are bitwise those without the far particle.
+TEST(NeighbourSearchInASimulation, AFarParticleDoesNotStretchTheGrid) {
+    auto config = [](bool withOutlier) {
+        CaseConfig c;
+        c.particles.dimension = 3;
+        c.particles.spacing = 0.01;
+        c.particles.supportRadius = 0.02;
+        c.particles.domainMin = Vec3::Constant(-1000.0);
+        c.particles.domainMax = Vec3::Constant(1000.0);
+        c.physics.eos.stiffness = EquationOfState::stiffnessFor("tait", 1000.0, 20.0, 7.0);
+        ParticleSetSpec water;
+        water.name = "water";
+        for (int k = 0; k < 10; ++k)
+            for (int j = 0; j < 10; ++j)
+                for (int i = 0; i < 10; ++i)
+                    water.positions.emplace_back(0.01 * i, 0.01 * j, 0.01 * k);
+        if (withOutlier) water.positions.emplace_back(500.0, 0.0, 0.0);
+        c.sets = {water};
+        return c;
+    };
+    Simulation far(config(true)), near(config(false));
+    far.updateFields();
+    near.updateFields();
+    EXPECT_DOUBLE_EQ(far.grid().cellSize(), 0.02);
+    EXPECT_LT(far.grid().nCells(), 1000u);
+    std::map<std::int64_t, double> rho;
+    const ParticleSet& n = near.sets()[0];
+    for (std::size_t i = 0; i < n.size(); ++i) rho[n.id[i]] = n.rho[i];
+    const ParticleSet& f = far.sets()[0];
+    for (std::size_t i = 0; i < f.size(); ++i)
+        if (f.id[i] < 1000) {
+            EXPECT_EQ(f.rho[i], rho.at(f.id[i])) << "particle " << f.id[i];
+        }
 }
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, NeighbourSearch, ::testing::Values(2, 3),

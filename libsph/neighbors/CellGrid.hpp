@@ -30,6 +30,10 @@ public:
     std::size_t nCells() const { return static_cast<std::size_t>(n_[0] * n_[1] * n_[2]); }
     bool empty() const { return size_ == 0.0; }
 
+    /// The same cells as another grid.
+    bool sameAs(const CellGrid& o) const {
+        return dim_ == o.dim_ && size_ == o.size_ && first_ == o.first_ && n_ == o.n_;
+    }
     /// True when every point of [lo, hi] lies in a cell of this grid.
     bool covers(const Vec3& lo, const Vec3& hi) const;
 

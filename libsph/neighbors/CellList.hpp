@@ -40,8 +40,7 @@ public:
         std::uint32_t index;
     };
     const Binned* binned() const { return binned_.data(); }
-    /// The binned particles [cellBegin(c), cellBegin(c + 1)) lie in cell c.
-    std::uint32_t cellBegin(std::uint32_t c) const { return cellStart_[c]; }
+    /// The binned particles [cellStart()[c], cellStart()[c + 1]) lie in cell c.
     const std::uint32_t* cellStart() const { return cellStart_.data(); }
 
     /// Call fn(j, dx, dy, dz, r) for every particle j of `set` (the set this list was built for,

@@ -3,6 +3,7 @@
 #include "boundary/AdamiWall.hpp"
 #include "physics/FluidEquations.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -99,10 +100,44 @@ void Simulation::updateGrid() {
     if (n == 0) return;
     const Vec3 lo(lx, ly, lz), hi(hx, hy, hz);
     if (grid_.covers(lo, hi)) return;
-    // Cells of half the support, searched two cells out: the stencil then follows the
-    // support sphere closely. A margin keeps the grid through small excursions.
-    const Vec3 margin = Vec3::Constant(h_) + 0.05 * (hi - lo);
-    grid_ = CellGrid(lo - margin, hi + margin, h_, dim_, 8 * n + 4096);
+    // A grid clipped to the bulk leaves a few particles outside, in its edge cells; look again
+    // only when the particles are next reordered, not at every search.
+    if (gridClipped_ && searchesSinceSort_ > 0 && searchesSinceSort_ < sortInterval) return;
+    // Cells of the support radius: each particle's neighbours lie in the 3^d cells around its
+    // own. A margin keeps the grid through small excursions.
+    const std::size_t maxCells = 8 * n + 4096;
+    auto gridOver = [&](const Vec3& a, const Vec3& b, std::size_t limit) {
+        const Vec3 margin = Vec3::Constant(h_) + 0.05 * (b - a);
+        return CellGrid(a - margin, b + margin, h_, dim_, limit);
+    };
+    CellGrid grid = gridOver(lo, hi, std::numeric_limits<std::size_t>::max());
+    gridClipped_ = grid.nCells() > maxCells;
+    if (gridClipped_) {
+        // A few particles far from the rest (spray in a large domain) would make the grid
+        // huge, or its cells coarse: cover the bulk, from the 0.01 % to the 99.99 % quantile
+        // of each coordinate, and let the outliers sit in the edge cells. That stays exact:
+        // clamping to the grid moves two particles' cells at most as far apart as they were,
+        // so neighbours still lie in adjacent cells; only those crowded cells cost more.
+        Vec3 qlo = lo, qhi = hi;
+        for (int k = 0; k < dim_; ++k) {
+            coordinates_.clear();
+            for (const ParticleSet& set : sets_) {
+                const std::vector<double>& c = k == 0 ? set.x : k == 1 ? set.y : set.z;
+                coordinates_.insert(coordinates_.end(), c.begin(), c.end());
+            }
+            const auto at = [&](double q) {
+                const auto nth = coordinates_.begin() +
+                                 static_cast<std::ptrdiff_t>(q * (coordinates_.size() - 1));
+                std::nth_element(coordinates_.begin(), nth, coordinates_.end());
+                return *nth;
+            };
+            qlo[k] = at(1e-4);
+            qhi[k] = at(1.0 - 1e-4);
+        }
+        grid = gridOver(qlo, qhi, maxCells);
+    }
+    if (grid.sameAs(grid_)) return;
+    grid_ = grid;
     ++gridVersion_;
 }
 

@@ -93,6 +93,8 @@ public:
     const EquationOfState& eos() const { return eos_; }
     double courantNumber(double dt) const;
     const Vec3& domainMin() const { return domainMin_; }
+    /// The cells of the last neighbour search.
+    const CellGrid& grid() const { return grid_; }
     const Vec3& domainMax() const { return domainMax_; }
 
 private:
@@ -115,6 +117,8 @@ private:
     std::unique_ptr<Integrator> integrator_;
     std::vector<ParticleSet> sets_;
     CellGrid grid_;
+    bool gridClipped_ = false;        // the grid covers the bulk, not every particle
+    std::vector<double> coordinates_; // scratch for the bulk's quantiles
     int gridVersion_ = 0;
     std::vector<int> cellsVersion_;                 // per set: the grid version it is binned on
     std::vector<CellList> cells_;                   // one per set
