@@ -113,10 +113,6 @@ void NeighbourLists::Candidates::gather(const std::vector<const CellList*>& targ
                                         const CellGrid& grid, const std::array<std::int64_t, 3>& c,
                                         std::int64_t reach, int dim,
                                         const std::array<std::int64_t, 3>& extent) {
-    x.clear();
-    y.clear();
-    z.clear();
-    index.clear();
     targetBegin.clear();
     const std::int64_t x0 = std::max<std::int64_t>(c[0] - reach, 0);
     const std::int64_t x1 = std::min(c[0] + reach, extent[0] - 1);
@@ -124,23 +120,40 @@ void NeighbourLists::Candidates::gather(const std::vector<const CellList*>& targ
     const std::int64_t y1 = dim >= 2 ? std::min(c[1] + reach, extent[1] - 1) : 0;
     const std::int64_t z0 = dim >= 3 ? std::max<std::int64_t>(c[2] - reach, 0) : 0;
     const std::int64_t z1 = dim >= 3 ? std::min(c[2] + reach, extent[2] - 1) : 0;
+    // Count first, size the buffers once (within their capacity after the first cells), then
+    // copy row by row without a capacity check per candidate.
+    std::size_t total = 0;
     for (const CellList* t : targets) {
-        targetBegin.push_back(x.size());
+        targetBegin.push_back(total);
+        if (t->size() == 0) continue;
+        const std::uint32_t* start = t->cellStart();
+        for (std::int64_t cz = z0; cz <= z1; ++cz)
+            for (std::int64_t cy = y0; cy <= y1; ++cy) {
+                const std::uint32_t row = grid.index(0, cy, cz);
+                total += start[row + x1 + 1] - start[row + x0];
+            }
+    }
+    targetBegin.push_back(total);
+    x.resize(total);
+    y.resize(total);
+    z.resize(total);
+    index.resize(total);
+    std::size_t m = 0;
+    for (const CellList* t : targets) {
         if (t->size() == 0) continue;
         const std::uint32_t* start = t->cellStart();
         const CellList::Binned* p = t->binned();
         for (std::int64_t cz = z0; cz <= z1; ++cz)
             for (std::int64_t cy = y0; cy <= y1; ++cy) {
                 const std::uint32_t row = grid.index(0, cy, cz);
-                for (std::uint32_t k = start[row + x0], e = start[row + x1 + 1]; k < e; ++k) {
-                    x.push_back(p[k].x);
-                    y.push_back(p[k].y);
-                    z.push_back(p[k].z);
-                    index.push_back(p[k].index);
+                for (std::uint32_t k = start[row + x0], e = start[row + x1 + 1]; k < e; ++k, ++m) {
+                    x[m] = p[k].x;
+                    y[m] = p[k].y;
+                    z[m] = p[k].z;
+                    index[m] = p[k].index;
                 }
             }
     }
-    targetBegin.push_back(x.size());
 }
 
 std::size_t NeighbourLists::pairs(std::size_t t) const {
