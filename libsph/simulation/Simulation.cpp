@@ -303,18 +303,23 @@ FluidStatistics Simulation::statistics() const {
         double v2 = 0.0, a2 = 0.0, err = 0.0, compression = 0.0;
         bool finite = true;
         const std::size_t n = s.size();
+        // The squares of |v| and |a|, and the density error, of particle i; finite together
+        // only when all of them and the position are (a square can overflow alone).
+        auto measures = [&](std::size_t i, double& vi, double& ai, double& ci) {
+            vi = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
+            ai = s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i];
+            ci = s.rho[i] * invRho0 - 1.0;
+            return std::isfinite(vi + ai + ci + s.x[i] + s.y[i] + s.z[i]);
+        };
 #pragma omp parallel for schedule(static) reduction(max : v2, a2, err, compression) \
     reduction(&& : finite)
         for (std::size_t i = 0; i < n; ++i) {
-            const double vi = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
-            const double ai = s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i];
-            const double ci = s.rho[i] * invRho0 - 1.0;
-            const double ei = std::abs(ci);
-            finite = finite && std::isfinite(vi + ai + ei + s.x[i] + s.y[i] + s.z[i]);
+            double vi, ai, ci;
+            finite = measures(i, vi, ai, ci) && finite;
             compression = std::max(compression, ci);
             v2 = std::max(v2, vi);
             a2 = std::max(a2, ai);
-            err = std::max(err, ei);
+            err = std::max(err, std::abs(ci));
         }
         st.vMax = std::max(st.vMax, std::sqrt(v2));
         st.aMax = std::max(st.aMax, std::sqrt(a2));
@@ -323,9 +328,8 @@ FluidStatistics Simulation::statistics() const {
         if (!finite && st.finite) {
             st.finite = false;
             for (std::size_t i = 0; i < n; ++i) {
-                const double sum = s.vx[i] + s.vy[i] + s.vz[i] + s.ax[i] + s.ay[i] + s.az[i] +
-                                   s.rho[i] + s.x[i] + s.y[i] + s.z[i];
-                if (!std::isfinite(sum)) {
+                double vi, ai, ci;
+                if (!measures(i, vi, ai, ci)) {
                     st.badId = s.id[i];
                     st.badPosition = s.position(i);
                     break;

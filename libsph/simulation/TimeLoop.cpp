@@ -23,21 +23,6 @@ std::vector<std::string> setNames(const Simulation& sim) {
     return names;
 }
 
-/// The first fluid particle with a value, or the square of its speed or acceleration, that is
-/// not finite (the test statistics() makes); id -1 when there is none.
-std::pair<std::int64_t, Vec3> firstNonFinite(const Simulation& sim) {
-    for (const ParticleSet& s : sim.sets()) {
-        if (s.isWall()) continue;
-        for (std::size_t i = 0; i < s.size(); ++i) {
-            const double v2 = s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i] + s.vz[i] * s.vz[i];
-            const double a2 = s.ax[i] * s.ax[i] + s.ay[i] * s.ay[i] + s.az[i] * s.az[i];
-            if (!std::isfinite(v2 + a2 + s.rho[i] + s.x[i] + s.y[i] + s.z[i]))
-                return {s.id[i], s.position(i)};
-        }
-    }
-    return {-1, Vec3::Zero()};
-}
-
 fs::path seriesFileOf(const fs::path& caseDir) {
     const fs::path abs = fs::absolute(caseDir).lexically_normal();
     std::string name = abs.filename().string();
@@ -250,13 +235,9 @@ RunSummary TimeLoop::run() {
 
         const FluidStatistics st = sim_.statistics();
         if (!st.finite) {
-            // statistics() flags a velocity or acceleration whose square overflows, but names a
-            // particle only when a value itself is not finite: find it then.
-            const auto [badId, badPosition] =
-                st.badId >= 0 ? std::pair(st.badId, st.badPosition) : firstNonFinite(sim_);
             std::ostringstream msg;
             msg << "the solution blew up at time " << time << " s (step " << step << "): particle "
-                << badId << " near (" << badPosition.transpose()
+                << st.badId << " near (" << st.badPosition.transpose()
                 << ") has a non-finite value. Likely causes: the time step is too large (lower "
                    "maxCo or deltaT) or the stiffness (c0) is too low for this flow. The time "
                    "directories written so far are intact.";
