@@ -4,10 +4,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <random>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 
 namespace sph::test {
 
@@ -42,6 +44,19 @@ inline void copyCase(const std::filesystem::path& from, const std::filesystem::p
     fs::copy(from / "system", to / "system", fs::copy_options::recursive);
     fs::copy(from / "constant", to / "constant", fs::copy_options::recursive);
     fs::copy_file(from / "0" / "particles.yaml", to / "0" / "particles.yaml");
+}
+
+/// A fresh copy of a case in the temporary directory, named after the running test
+/// (sphFoam-<tag>-<pid>-<test>), replacing whatever an earlier run left there.
+inline std::filesystem::path copyCaseForThisTest(const std::filesystem::path& from,
+                                                 const std::string& tag) {
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() /
+        ("sphFoam-" + tag + "-" + std::to_string(::getpid()) + "-" +
+         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir);
+    copyCase(from, dir);
+    return dir;
 }
 
 class TempCase {

@@ -14,7 +14,7 @@
 #include <unistd.h>
 
 namespace fs = std::filesystem;
-using sph::test::copyCase;
+using sph::test::copyCaseForThisTest;
 using sph::test::readText;
 using sph::test::replaceInFile;
 using sph::test::runSolver;
@@ -24,11 +24,7 @@ namespace {
 class BlowUp : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("sphFoam-blowup-" + std::to_string(::getpid()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        copyCase(SPH_SOURCE_DIR "/tutorials/damBreak", dir_);
+        dir_ = copyCaseForThisTest(SPH_SOURCE_DIR "/tutorials/damBreak", "blowup");
         // Write often, so that several time directories are there before the blow-up.
         replaceInFile(control(), "\nwriteInterval: [0-9.eE+-]+", "\nwriteInterval: 0.01");
         replaceInFile(control(), "\nendTime: 1", "\nendTime: 0.5");

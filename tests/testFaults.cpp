@@ -18,7 +18,7 @@
 #include <unistd.h>
 
 namespace fs = std::filesystem;
-using sph::test::copyCase;
+using sph::test::copyCaseForThisTest;
 using sph::test::readText;
 using sph::test::replaceInFile;
 using sph::test::runSolver;
@@ -28,11 +28,7 @@ namespace {
 class Faults : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("sphFoam-faults-" + std::to_string(::getpid()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        copyCase(SPH_SOURCE_DIR "/tutorials/damBreak", dir_);
+        dir_ = copyCaseForThisTest(SPH_SOURCE_DIR "/tutorials/damBreak", "faults");
     }
     void TearDown() override {
         if (!HasFailure()) fs::remove_all(dir_);

@@ -19,18 +19,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-using sph::test::copyCase;
+using sph::test::copyCaseForThisTest;
 using sph::test::readText;
 using sph::test::replaceInFile;
 
 class StoppingARun : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::temp_directory_path() /
-               ("sphFoam-stop-" + std::to_string(::getpid()) + "-" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir_);
-        copyCase(SPH_SOURCE_DIR "/tutorials/damBreak", dir_);
+        dir_ = copyCaseForThisTest(SPH_SOURCE_DIR "/tutorials/damBreak", "stop");
         replaceInFile(dir_ / "system/controlDict.yaml", "\nwriteInterval: [0-9.eE+-]+",
                       "\nwriteInterval: 0.01");
     }
