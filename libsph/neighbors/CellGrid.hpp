@@ -26,7 +26,6 @@ public:
 
     int dim() const { return dim_; }
     double cellSize() const { return size_; }
-    const std::array<std::int64_t, 3>& extent() const { return n_; }
     std::size_t nCells() const { return static_cast<std::size_t>(n_[0] * n_[1] * n_[2]); }
     bool empty() const { return size_ == 0.0; }
 
@@ -54,17 +53,26 @@ public:
         const auto c = cellOf(x, y, z);
         return index(c[0], c[1], c[2]);
     }
-    /// The lower corner of cell c along one axis [m].
-    double lowerEdge(int axis, std::int64_t c) const {
-        return static_cast<double>(first_[axis] + c) * size_;
-    }
 
-    /// Call rows(c0, c1) for each row of cells that may hold a point within `radius` of p:
-    /// the cells c0 .. c1 - 1 (consecutive numbers, one row). The stencil is trimmed to the
-    /// sphere row by row: rows that cannot reach it are skipped, and each row spans only the
-    /// cells the sphere overlaps.
+    /// Call rows(c0, c1) for each row of the block of cells within `reach` cells of cell c
+    /// (clamped to the grid): the cells c0 .. c1 - 1, consecutive numbers, rows in z then y.
     template <class Rows>
-    void forEachRowNear(double px, double py, double pz, double radius, Rows&& rows) const;
+    void forEachRowAround(const std::array<std::int64_t, 3>& c, std::int64_t reach,
+                          Rows&& rows) const {
+        const std::int64_t x0 = std::max<std::int64_t>(c[0] - reach, 0);
+        const std::int64_t x1 = std::min(c[0] + reach, n_[0] - 1);
+        const std::int64_t y0 = dim_ >= 2 ? std::max<std::int64_t>(c[1] - reach, 0) : 0;
+        const std::int64_t y1 = dim_ >= 2 ? std::min(c[1] + reach, n_[1] - 1) : 0;
+        const std::int64_t z0 = dim_ >= 3 ? std::max<std::int64_t>(c[2] - reach, 0) : 0;
+        const std::int64_t z1 = dim_ >= 3 ? std::min(c[2] + reach, n_[2] - 1) : 0;
+        for (std::int64_t cz = z0; cz <= z1; ++cz)
+            for (std::int64_t cy = y0; cy <= y1; ++cy)
+                rows(index(x0, cy, cz), index(x1, cy, cz) + 1);
+    }
+    /// The cells a search within `radius` must reach on each side.
+    std::int64_t reachFor(double radius) const {
+        return static_cast<std::int64_t>(std::ceil(radius * invSize_));
+    }
 
 private:
     int dim_ = 3;
@@ -72,49 +80,5 @@ private:
     std::array<std::int64_t, 3> first_{0, 0, 0}; // absolute index of cell 0 along each axis
     std::array<std::int64_t, 3> n_{1, 1, 1};
 };
-
-template <class Rows>
-void CellGrid::forEachRowNear(double px, double py, double pz, double radius, Rows&& rows) const {
-    // Everything in cell units: the point sits in cell c at fraction f of it (outside [0, 1)
-    // only for a point beyond the grid, which the same formulas handle).
-    const CellGrid& g = *this;
-    const double inv = 1.0 / g.cellSize();
-    // A hair wider than the sphere, so that rounding never drops a pair that the exact distance
-    // test of the caller would keep.
-    const double R2 = radius * radius * inv * inv * (1.0 + 1e-9);
-    const auto reach = static_cast<std::int64_t>(std::ceil(radius * inv));
-    const auto& n = g.extent();
-    const int dim = g.dim();
-    const double p[3] = {px, py, pz};
-    std::int64_t c[3] = {0, 0, 0};
-    double f[3] = {0.0, 0.0, 0.0};
-    for (int a = 0; a < dim; ++a) {
-        c[a] = g.cellAlong(a, p[a]);
-        f[a] = (p[a] - g.lowerEdge(a, c[a])) * inv;
-    }
-    // The distance from the point to the slab of cell c + d along an axis, squared.
-    auto gap2 = [](double fa, std::int64_t d) {
-        const double dd = static_cast<double>(d);
-        const double gap = std::max({0.0, dd - fa, fa - dd - 1.0});
-        return gap * gap;
-    };
-    const std::int64_t rz = dim >= 3 ? reach : 0, ry = dim >= 2 ? reach : 0;
-    for (std::int64_t dz = std::max(-rz, -c[2]); dz <= std::min(rz, n[2] - 1 - c[2]); ++dz) {
-        const double gz2 = gap2(f[2], dz);
-        for (std::int64_t dy = std::max(-ry, -c[1]); dy <= std::min(ry, n[1] - 1 - c[1]); ++dy) {
-            const double d2 = gz2 + gap2(f[1], dy);
-            if (d2 >= R2) continue;
-            // The cells of the row the sphere overlaps.
-            std::int64_t lo = -reach, hi = reach;
-            while (lo <= hi && d2 + gap2(f[0], lo) >= R2) ++lo;
-            while (hi >= lo && d2 + gap2(f[0], hi) >= R2) --hi;
-            lo = std::max(lo, -c[0]);
-            hi = std::min(hi, n[0] - 1 - c[0]);
-            if (lo > hi) continue;
-            const std::uint32_t row = g.index(c[0], c[1] + dy, c[2] + dz);
-            rows(static_cast<std::uint32_t>(row + lo), static_cast<std::uint32_t>(row + hi + 1));
-        }
-    }
-}
 
 } // namespace sph

@@ -49,14 +49,18 @@ public:
     void forEachNear(const ParticleSet& set, const Vec3& p, double radius, Fn&& fn) const {
         const double r2Max = radius * radius;
         if (order_.empty()) return;
-        grid_.forEachRowNear(p.x(), p.y(), p.z(), radius, [&](std::uint32_t c0, std::uint32_t c1) {
-            for (std::uint32_t k = cellStart_[c0], e = cellStart_[c1]; k < e; ++k) {
-                const std::uint32_t j = order_[k];
-                const double dx = p.x() - set.x[j], dy = p.y() - set.y[j], dz = p.z() - set.z[j];
-                const double r2 = dx * dx + dy * dy + dz * dz;
-                if (r2 < r2Max) fn(j, dx, dy, dz, std::sqrt(r2));
-            }
-        });
+        // Clamping p to the grid is exact: neighbours stay within `reach` cells of it.
+        const auto cell = grid_.cellOf(p.x(), p.y(), p.z());
+        grid_.forEachRowAround(
+            cell, grid_.reachFor(radius), [&](std::uint32_t c0, std::uint32_t c1) {
+                for (std::uint32_t k = cellStart_[c0], e = cellStart_[c1]; k < e; ++k) {
+                    const std::uint32_t j = order_[k];
+                    const double dx = p.x() - set.x[j], dy = p.y() - set.y[j],
+                                 dz = p.z() - set.z[j];
+                    const double r2 = dx * dx + dy * dy + dz * dz;
+                    if (r2 < r2Max) fn(j, dx, dy, dz, std::sqrt(r2));
+                }
+            });
     }
 
 private:

@@ -79,9 +79,7 @@ void NeighbourLists::build(const ParticleSet& query, const std::vector<const Cel
     // is kept in cell order (Simulation), so consecutive particles mostly share a cell.
     const auto nThreads = static_cast<std::size_t>(omp_get_max_threads());
     if (scratch_.size() < nThreads) scratch_.resize(nThreads);
-    const int dim = grid->dim();
-    const auto& extent = grid->extent();
-    const auto reach = static_cast<std::int64_t>(std::ceil(radius / grid->cellSize()));
+    const std::int64_t reach = grid->reachFor(radius);
 
 #pragma omp parallel for schedule(dynamic, 4)
     for (std::size_t b = 0; b < nBlocks; ++b) {
@@ -94,7 +92,7 @@ void NeighbourLists::build(const ParticleSet& query, const std::vector<const Cel
             const std::uint32_t cell = grid->index(c[0], c[1], c[2]);
             if (cell != lastCell) {
                 lastCell = cell;
-                cand.gather(targets, *grid, c, reach, dim, extent);
+                cand.gather(targets, *grid, c, reach);
             }
             for (std::size_t t = 0; t < nTargets; ++t) {
                 std::uint32_t used = i == iBegin ? 0u : lists_[t].end[i - 1];
@@ -111,15 +109,8 @@ void NeighbourLists::build(const ParticleSet& query, const std::vector<const Cel
 
 void NeighbourLists::Candidates::gather(const std::vector<const CellList*>& targets,
                                         const CellGrid& grid, const std::array<std::int64_t, 3>& c,
-                                        std::int64_t reach, int dim,
-                                        const std::array<std::int64_t, 3>& extent) {
+                                        std::int64_t reach) {
     targetBegin.clear();
-    const std::int64_t x0 = std::max<std::int64_t>(c[0] - reach, 0);
-    const std::int64_t x1 = std::min(c[0] + reach, extent[0] - 1);
-    const std::int64_t y0 = dim >= 2 ? std::max<std::int64_t>(c[1] - reach, 0) : 0;
-    const std::int64_t y1 = dim >= 2 ? std::min(c[1] + reach, extent[1] - 1) : 0;
-    const std::int64_t z0 = dim >= 3 ? std::max<std::int64_t>(c[2] - reach, 0) : 0;
-    const std::int64_t z1 = dim >= 3 ? std::min(c[2] + reach, extent[2] - 1) : 0;
     // Count first, size the buffers once (within their capacity after the first cells), then
     // copy row by row without a capacity check per candidate.
     std::size_t total = 0;
@@ -127,11 +118,8 @@ void NeighbourLists::Candidates::gather(const std::vector<const CellList*>& targ
         targetBegin.push_back(total);
         if (t->size() == 0) continue;
         const std::uint32_t* start = t->cellStart();
-        for (std::int64_t cz = z0; cz <= z1; ++cz)
-            for (std::int64_t cy = y0; cy <= y1; ++cy) {
-                const std::uint32_t row = grid.index(0, cy, cz);
-                total += start[row + x1 + 1] - start[row + x0];
-            }
+        grid.forEachRowAround(
+            c, reach, [&](std::uint32_t c0, std::uint32_t c1) { total += start[c1] - start[c0]; });
     }
     targetBegin.push_back(total);
     x.resize(total);
@@ -143,16 +131,14 @@ void NeighbourLists::Candidates::gather(const std::vector<const CellList*>& targ
         if (t->size() == 0) continue;
         const std::uint32_t* start = t->cellStart();
         const CellList::Binned* p = t->binned();
-        for (std::int64_t cz = z0; cz <= z1; ++cz)
-            for (std::int64_t cy = y0; cy <= y1; ++cy) {
-                const std::uint32_t row = grid.index(0, cy, cz);
-                for (std::uint32_t k = start[row + x0], e = start[row + x1 + 1]; k < e; ++k, ++m) {
-                    x[m] = p[k].x;
-                    y[m] = p[k].y;
-                    z[m] = p[k].z;
-                    index[m] = p[k].index;
-                }
+        grid.forEachRowAround(c, reach, [&](std::uint32_t c0, std::uint32_t c1) {
+            for (std::uint32_t k = start[c0], e = start[c1]; k < e; ++k, ++m) {
+                x[m] = p[k].x;
+                y[m] = p[k].y;
+                z[m] = p[k].z;
+                index[m] = p[k].index;
             }
+        });
     }
 }
 

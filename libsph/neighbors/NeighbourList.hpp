@@ -60,8 +60,7 @@ private:
         std::vector<std::uint32_t> index;
         std::vector<std::size_t> targetBegin; // per target, then the end
         void gather(const std::vector<const CellList*>& targets, const CellGrid& grid,
-                    const std::array<std::int64_t, 3>& cell, std::int64_t reach, int dim,
-                    const std::array<std::int64_t, 3>& extent);
+                    const std::array<std::int64_t, 3>& cell, std::int64_t reach);
     };
     std::vector<Candidates> scratch_;
 };
