@@ -7,6 +7,7 @@ add_executable(unitTests
   testNeighbourSearch.cpp
   testDensityAndState.cpp
   testCaseReading.cpp
+  testCaseReadingErrors.cpp
   testMotion.cpp
 )
 target_link_libraries(unitTests PRIVATE sph GTest::gtest_main)
