@@ -1,17 +1,20 @@
 // sphBench: the speed of sphFoam's WCSPH step on the SPHERIC test 2 dam break in 3D (tank
 // 3.22 x 1 x 1 m, water 1.228 x 1 x 0.55 m, a box obstacle; Kleefsman et al. 2005), with
 // ghost-particle walls, the seed's support radius 2 dp, no output.
-//   sphBench [--spacing dp ...] [--steps N]
+//   sphBench [--spacing dp ...] [--steps N] [--write-formats]
 // Prints per spacing: particles (fluid, wall), steps, wall time, fluid particle-steps per
 // second, neighbour pairs per second, the share of time per phase, threads, the peak memory
-// per particle (getrusage), and the cost of writing one time directory (every set as binary
-// .vtp, as the solver writes it) in steps. Run on purpose; CI does not.
+// per particle (getrusage), and the cost of writing one time directory (every set as a .vtp
+// in the default encoding, binary, as the solver writes it) in steps. With --write-formats,
+// then a table of every writeFormat and writeCompression: the time to write the time directory
+// (the fastest of three), its size and bytes per particle. Run on purpose; CI does not.
 
 #include "case/CaseConfig.hpp"
 #include "geometry/Shapes.hpp"
 #include "io/VtkParticleIO.hpp"
 #include "simulation/Simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -51,6 +54,51 @@ CaseConfig sphericDamBreak(double dp) {
     return c;
 }
 
+/// Write every set of `sim` into `dir` as one time directory; returns the seconds it took.
+double writeTimeDirectory(const Simulation& sim, const std::filesystem::path& dir,
+                          VtpEncoding encoding, double dt) {
+    std::filesystem::create_directories(dir);
+    const auto start = std::chrono::steady_clock::now();
+    for (const ParticleSet& set : sim.sets())
+        writeVtp(set, dir / (set.name() + ".vtp"), sim.time(), encoding, dt);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::uintmax_t directorySize(const std::filesystem::path& dir) {
+    std::uintmax_t bytes = 0;
+    for (const auto& f : std::filesystem::directory_iterator(dir)) bytes += f.file_size();
+    return bytes;
+}
+
+/// The time and size of one time directory in each encoding the solver can write.
+void printWriteFormats(const Simulation& sim, const std::filesystem::path& dir, double dt,
+                       double stepSeconds) {
+    struct Row {
+        const char* name;
+        VtpEncoding encoding;
+    };
+    const Row rows[] = {{"ascii", {WriteFormat::ascii, false}},
+                        {"binary", {WriteFormat::binary, false}},
+                        {"binary+zlib", {WriteFormat::binary, true}},
+                        {"appended", {WriteFormat::appended, false}},
+                        {"appended+zlib", {WriteFormat::appended, true}}};
+    const double n =
+        static_cast<double>(sim.count(ParticleKind::fluid) + sim.count(ParticleKind::wall));
+    std::printf("  %-14s %9s %9s %11s %10s\n", "format", "write[s]", "w/steps", "size[MB]",
+                "B/particle");
+    for (const Row& r : rows) {
+        double best = 1e300;
+        for (int k = 0; k < 3; ++k) {
+            std::filesystem::remove_all(dir);
+            best = std::min(best, writeTimeDirectory(sim, dir, r.encoding, dt));
+        }
+        const double bytes = static_cast<double>(directorySize(dir));
+        std::printf("  %-14s %9.3f %9.1f %11.1f %10.1f\n", r.name, best, best / stepSeconds,
+                    bytes / 1e6, bytes / n);
+    }
+    std::filesystem::remove_all(dir);
+}
+
 double peakMemoryBytes() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
@@ -62,14 +110,18 @@ double peakMemoryBytes() {
 int main(int argc, char** argv) {
     std::vector<double> spacings;
     int steps = 50;
+    bool writeFormats = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--spacing" && i + 1 < argc) {
             while (i + 1 < argc && argv[i + 1][0] != '-') spacings.push_back(std::atof(argv[++i]));
         } else if (a == "--steps" && i + 1 < argc) {
             steps = std::atoi(argv[++i]);
+        } else if (a == "--write-formats") {
+            writeFormats = true;
         } else {
-            std::fprintf(stderr, "usage: sphBench [--spacing dp ...] [--steps N]\n");
+            std::fprintf(stderr,
+                         "usage: sphBench [--spacing dp ...] [--steps N] [--write-formats]\n");
             return 1;
         }
     }
@@ -103,17 +155,13 @@ int main(int argc, char** argv) {
         for (double p : phases) std::printf(" %6.1f", 100.0 * p / seconds);
         const double memory = peakMemoryBytes() / nAll; // before writing: VTK's copies are not
                                                         // the solver's memory
-        // One time directory, binary, as TimeLoop writes it.
+        // One time directory in the default encoding, as TimeLoop writes it.
         const auto dir =
             std::filesystem::temp_directory_path() / ("sphBench-" + std::to_string(::getpid()));
-        std::filesystem::create_directories(dir);
-        const auto w0 = std::chrono::steady_clock::now();
-        for (const ParticleSet& set : sim.sets())
-            writeVtp(set, dir / (set.name() + ".vtp"), sim.time(), WriteFormat::binary, dt);
-        const double write =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+        const double write = writeTimeDirectory(sim, dir, VtpEncoding{}, dt);
         std::filesystem::remove_all(dir);
         std::printf(" %4d %10.0f %8.3f %7.1f\n", omp_get_max_threads(), memory, write,
                     write / (seconds / steps));
+        if (writeFormats) printWriteFormats(sim, dir, dt, seconds / steps);
     }
 }

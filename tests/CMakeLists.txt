@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(EXPAT REQUIRED) # testVtkFormats parses written files as any XML tool does
 include(GoogleTest)
 
 # Unit tests: fast, run on every ctest.
@@ -9,8 +10,9 @@ add_executable(unitTests
   testCaseReading.cpp
   testCaseReadingErrors.cpp
   testMotion.cpp
+  testVtkFormats.cpp
 )
-target_link_libraries(unitTests PRIVATE sph GTest::gtest_main)
+target_link_libraries(unitTests PRIVATE sph GTest::gtest_main EXPAT::EXPAT)
 target_compile_definitions(unitTests PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # ctest runs tests side by side (-j); each on one OpenMP thread, so that they do not
 # oversubscribe the cores (spinning OpenMP threads slow down many times when they do).
@@ -29,6 +31,7 @@ add_executable(validationTests
   testBadInput.cpp
   testBlowUp.cpp
   testFaults.cpp
+  testOutputFormats.cpp
 )
 target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE

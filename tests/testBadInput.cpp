@@ -32,7 +32,7 @@ struct BadInput {
 /// A .vtp that VTK writes and reads, with no point in it.
 void emptyVtp(const fs::path& file) {
     sph::writeVtp(sph::ParticleSet("water", sph::ParticleKind::fluid), file, 0.0,
-                  sph::WriteFormat::ascii);
+                  {sph::WriteFormat::ascii});
 }
 void textFile(const fs::path& file) {
     std::ofstream(file) << "This is not a VTK file\n";

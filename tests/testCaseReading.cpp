@@ -38,6 +38,7 @@ TEST(CaseReading, ControlDictMinimalGetsDefaults) {
     EXPECT_EQ(d.writeControl, WriteControl::adjustableRunTime);
     EXPECT_DOUBLE_EQ(d.writeInterval, 0.1);
     EXPECT_EQ(d.writeFormat, WriteFormat::binary);
+    EXPECT_FALSE(d.writeCompression);
     EXPECT_EQ(d.timePrecision, 6);
     EXPECT_DOUBLE_EQ(d.maxDensityError, 0.3);
 }
@@ -54,7 +55,8 @@ TEST(CaseReading, ControlDictReadsEveryKey) {
                                        "maxDeltaT: 1.0e-3\n"
                                        "writeControl: timeStep\n"
                                        "writeInterval: 100\n"
-                                       "writeFormat: ascii\n"
+                                       "writeFormat: appended\n"
+                                       "writeCompression: on\n"
                                        "timePrecision: 8\n"
                                        "maxDensityError: 0.05\n");
     const ControlDict d = readControlDict(c.path("system/controlDict.yaml"));
@@ -67,7 +69,8 @@ TEST(CaseReading, ControlDictReadsEveryKey) {
     EXPECT_DOUBLE_EQ(d.maxDeltaT, 1.0e-3);
     EXPECT_EQ(d.writeControl, WriteControl::timeStep);
     EXPECT_DOUBLE_EQ(d.writeInterval, 100.0);
-    EXPECT_EQ(d.writeFormat, WriteFormat::ascii);
+    EXPECT_EQ(d.writeFormat, WriteFormat::appended);
+    EXPECT_TRUE(d.writeCompression);
     EXPECT_EQ(d.timePrecision, 8);
     EXPECT_DOUBLE_EQ(d.maxDensityError, 0.05);
 }
@@ -229,7 +232,7 @@ TEST(CaseReading, ParticleSetsFromCsvAndVtpFiles) {
     ParticleSet in("in", ParticleKind::fluid);
     in.add(Vec3(1, 2, 3), Vec3::Zero(), 1.0, 1000.0, 0);
     in.add(Vec3(4, 5, 6), Vec3::Zero(), 1.0, 1000.0, 1);
-    writeVtp(in, c.path("constant/walls.vtp"), 0.0, WriteFormat::ascii);
+    writeVtp(in, c.path("constant/walls.vtp"), 0.0, {WriteFormat::ascii});
     c.write("0/particles.yaml", "water:\n"
                                 "  type: fluid\n"
                                 "  shapes:\n"

@@ -120,9 +120,15 @@ ControlDict readControlDict(const fs::path& file, int dimension) {
         (c.writeInterval != std::floor(c.writeInterval) || c.writeInterval > maxStepInterval))
         d.fail("writeInterval",
                "must be a whole number of steps, at most 1e15, with writeControl timeStep");
-    c.writeFormat = d.getChoice("writeFormat", {"ascii", "binary"}, "binary") == "ascii"
-                        ? WriteFormat::ascii
-                        : WriteFormat::binary;
+    const std::string format =
+        d.getChoice("writeFormat", {"ascii", "binary", "appended"}, "binary");
+    c.writeFormat = format == "ascii"      ? WriteFormat::ascii
+                    : format == "appended" ? WriteFormat::appended
+                                           : WriteFormat::binary;
+    c.writeCompression = d.getBool("writeCompression", false);
+    if (c.writeCompression && c.writeFormat == WriteFormat::ascii)
+        d.fail("writeCompression", "applies to writeFormat binary or appended; ascii files are "
+                                   "never compressed (set writeCompression: off)");
     c.timePrecision = d.getInt("timePrecision", 6);
     if (c.timePrecision < 1 || c.timePrecision > 17)
         d.fail("timePrecision", "must be between 1 and 17 significant digits");

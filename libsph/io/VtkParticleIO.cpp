@@ -67,7 +67,7 @@ std::vector<double> readScalars(vtkPointData* pd, const char* name, vtkIdType n)
 } // namespace
 
 void writeVtp(const ParticleSet& set, const std::filesystem::path& file, double time,
-              WriteFormat format, double deltaT) {
+              VtpEncoding encoding, double deltaT) {
     const auto n = static_cast<vtkIdType>(set.size());
     vtkNew<vtkPolyData> poly;
 
@@ -116,13 +116,22 @@ void writeVtp(const ParticleSet& set, const std::filesystem::path& file, double 
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetFileName(tmp.string().c_str());
     writer->SetInputData(poly);
-    if (format == WriteFormat::ascii) {
+    switch (encoding.format) {
+    case WriteFormat::ascii:
         writer->SetDataModeToAscii();
-    } else {
+        break;
+    case WriteFormat::binary:
+        writer->SetDataModeToBinary();
+        break;
+    case WriteFormat::appended:
         writer->SetDataModeToAppended();
-        writer->EncodeAppendedDataOff(); // raw binary, the compact form
-        writer->SetCompressorTypeToNone();
+        writer->EncodeAppendedDataOff(); // raw bytes, not base64
+        break;
     }
+    if (encoding.compression && encoding.format != WriteFormat::ascii)
+        writer->SetCompressorTypeToZLib();
+    else
+        writer->SetCompressorTypeToNone();
     if (writer->Write() != 1) {
         std::error_code ec;
         std::filesystem::remove(tmp, ec);

@@ -11,14 +11,28 @@
 
 namespace sph {
 
-enum class WriteFormat { ascii, binary };
+/// How a .vtp's arrays are stored (controlDict writeFormat).
+enum class WriteFormat {
+    ascii,   ///< text in each DataArray
+    binary,  ///< base64 in each DataArray: well-formed XML that every ParaView reads
+    appended ///< raw bytes after the XML: the fastest and smallest, but the VTK inside Debian's
+             ///< and Ubuntu's packaged ParaView cannot read it with their patched expat
+             ///< (VTK issue 19258); sphFoam's own reader can
+};
+
+/// The encoding of a written .vtp: its format and, for binary and appended, zlib compression
+/// (controlDict writeCompression; ascii is never compressed).
+struct VtpEncoding {
+    WriteFormat format = WriteFormat::binary;
+    bool compression = false;
+};
 
 /// Write a set to `file`, through a temporary file renamed into place, so a reader never sees
 /// a half-written file. Throws SimulationError when the file cannot be written.
 /// `deltaT` is the last time step, stored (as the field array deltaT) so that a restart goes on
 /// with the same steps.
 void writeVtp(const ParticleSet& set, const std::filesystem::path& file, double time,
-              WriteFormat format, double deltaT = 0.0);
+              VtpEncoding encoding, double deltaT = 0.0);
 
 /// The fields of a .vtp written by writeVtp, or only the points of any other .vtp.
 struct VtpParticles {
@@ -31,7 +45,9 @@ struct VtpParticles {
     double deltaT = 0.0; ///< 0 when the file has none
 };
 
-/// Read a .vtp; throws InputError naming the file when it cannot be read or holds no points.
+/// Read a .vtp in any format and compression VTK writes (ascii, inline binary, raw or base64
+/// appended; zlib, lz4 or lzma), so every run sphFoam has written restarts; throws InputError
+/// naming the file when it cannot be read or holds no points.
 VtpParticles readVtp(const std::filesystem::path& file);
 
 } // namespace sph

@@ -114,7 +114,8 @@ void TimeLoop::write(double time) {
     if (ec)
         throw SimulationError("cannot create time directory " + dir.string() + ": " + ec.message());
     for (const ParticleSet& s : sim_.sets())
-        writeVtp(s, dir / (s.name() + ".vtp"), time, control_.writeFormat, lastDeltaT_);
+        writeVtp(s, dir / (s.name() + ".vtp"), time,
+                 {control_.writeFormat, control_.writeCompression}, lastDeltaT_);
     series_.add(time, name);
 }
 
