@@ -1,7 +1,8 @@
 # Render the damBreak tutorial's output as ParaView opens it: load <case>.pvd, colour the water
-# by velocity magnitude, and save a PNG per chosen time. Run with ParaView's pvbatch:
-#   xvfb-run -a -s "-screen 0 1024x768x24" pvbatch bin/renderDamBreak.py tutorials/damBreak docs/images
-# (Debian 12's python3-paraview conflicts with libvtk9-dev, so render where ParaView is installed.)
+# by velocity magnitude, and save a PNG per chosen time. Run it in Debian 12's ParaView through
+# bin/paraviewCheck (its own root beside the build, whose libvtk9-dev conflicts with paraview):
+#   bin/paraviewCheck --pvbatch bin/renderDamBreak.py tutorials/damBreak docs/images [t ...]
+# or with any ParaView's pvbatch: pvbatch bin/renderDamBreak.py tutorials/damBreak docs/images
 import os
 import sys
 

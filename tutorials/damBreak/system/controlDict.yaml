@@ -9,7 +9,8 @@ maxCo: 0.25                 # acoustic Courant number on the smoothing length
 maxDeltaT: 1.0e-3
 writeControl: adjustableRunTime   # timeStep | runTime | adjustableRunTime
 writeInterval: 0.05
-writeFormat: binary         # ascii | binary
+writeFormat: binary         # binary (every ParaView) | ascii | appended (not Debian's ParaView)
+writeCompression: off       # on: zlib, smaller and slower to write
 timePrecision: 6
 
 # Run-time post-processing, written to postProcessing/<name>/<startTime>/.
