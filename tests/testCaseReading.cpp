@@ -38,7 +38,7 @@ TEST(CaseReading, ControlDictMinimalGetsDefaults) {
     EXPECT_EQ(d.writeControl, WriteControl::adjustableRunTime);
     EXPECT_DOUBLE_EQ(d.writeInterval, 0.1);
     EXPECT_EQ(d.writeFormat, WriteFormat::binary);
-    EXPECT_FALSE(d.writeCompression);
+    EXPECT_TRUE(d.writeCompression);
     EXPECT_EQ(d.timePrecision, 6);
     EXPECT_DOUBLE_EQ(d.maxDensityError, 0.3);
 }
@@ -73,6 +73,17 @@ TEST(CaseReading, ControlDictReadsEveryKey) {
     EXPECT_TRUE(d.writeCompression);
     EXPECT_EQ(d.timePrecision, 8);
     EXPECT_DOUBLE_EQ(d.maxDensityError, 0.05);
+}
+
+TEST(CaseReading, CompressionDefaultsOnForBinaryDataAndOffForAscii) {
+    TempCase c("cr");
+    const std::string base = "endTime: 1\ndeltaT: 1.0e-4\nwriteInterval: 0.1\n";
+    c.write("system/controlDict.yaml", base + "writeFormat: appended\n");
+    EXPECT_TRUE(readControlDict(c.path("system/controlDict.yaml")).writeCompression);
+    c.write("system/controlDict.yaml", base + "writeFormat: ascii\n");
+    EXPECT_FALSE(readControlDict(c.path("system/controlDict.yaml")).writeCompression);
+    c.write("system/controlDict.yaml", base + "writeFormat: binary\nwriteCompression: off\n");
+    EXPECT_FALSE(readControlDict(c.path("system/controlDict.yaml")).writeCompression);
 }
 
 TEST(CaseReading, SphSchemesEmptyMappingGetsDefaults) {

@@ -103,12 +103,13 @@ TEST_P(WriteFormats, WritesWhatControlDictNames) {
 
 INSTANTIATE_TEST_SUITE_P(
     EveryWriteFormat, WriteFormats,
-    ::testing::Values(ControlDictFormat{"defaultBinary", "", "binary", false},
+    ::testing::Values(ControlDictFormat{"defaultBinaryCompressed", "", "binary", true},
                       ControlDictFormat{"ascii", "writeFormat: ascii\n", "ascii", false},
-                      ControlDictFormat{"binaryCompressed",
-                                        "writeFormat: binary\nwriteCompression: on\n", "binary",
-                                        true},
-                      ControlDictFormat{"appended", "writeFormat: appended\n", "appended", false},
+                      ControlDictFormat{"binary", "writeFormat: binary\nwriteCompression: off\n",
+                                        "binary", false},
+                      ControlDictFormat{"appended",
+                                        "writeFormat: appended\nwriteCompression: off\n",
+                                        "appended", false},
                       ControlDictFormat{"appendedCompressed",
                                         "writeFormat: appended\nwriteCompression: yes\n",
                                         "appended", true}),

@@ -36,7 +36,7 @@ struct ControlDict {
     WriteControl writeControl = WriteControl::adjustableRunTime;
     double writeInterval = 0.0; ///< [s], or steps for timeStep; required
     WriteFormat writeFormat = WriteFormat::binary;
-    bool writeCompression = false; ///< zlib inside binary or appended .vtp files
+    bool writeCompression = true; ///< zlib inside binary or appended .vtp files
     int timePrecision = 6;
     /// The run stops (a blow-up) when the fluid's compression max (rho/rho0 - 1) exceeds it.
     double maxDensityError = 0.3;

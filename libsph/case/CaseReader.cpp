@@ -125,7 +125,9 @@ ControlDict readControlDict(const fs::path& file, int dimension) {
     c.writeFormat = format == "ascii"      ? WriteFormat::ascii
                     : format == "appended" ? WriteFormat::appended
                                            : WriteFormat::binary;
-    c.writeCompression = d.getBool("writeCompression", false);
+    // On by default for binary data (bench/README.md: half to a fifth of the size for +0.1 to
+    // +3 steps a write); ascii is text, never compressed.
+    c.writeCompression = d.getBool("writeCompression", c.writeFormat != WriteFormat::ascii);
     if (c.writeCompression && c.writeFormat == WriteFormat::ascii)
         d.fail("writeCompression", "applies to writeFormat binary or appended; ascii files are "
                                    "never compressed (set writeCompression: off)");

@@ -128,10 +128,14 @@ void writeVtp(const ParticleSet& set, const std::filesystem::path& file, double 
         writer->EncodeAppendedDataOff(); // raw bytes, not base64
         break;
     }
-    if (encoding.compression && encoding.format != WriteFormat::ascii)
+    if (encoding.compression && encoding.format != WriteFormat::ascii) {
         writer->SetCompressorTypeToZLib();
-    else
+        // zlib's fastest level: 1.7 times faster than VTK's default 5 and within 0.5 % of its
+        // size on particle fields (bench/README.md); 9 is ten times slower for nothing.
+        writer->SetCompressionLevel(1);
+    } else {
         writer->SetCompressorTypeToNone();
+    }
     if (writer->Write() != 1) {
         std::error_code ec;
         std::filesystem::remove(tmp, ec);

@@ -24,7 +24,7 @@ enum class WriteFormat {
 /// (controlDict writeCompression; ascii is never compressed).
 struct VtpEncoding {
     WriteFormat format = WriteFormat::binary;
-    bool compression = false;
+    bool compression = true;
 };
 
 /// Write a set to `file`, through a temporary file renamed into place, so a reader never sees

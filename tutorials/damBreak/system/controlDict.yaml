@@ -10,7 +10,7 @@ maxDeltaT: 1.0e-3
 writeControl: adjustableRunTime   # timeStep | runTime | adjustableRunTime
 writeInterval: 0.05
 writeFormat: binary         # binary (every ParaView) | ascii | appended (not Debian's ParaView)
-writeCompression: off       # on: zlib, smaller and slower to write
+writeCompression: on        # zlib: a half to a fifth of the size; off: faster writes
 timePrecision: 6
 
 # Run-time post-processing, written to postProcessing/<name>/<startTime>/.
