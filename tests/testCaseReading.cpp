@@ -84,6 +84,15 @@ TEST(CaseReading, CompressionDefaultsOnForBinaryDataAndOffForAscii) {
     EXPECT_FALSE(readControlDict(c.path("system/controlDict.yaml")).writeCompression);
     c.write("system/controlDict.yaml", base + "writeFormat: binary\nwriteCompression: off\n");
     EXPECT_FALSE(readControlDict(c.path("system/controlDict.yaml")).writeCompression);
+    // Asked for with ascii: a warning naming the line, and text as always.
+    c.write("system/controlDict.yaml", base + "writeFormat: ascii\nwriteCompression: on\n");
+    std::vector<std::string> warnings;
+    EXPECT_FALSE(readControlDict(c.path("system/controlDict.yaml"), 2, &warnings).writeCompression);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_NE(warnings[0].find("controlDict.yaml:5: writeCompression has no effect with "
+                               "writeFormat ascii"),
+              std::string::npos)
+        << warnings[0];
 }
 
 TEST(CaseReading, SphSchemesEmptyMappingGetsDefaults) {

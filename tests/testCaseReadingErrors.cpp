@@ -383,10 +383,6 @@ TEST(CaseReading, OtherControlDictBounds) {
     c.write("system/controlDict.yaml", std::string(minimalControlDict) + "startTime: -1\n");
     EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml")), "controlDict.yaml", 4,
                        "startTime", "must not be negative");
-    c.write("system/controlDict.yaml",
-            std::string(minimalControlDict) + "writeFormat: ascii\nwriteCompression: on\n");
-    EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml")), "controlDict.yaml", 5,
-                       "writeCompression", "binary or appended", "ascii files are never");
     c.write("system/controlDict.yaml", std::string(minimalControlDict) + "writeFormat: raw\n");
     EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml")), "controlDict.yaml", 4,
                        "writeFormat", "ascii binary appended");

@@ -102,7 +102,8 @@ CaseConfig readCase(const std::filesystem::path& caseDir, const ReadLimits& limi
 
 // The readers of the single files, for tests and for tools that need one file.
 /// `dimension` is needed for the function objects' points.
-ControlDict readControlDict(const std::filesystem::path& file, int dimension = 2);
+ControlDict readControlDict(const std::filesystem::path& file, int dimension = 2,
+                            std::vector<std::string>* warnings = nullptr);
 SphSchemes readSphSchemes(const std::filesystem::path& file);
 PhysicalProperties readPhysicalProperties(const std::filesystem::path& file,
                                           const std::filesystem::path& gFile, int dim);

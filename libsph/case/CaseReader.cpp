@@ -87,7 +87,8 @@ FunctionObjectConfig readFunctionObject(const std::string& name, Dictionary& d, 
 }
 } // namespace
 
-ControlDict readControlDict(const fs::path& file, int dimension) {
+ControlDict readControlDict(const fs::path& file, int dimension,
+                            std::vector<std::string>* warnings) {
     Dictionary d = Dictionary::load(file);
     ControlDict c;
     d.getChoice("application", {"sphFoam"}, "sphFoam");
@@ -128,9 +129,13 @@ ControlDict readControlDict(const fs::path& file, int dimension) {
     // On by default for binary data (bench/README.md: half to a fifth of the size for +0.1 to
     // +3 steps a write); ascii is text, never compressed.
     c.writeCompression = d.getBool("writeCompression", c.writeFormat != WriteFormat::ascii);
-    if (c.writeCompression && c.writeFormat == WriteFormat::ascii)
-        d.fail("writeCompression", "applies to writeFormat binary or appended; ascii files are "
-                                   "never compressed (set writeCompression: off)");
+    if (c.writeCompression && c.writeFormat == WriteFormat::ascii) {
+        c.writeCompression = false;
+        if (warnings)
+            warnings->push_back(file.string() + ":" + std::to_string(d.line("writeCompression")) +
+                                ": writeCompression has no effect with writeFormat ascii (text "
+                                "is never compressed)");
+    }
     c.timePrecision = d.getInt("timePrecision", 6);
     if (c.timePrecision < 1 || c.timePrecision > 17)
         d.fail("timePrecision", "must be between 1 and 17 significant digits");
@@ -507,7 +512,8 @@ CaseConfig readCase(const fs::path& caseDir, const ReadLimits& limits) {
     c.caseDir = caseDir;
     // particleProperties first: its dimension sets the length of every vector.
     c.particles = readParticleProperties(caseDir / "constant" / "particleProperties.yaml");
-    c.control = readControlDict(caseDir / "system" / "controlDict.yaml", c.particles.dimension);
+    c.control = readControlDict(caseDir / "system" / "controlDict.yaml", c.particles.dimension,
+                                &c.warnings);
     c.schemes = readSphSchemes(caseDir / "system" / "sphSchemes.yaml");
     c.physics = readPhysicalProperties(caseDir / "constant" / "physicalProperties.yaml",
                                        caseDir / "constant" / "g.yaml", c.particles.dimension);
