@@ -75,6 +75,7 @@ int main(int argc, char** argv) {
 
     try {
         const sph::CaseConfig config = sph::readCase(caseDir);
+        std::cout << std::unitbuf; // every line reaches log.sphFoam at once: tail -f follows it
         sph::printBanner(std::cout, argv[0], caseDir);
         for (const std::string& w : config.warnings) std::cout << "--> Warning: " << w << "\n";
         sph::Simulation sim(config);

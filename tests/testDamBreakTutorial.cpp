@@ -74,9 +74,11 @@ void expectParticleArrays(vtkPolyData* poly, vtkIdType n) {
 TEST_F(DamBreakTutorial, RunsAndWritesFilesParaViewReads) {
     ASSERT_EQ(run("log.sphFoam"), 0) << readText(dir_ / "log.sphFoam");
     const std::string log = readText(dir_ / "log.sphFoam");
-    for (const char* line : {"Exec   :", "Date   :", "Host   :", "PID    :", "Case   :",
-                             "nThreads :", "Particles: 3200 fluid", "Courant Number max:",
-                             "Density error max", "ExecutionTime =", "ClockTime =", "\nEnd\n"})
+    for (const char* line :
+         {"Exec   :", "Date   :", "Host   :", "PID    :", "Case   :", "nThreads :",
+          "Particles: 3200 fluid", "Courant Number max:", "acoustic:",
+          "Compression max (rho/rho0 - 1):", "free-surface density deficit max",
+          "ExecutionTime =", "ClockTime =", "\nEnd\n"})
         EXPECT_NE(log.find(line), std::string::npos) << "log lacks '" << line << "'";
 
     // Time directories named as OpenFOAM names them, each with one .vtp per set.

@@ -115,6 +115,31 @@ TEST_F(Faults, KilledOutrightLeavesCompleteFilesAndRestarts) {
     EXPECT_GT(expectSeriesReadable(), listed);
 }
 
+TEST_F(Faults, TheLogReachesTheFileLineByLine) {
+    // One write, at the end of a 1 s run: killed in mid-run, the log file must already hold
+    // the banner and the counts (tail -f follows a run from its start), not wait in a buffer.
+    replaceInFile(control(), "\nwriteInterval: [0-9.eE+-]+", "\nwriteInterval: 1");
+    const fs::path log = dir_ / "log";
+    const pid_t pid = fork();
+    if (pid == 0) {
+        freopen(log.c_str(), "w", stdout);
+        freopen(log.c_str(), "a", stderr);
+        execl(SPH_SOLVER, SPH_SOLVER, "-case", dir_.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    bool started = false;
+    for (int wait = 0; wait < 600 && !started; ++wait) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        started = readText(log).find("Particles: 3200 fluid") != std::string::npos;
+    }
+    ASSERT_EQ(kill(pid, SIGKILL), 0);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(started) << "no banner in the log within 30 s of the start:\n" << readText(log);
+    EXPECT_TRUE(WIFSIGNALED(status)) << "the run ended before the kill:\n" << readText(log);
+    EXPECT_NE(readText(log).find("Exec   :"), std::string::npos) << readText(log);
+}
+
 TEST_F(Faults, FluidLeavingTheDomainIsRemovedCountedAndLogged) {
     // The column is thrown upwards at 6 m/s out of a domain that ends 1.6 cm above the walls.
     replaceInFile(dir_ / "0/particles.yaml", "velocity: \\[0, 0\\]", "velocity: [0, 6]");

@@ -267,11 +267,6 @@ TimeStepBounds Simulation::stableDeltaT(double maxCo) const {
                           st.aMax, viscosity_.effectiveNu(dim_));
 }
 
-double Simulation::courantNumber(double dt) const {
-    return sph::courantNumber(dt, config_.particles.smoothingLength(), eos_.soundSpeed(),
-                              statistics().vMax);
-}
-
 double Simulation::meanNeighbourCount() const {
     std::size_t pairs = 0, particles = 0;
     for (std::size_t q = 0; q < sets_.size(); ++q) {
@@ -300,7 +295,7 @@ FluidStatistics Simulation::statistics() const {
     for (const auto& s : sets_) {
         if (s.isWall()) continue;
         st.nParticles += s.size();
-        double v2 = 0.0, a2 = 0.0, err = 0.0, compression = 0.0;
+        double v2 = 0.0, a2 = 0.0, deficit = 0.0, compression = 0.0;
         bool finite = true;
         const std::size_t n = s.size();
         // The squares of |v| and |a|, and the density error, of particle i; finite together
@@ -311,7 +306,7 @@ FluidStatistics Simulation::statistics() const {
             ci = s.rho[i] * invRho0 - 1.0;
             return std::isfinite(vi + ai + ci + s.x[i] + s.y[i] + s.z[i]);
         };
-#pragma omp parallel for schedule(static) reduction(max : v2, a2, err, compression) \
+#pragma omp parallel for schedule(static) reduction(max : v2, a2, deficit, compression) \
     reduction(&& : finite)
         for (std::size_t i = 0; i < n; ++i) {
             double vi, ai, ci;
@@ -319,11 +314,11 @@ FluidStatistics Simulation::statistics() const {
             compression = std::max(compression, ci);
             v2 = std::max(v2, vi);
             a2 = std::max(a2, ai);
-            err = std::max(err, std::abs(ci));
+            deficit = std::max(deficit, -ci);
         }
         st.vMax = std::max(st.vMax, std::sqrt(v2));
         st.aMax = std::max(st.aMax, std::sqrt(a2));
-        st.densityError = std::max(st.densityError, err);
+        st.deficit = std::max(st.deficit, deficit);
         st.compression = std::max(st.compression, compression);
         if (!finite && st.finite) {
             st.finite = false;

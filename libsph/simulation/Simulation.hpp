@@ -22,12 +22,12 @@ namespace sph {
 
 struct FluidStatistics {
     std::size_t nParticles = 0;
-    double vMax = 0.0;         ///< max |v| [m/s]
-    double aMax = 0.0;         ///< max |a| [m/s^2]
-    double densityError = 0.0; ///< max |rho/rho0 - 1| (free-surface particles lack neighbours)
-    double compression = 0.0;  ///< max (rho/rho0 - 1), the compressibility error
-    bool finite = true;        ///< false when a position, velocity or density is NaN or infinite
-    std::int64_t badId = -1;   ///< the first particle found not finite
+    double vMax = 0.0;        ///< max |v| [m/s]
+    double aMax = 0.0;        ///< max |a| [m/s^2]
+    double compression = 0.0; ///< max (rho/rho0 - 1), the compressibility error
+    double deficit = 0.0;     ///< max (1 - rho/rho0): free-surface particles lack neighbours
+    bool finite = true;       ///< false when a position, velocity or density is NaN or infinite
+    std::int64_t badId = -1;  ///< the first particle found not finite
     Vec3 badPosition = Vec3::Zero();
 };
 
@@ -91,7 +91,6 @@ public:
     /// first, so the fields and the cells match the positions).
     FieldView fieldView(std::size_t removedParticles) const;
     const EquationOfState& eos() const { return eos_; }
-    double courantNumber(double dt) const;
     const Vec3& domainMin() const { return domainMin_; }
     /// The cells of the last neighbour search.
     const CellGrid& grid() const { return grid_; }

@@ -5,6 +5,7 @@
 #include "io/Log.hpp"
 #include "io/StopSignals.hpp"
 #include "io/VtkParticleIO.hpp"
+#include "time/TimeStep.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -269,15 +270,17 @@ RunSummary TimeLoop::run() {
         if (writing) {
             sim_.updateFields();
             const FluidStatistics now = sim_.statistics();
+            const double h = sim_.config().particles.smoothingLength();
             write(time);
             ++summary.writes;
             log_ << "Time = " << timeName(time, control_.timePrecision) << "\n"
                  << "deltaT = " << dt << "  steps = " << stepsSinceWrite_ << " (" << step
                  << " in all)\n"
-                 << "Courant Number max: " << sim_.courantNumber(dt) << "  |U| max: " << now.vMax
-                 << " m/s\n"
-                 << "Density error max |rho/rho0 - 1|: " << now.densityError
-                 << "  compression max (rho/rho0 - 1): " << now.compression << "\n"
+                 << "Courant Number max: " << flowCourantNumber(dt, h, now.vMax) << "  acoustic: "
+                 << acousticCourantNumber(dt, h, sim_.eos().soundSpeed(), now.vMax)
+                 << "  |U| max: " << now.vMax << " m/s\n"
+                 << "Compression max (rho/rho0 - 1): " << now.compression
+                 << "  free-surface density deficit max (1 - rho/rho0): " << now.deficit << "\n"
                  << "Fluid particles: " << now.nParticles << "\n"
                  << "Writing time directory " << timeName(time, control_.timePrecision) << "\n"
                  << "ExecutionTime = " << std::fixed << std::setprecision(2) << executionTime()

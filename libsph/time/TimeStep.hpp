@@ -25,8 +25,14 @@ inline TimeStepBounds timeStepBounds(double maxCo, double smoothingLength, doubl
             nu > 0.0 ? 0.125 * smoothingLength * smoothingLength / nu : inf};
 }
 
-inline double courantNumber(double dt, double smoothingLength, double c0, double vMax) {
+/// The acoustic Courant number, the one the time step is bounded by: dt (c0 + |v|max) / h_s.
+inline double acousticCourantNumber(double dt, double smoothingLength, double c0, double vMax) {
     return dt * (c0 + vMax) / smoothingLength;
+}
+
+/// The flow Courant number, OpenFOAM's: dt |v|max / h_s.
+inline double flowCourantNumber(double dt, double smoothingLength, double vMax) {
+    return dt * vMax / smoothingLength;
 }
 
 } // namespace sph
