@@ -8,11 +8,13 @@
 
 #include <algorithm>
 #include <gtest/gtest.h>
+#include <numbers>
 #include <string>
 
 namespace sph {
 namespace {
 
+using test::checkInputError;
 using test::minimalControlDict;
 using test::minimalG;
 using test::minimalParticleProperties;
@@ -333,6 +335,46 @@ TEST(CaseReading, FunctionObjectsReadWithDefaults) {
     EXPECT_EQ(front.direction, Vec3(1.0, 0.0, 0.0));
     EXPECT_EQ(d.functions[1].writeControl, FunctionObjectConfig::Control::runTime);
     EXPECT_EQ(functionObjectType(d.functions[2]), "integrals");
+}
+
+TEST(CaseReading, WallMotionReadsEveryComponentAndTheRamp) {
+    TempCase c("cr");
+    c.write("0/particles.yaml", "water:\n"
+                                "  type: fluid\n"
+                                "  shapes:\n"
+                                "    - box: {min: [0.1, 0.1], max: [0.3, 0.2]}\n"
+                                "tank:\n"
+                                "  type: wall\n"
+                                "  motion:\n"
+                                "    origin: [0.5, 0.3]\n"
+                                "    rotation: {amplitude: 3, omega: 4.7638}\n"
+                                "    translation: {amplitude: [0.01, 0], omega: 2.0, phase: 90}\n"
+                                "    rampTime: 2.5\n"
+                                "  shapes:\n"
+                                "    - boxWalls: {min: [0, 0], max: [1, 0.6]}\n");
+    const auto sets = readParticleSets(c.path("0/particles.yaml"), twoD());
+    ASSERT_EQ(sets.size(), 2u);
+    ASSERT_TRUE(sets[1].motion.has_value());
+    const RigidMotionConfig& m = *sets[1].motion;
+    EXPECT_EQ(m.origin, Vec3(0.5, 0.3, 0.0));
+    ASSERT_TRUE(m.rotation && m.translation);
+    EXPECT_DOUBLE_EQ(m.rotation->amplitude, 3.0 * std::numbers::pi / 180.0);
+    EXPECT_DOUBLE_EQ(m.translation->phase, std::numbers::pi / 2.0);
+    EXPECT_DOUBLE_EQ(m.rampTime, 2.5);
+
+    c.write("0/particles.yaml", "water:\n"
+                                "  type: fluid\n"
+                                "  shapes:\n"
+                                "    - box: {min: [0.1, 0.1], max: [0.3, 0.2]}\n"
+                                "tank:\n"
+                                "  type: wall\n"
+                                "  motion:\n"
+                                "    rotation: {amplitude: 3, omega: 4.7638}\n"
+                                "    rampTime: -1\n"
+                                "  shapes:\n"
+                                "    - boxWalls: {min: [0, 0], max: [1, 0.6]}\n");
+    EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD()), "particles.yaml", 9,
+                       "tank.motion.rampTime", "must not be negative");
 }
 
 } // namespace

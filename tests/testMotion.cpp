@@ -1,5 +1,6 @@
 // Prescribed rigid motion: poses exact in time, velocities and accelerations consistent with
-// the positions (central differences), rigid (distances kept), tables interpolated linearly.
+// the positions (central differences), rigid (distances kept), tables interpolated linearly,
+// the half-cosine ramp starting from rest.
 
 #include "motion/RigidMotion.hpp"
 
@@ -84,4 +85,40 @@ TEST(RigidMotion, TableIsInterpolatedLinearlyAndHeldAtTheEnds) {
     p = m.pose(7.0);
     EXPECT_EQ(p.displacement, Vec3(0.1, 0.2, 0.0));
     EXPECT_EQ(p.velocity, Vec3::Zero());
+}
+
+TEST(RigidMotion, RampStartsFromRestAndReachesTheFullMotion) {
+    RigidMotionConfig c = swayAndRoll();
+    c.rampTime = 1.3;
+    const RigidMotion ramped(c), full(swayAndRoll());
+    const Vec3 x0(0.9, 0.05, 0.0);
+    Vec3 x, v, a;
+    state(ramped, 0.0, x0, x, v, a);
+    EXPECT_LT((x - x0).norm(), 1e-15) << "at rest where the case puts it";
+    EXPECT_EQ(v, Vec3::Zero());
+    // The rates are still the derivatives of the ramped position, inside the ramp and across
+    // its end (where r'' jumps, so the acceleration is checked inside only).
+    const double e = 1e-5;
+    for (double t = 0.05; t < 2.0; t += 0.113) {
+        Vec3 xm, vm, am, xp, vp, ap;
+        state(ramped, t, x0, x, v, a);
+        state(ramped, t - e, x0, xm, vm, am);
+        state(ramped, t + e, x0, xp, vp, ap);
+        EXPECT_LT((v - (xp - xm) / (2 * e)).norm(), 1e-7) << "t = " << t;
+        if (std::abs(t - c.rampTime) > 2 * e) {
+            EXPECT_LT((a - (vp - vm) / (2 * e)).norm(), 1e-5) << "t = " << t;
+        }
+    }
+    // Half way, the displacement and angle are half the full motion's.
+    const RigidPose half = ramped.pose(0.65), whole = full.pose(0.65);
+    EXPECT_NEAR((half.displacement - 0.5 * whole.displacement).norm(), 0.0, 1e-15);
+    EXPECT_NEAR(half.angle, 0.5 * whole.angle, 1e-15);
+    // From the ramp time on, exactly the full motion.
+    for (double t : {1.3, 1.7, 5.0}) {
+        const RigidPose p = ramped.pose(t), q = full.pose(t);
+        EXPECT_EQ(p.displacement, q.displacement) << t;
+        EXPECT_EQ(p.velocity, q.velocity) << t;
+        EXPECT_EQ(p.angle, q.angle) << t;
+        EXPECT_EQ(p.angularAcceleration, q.angularAcceleration) << t;
+    }
 }

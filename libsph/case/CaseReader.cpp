@@ -382,6 +382,7 @@ RigidMotionConfig readMotion(Dictionary& m, int dim, const fs::path& caseDir) {
     }
     if (!c.translation && !c.rotation && !c.table)
         m.fail("translation", "a motion needs at least one of translation, rotation, table");
+    c.rampTime = m.requireNonNegative("rampTime", m.getScalar("rampTime", 0.0));
     m.finish();
     return c;
 }

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace sph {
 
@@ -10,7 +11,35 @@ RigidMotion::RigidMotion(const RigidMotionConfig& config) : c_(config) {
     c_.axis.normalize();
 }
 
+namespace {
+/// The half-cosine ramp r(t) = (1 - cos(pi t / T)) / 2 on [0, T], 1 after, and its rates.
+struct Ramp {
+    double r = 1.0, dr = 0.0, ddr = 0.0;
+};
+Ramp halfCosineRamp(double t, double T) {
+    if (!(T > 0.0) || t >= T) return {};
+    if (t <= 0.0) return {0.0, 0.0, 0.0};
+    const double k = std::numbers::pi / T;
+    return {0.5 * (1.0 - std::cos(k * t)), 0.5 * k * std::sin(k * t),
+            0.5 * k * k * std::cos(k * t)};
+}
+} // namespace
+
 RigidPose RigidMotion::pose(double t) const {
+    RigidPose p = unrampedPose(t);
+    // (r f)' = r' f + r f',  (r f)'' = r'' f + 2 r' f' + r f''
+    const Ramp g = halfCosineRamp(t, c_.rampTime);
+    p.acceleration = g.ddr * p.displacement + 2.0 * g.dr * p.velocity + g.r * p.acceleration;
+    p.velocity = g.dr * p.displacement + g.r * p.velocity;
+    p.displacement *= g.r;
+    p.angularAcceleration =
+        g.ddr * p.angle + 2.0 * g.dr * p.angularVelocity + g.r * p.angularAcceleration;
+    p.angularVelocity = g.dr * p.angle + g.r * p.angularVelocity;
+    p.angle *= g.r;
+    return p;
+}
+
+RigidPose RigidMotion::unrampedPose(double t) const {
     RigidPose p;
     if (c_.translation) {
         const SinusoidalTranslation& s = *c_.translation;

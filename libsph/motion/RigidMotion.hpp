@@ -5,7 +5,9 @@
 //   x(t) = c + d(t) + R(theta(t)) (x0 - c)
 //   v(t) = d'(t) + w x r,   a(t) = d''(t) + w' x r + w x (w x r),   r = x(t) - c - d(t)
 // with x0 a particle's position at t = 0, c the rotation centre at t = 0 (moving with d),
-// w = theta'(t) n and n the rotation axis.
+// w = theta'(t) n and n the rotation axis. With a ramp time T the motion starts smoothly:
+// d and theta are multiplied by the half-cosine r(t) = (1 - cos(pi t / T)) / 2 up to T (1
+// after), so the body starts from rest at its t = 0 position, its velocity rising from zero.
 
 #include "core/Vector.hpp"
 
@@ -42,6 +44,7 @@ struct RigidMotionConfig {
     std::optional<SinusoidalTranslation> translation;
     std::optional<SinusoidalRotation> rotation;
     std::optional<MotionTable> table;
+    double rampTime = 0.0; ///< [s]; 0: full motion from t = 0
 };
 
 /// The pose of the body and its rates at one time.
@@ -63,6 +66,7 @@ public:
     Vec3 rotate(const RigidPose& pose, const Vec3& direction) const;
 
 private:
+    RigidPose unrampedPose(double t) const; ///< the sum of the components, without the ramp
     RigidMotionConfig c_;
 };
 
