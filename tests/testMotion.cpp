@@ -2,11 +2,16 @@
 // the positions (central differences), rigid (distances kept), tables interpolated linearly,
 // the half-cosine ramp starting from rest.
 
+#include "case/CaseConfig.hpp"
+#include "geometry/Shapes.hpp"
 #include "motion/RigidMotion.hpp"
+#include "simulation/Simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <numbers>
+#include <string>
 
 using namespace sph;
 
@@ -120,5 +125,74 @@ TEST(RigidMotion, RampStartsFromRestAndReachesTheFullMotion) {
         EXPECT_EQ(p.velocity, q.velocity) << t;
         EXPECT_EQ(p.angle, q.angle) << t;
         EXPECT_EQ(p.angularAcceleration, q.angularAcceleration) << t;
+    }
+}
+
+namespace {
+/// A small tank of water rolled by a wall motion, with the given integrator.
+CaseConfig rolledTank(const std::string& integrator) {
+    CaseConfig c;
+    c.control.endTime = 1.0;
+    c.control.deltaT = 1e-4;
+    c.particles.dimension = 2;
+    c.particles.spacing = 0.02;
+    c.particles.supportRadius = 0.06;
+    c.schemes.integrator = integrator;
+    c.physics.eos.stiffness = EquationOfState::stiffnessFor("tait", 1000.0, 20.0, 7.0);
+    c.physics.g = Vec3(0.0, -9.81, 0.0);
+    ParticleSetSpec water;
+    water.name = "water";
+    water.positions = fillBox(Vec3(0, 0, 0), Vec3(0.4, 0.2, 0), 0.02, 2);
+    ParticleSetSpec tank;
+    tank.name = "tank";
+    tank.kind = ParticleKind::wall;
+    tank.positions =
+        boxWalls(Vec3(0, 0, 0), Vec3(0.4, 0.4, 0), 0.02, 3, {true, true, true, false}, 2);
+    RigidMotionConfig roll;
+    roll.origin = Vec3(0.2, 0.2, 0.0);
+    roll.rotation = SinusoidalRotation{0.2, 5.0, 0.0};
+    tank.motion = roll;
+    c.sets = {water, tank};
+    return c;
+}
+} // namespace
+
+// After a step to t1 the moving walls stand where the motion puts them at t1, with its
+// velocity; with leapfrog, the step's closing kick saw the walls at t1 (before the fix its
+// evaluation moved them back to t0, as updateFields moved them to the time not yet advanced).
+TEST(MovingWalls, AStepLeavesTheWallsAtTheNewTime) {
+    for (const std::string integrator : {"symplecticEuler", "leapfrog"}) {
+        SCOPED_TRACE(integrator);
+        const CaseConfig c = rolledTank(integrator);
+        Simulation sim(c);
+        const RigidMotion motion(*c.sets[1].motion);
+        const auto firstId = static_cast<std::int64_t>(c.sets[0].positions.size());
+        const double dt = 2e-4;
+        for (int k = 0; k < 3; ++k) {
+            sim.prepareStep();
+            sim.step(dt);
+        }
+        const double t1 = sim.time();
+        EXPECT_NEAR(t1, 3 * dt, 1e-15);
+        const RigidPose pose = motion.pose(t1);
+        const ParticleSet& tank = sim.sets()[1];
+        double worst = 0.0, worstV = 0.0;
+        for (std::size_t i = 0; i < tank.size(); ++i) {
+            Vec3 x, v, a;
+            motion.move(pose, c.sets[1].positions[tank.id[i] - firstId], x, v, a);
+            worst = std::max(worst, (tank.position(i) - x).norm());
+            worstV = std::max(worstV, (tank.velocity(i) - v).norm());
+        }
+        EXPECT_LT(worst, 1e-15);
+        EXPECT_LT(worstV, 1e-15);
+        if (integrator != "leapfrog") continue;
+        // The closing kick's evaluation was at t1: the wall pressures it extrapolated (from the
+        // wall positions and accelerations and the fluid's pressure, not from velocities) are
+        // those of a fresh evaluation at t1, bit for bit.
+        const std::vector<double> wallPressure = sim.sets()[1].p, density = sim.sets()[0].rho;
+        sim.setTime(t1);
+        sim.updateFields();
+        EXPECT_EQ(sim.sets()[0].rho, density);
+        EXPECT_EQ(sim.sets()[1].p, wallPressure);
     }
 }

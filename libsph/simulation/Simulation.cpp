@@ -246,12 +246,15 @@ void Simulation::step(double dt) {
         if (!s.isWall()) fluids_.push_back(&s);
     const double t1 = time_ + dt;
     fieldsCurrent_ = false; // the integrator moves the particles
+    // An evaluation inside the step (leapfrog's closing kick) is at the step's end: the clock
+    // goes to t1 first, so updateFields moves the walls there (it moves them to time_).
     integrator_->advance(fluids_, dt, [this, t1] {
-        moveWalls(t1);
+        time_ = t1;
         fieldsCurrent_ = false;
         evaluate();
     });
     time_ = t1;
+    moveWalls(t1); // after a step every set stands at t1, the walls too
     fieldsCurrent_ = false;
     // Integration: the step's time less the evaluation (leapfrog evaluates inside the step).
     const double evaluation =
