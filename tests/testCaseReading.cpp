@@ -106,6 +106,53 @@ TEST(CaseReading, SphSchemesEmptyMappingGetsDefaults) {
     EXPECT_EQ(s.wallModel, "adami");
     EXPECT_EQ(s.viscosity.model, "artificial");
     EXPECT_DOUBLE_EQ(s.viscosity.alpha, 0.02);
+    EXPECT_EQ(s.density.model, DensityModel::summation);
+    EXPECT_EQ(s.density.diffusion, DensityDiffusion::none);
+}
+
+TEST(CaseReading, DensityModelAndDiffusion) {
+    TempCase c("cr");
+    // continuity: Fourtakas' diffusion with delta 0.1 unless told otherwise
+    c.write("system/sphSchemes.yaml", "density: {model: continuity}\n");
+    SphSchemes s = readSphSchemes(c.path("system/sphSchemes.yaml"));
+    EXPECT_EQ(s.density.model, DensityModel::continuity);
+    EXPECT_EQ(s.density.diffusion, DensityDiffusion::fourtakas);
+    EXPECT_DOUBLE_EQ(s.density.delta, 0.1);
+    c.write("system/sphSchemes.yaml",
+            "density:\n  model: continuity\n  diffusion: molteni\n  delta: 0.05\n");
+    s = readSphSchemes(c.path("system/sphSchemes.yaml"));
+    EXPECT_EQ(s.density.diffusion, DensityDiffusion::molteni);
+    EXPECT_DOUBLE_EQ(s.density.delta, 0.05);
+
+    c.write("system/sphSchemes.yaml", "density:\n  model: continuty\n");
+    EXPECT_INPUT_ERROR(readSphSchemes(c.path("system/sphSchemes.yaml")), "sphSchemes.yaml", 2,
+                       "density.model", "summation continuity");
+    c.write("system/sphSchemes.yaml", "density:\n  diffusion: molteni\n");
+    EXPECT_INPUT_ERROR(readSphSchemes(c.path("system/sphSchemes.yaml")), "sphSchemes.yaml", 2,
+                       "density.diffusion", "needs model continuity");
+    c.write("system/sphSchemes.yaml", "density:\n  model: continuity\n  delta: 2\n");
+    EXPECT_INPUT_ERROR(readSphSchemes(c.path("system/sphSchemes.yaml")), "sphSchemes.yaml", 3,
+                       "density.delta", "at most 1");
+
+    // A hydrostatic start needs the density by continuity.
+    writeMinimalCase(c);
+    c.write("0/particles.yaml",
+            "water:\n"
+            "  type: fluid\n"
+            "  initialPressure: hydrostatic\n"
+            "  shapes:\n"
+            "    - box: {min: [0, 0], max: [0.05, 0.1]}\n"
+            "walls:\n"
+            "  type: wall\n"
+            "  shapes:\n"
+            "    - boxWalls: {min: [0, 0], max: [0.1, 0.1], faces: [xMin, xMax, "
+            "yMin]}\n");
+    EXPECT_INPUT_ERROR(readCase(c.dir()), "particles.yaml", 3, "water.initialPressure",
+                       "needs the density by continuity");
+    c.write("system/sphSchemes.yaml", "density: {model: continuity}\n");
+    const CaseConfig config = readCase(c.dir());
+    EXPECT_TRUE(config.sets[0].hydrostatic);
+    EXPECT_FALSE(config.sets[1].hydrostatic);
 }
 
 TEST(CaseReading, SphSchemesChosenModels) {

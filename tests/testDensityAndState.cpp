@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <gtest/gtest.h>
+#include <iostream>
 
 using namespace sph;
 
@@ -91,3 +93,91 @@ TEST(EquationOfState, InverseRecoversDensity) {
 }
 
 } // namespace
+
+namespace {
+/// A square lattice of `n` x `n` particles (2D), spacing dp, mass rho0 dp^2, its density and
+/// velocity set by the given fields, and the neighbour lists of the whole set.
+struct Lattice {
+    ParticleSet s{"fluid", ParticleKind::fluid};
+    CellList cells;
+    NeighbourLists lists;
+    std::size_t centre = 0;
+    Lattice(int n, double dp, double h, const std::function<double(const Vec3&)>& rho,
+            const std::function<Vec3(const Vec3&)>& v) {
+        std::int64_t id = 0;
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const Vec3 x(i * dp, j * dp, 0.0);
+                s.add(x, v(x), 1000.0 * dp * dp, rho(x), id++);
+            }
+        cells.sortAndBuild(s, h, 2);
+        lists.build(s, {&cells}, h);
+        const std::int64_t mid = (n / 2) * n + n / 2;
+        centre = static_cast<std::size_t>(std::find(s.id.begin(), s.id.end(), mid) - s.id.begin());
+    }
+    double rate(const std::string& kernel, double h, const DensityConfig& d, const Vec3& g) {
+        const Kernel k = makeKernel(kernel, 2, h);
+        EquationOfStateConfig e;
+        e.stiffness = EquationOfState::stiffnessFor("tait", 1000.0, 20.0, 7.0);
+        continuityRate(s,
+                       {Interaction{s, Neighbourhood(s, s, lists, 0), s.vx.data(), s.vy.data(),
+                                    s.vz.data(), true}},
+                       k, d, EquationOfState(e), 0.5 * h, g);
+        return s.drho[centre];
+    }
+};
+} // namespace
+
+// Continuity: d rho/dt = -rho div v. A uniform compression v = -alpha x has div v = -2 alpha in
+// 2D, so an interior particle's density grows at 2 alpha rho0. The kernel-gradient sum on a
+// lattice is exact to its lattice error (1e-3 at h = 4 dp, as above), hence the tolerance.
+TEST(DensityByContinuity, RateOfAUniformCompression) {
+    const double dp = 0.01, h = 4 * dp, alpha = 0.5;
+    Lattice l(
+        13, dp, h, [](const Vec3&) { return 1000.0; },
+        [&](const Vec3& x) { return Vec3(-alpha * x); });
+    DensityConfig d;
+    d.model = DensityModel::continuity;
+    EXPECT_NEAR(l.rate("wendlandC2", h, d, Vec3::Zero()) / (2 * alpha * 1000.0), 1.0, 2e-3);
+}
+
+// Density diffusion of water at rest in the hydrostatic density field rho = rho0 + rho0 |g|
+// (H - y) / c0^2 (the linearised equation of state). Fourtakas et al.'s psi_ij subtracts exactly
+// that difference, so no particle's density changes, even at the edge of the water where the
+// kernel is cut (here the lattice's top row, as at a free surface). Molteni & Colagrossi's term
+// sees a density gradient there and moves density: the spurious flow Fourtakas et al. remove.
+// A density peak diffuses with both.
+TEST(DensityDiffusion, FourtakasLeavesTheHydrostaticDensityAlone) {
+    const double dp = 0.01, h = 4 * dp, c0 = 20.0, g = 9.81;
+    const int n = 13;
+    const auto hydrostatic = [&](const Vec3& x) {
+        return 1000.0 + 1000.0 * g * (0.2 - x.y()) / (c0 * c0);
+    };
+    Lattice l(n, dp, h, hydrostatic, [](const Vec3&) { return Vec3::Zero(); });
+    DensityConfig fourtakas, molteni;
+    fourtakas.model = molteni.model = DensityModel::continuity;
+    fourtakas.diffusion = DensityDiffusion::fourtakas;
+    molteni.diffusion = DensityDiffusion::molteni;
+    const auto top = static_cast<std::size_t>(
+        std::find(l.s.id.begin(), l.s.id.end(), (n - 1) * n + n / 2) - l.s.id.begin());
+    l.rate("wendlandC2", h, fourtakas, Vec3(0, -g, 0));
+    // Round-off of density differences of 1e-3 kg/m^3 against 1000: 1e-9 of the rate scale.
+    EXPECT_NEAR(l.s.drho[l.centre], 0.0, 1e-9);
+    EXPECT_NEAR(l.s.drho[top], 0.0, 1e-9);
+    l.rate("wendlandC2", h, molteni, Vec3(0, -g, 0));
+    // In the interior a linear field has no Laplacian (what is left comes from the volumes
+    // m_j / rho_j varying with depth); at the cut edge Molteni's term moves density.
+    std::cout << "Molteni in a hydrostatic field: drho " << l.s.drho[l.centre]
+              << " kg/m^3/s in the interior, " << l.s.drho[top] << " in the top row\n";
+    EXPECT_GT(std::abs(l.s.drho[top]), 10.0 * std::abs(l.s.drho[l.centre]));
+
+    Lattice bump(
+        n, dp, h,
+        [&](const Vec3& x) {
+            return hydrostatic(x) +
+                   std::exp(-(x - Vec3(0.06, 0.06, 0)).squaredNorm() / (4 * dp * dp));
+        },
+        [](const Vec3&) { return Vec3::Zero(); });
+    EXPECT_LT(bump.rate("wendlandC2", h, fourtakas, Vec3(0, -g, 0)), -1.0) << "a peak diffuses";
+    EXPECT_LT(bump.rate("wendlandC2", h, molteni, Vec3(0, -g, 0)), -1.0);
+}

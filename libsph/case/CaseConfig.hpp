@@ -8,6 +8,7 @@
 #include "io/VtkParticleIO.hpp"
 #include "motion/RigidMotion.hpp"
 #include "particles/ParticleSet.hpp"
+#include "physics/DensityModel.hpp"
 #include "physics/EquationOfState.hpp"
 #include "physics/Viscosity.hpp"
 
@@ -49,6 +50,7 @@ struct SphSchemes {
     std::string integrator = "symplecticEuler";
     std::string wallModel = "adami";
     ViscosityConfig viscosity;
+    DensityConfig density;
 };
 
 /// constant/physicalProperties.yaml and constant/g.yaml
@@ -77,6 +79,10 @@ struct ParticleSetSpec {
     Vec3 velocity = Vec3::Zero(); ///< fluid: initial velocity; wall: the wall's own velocity
     WallCondition condition = WallCondition::noSlip;
     std::optional<RigidMotionConfig> motion; ///< wall only: prescribed rigid-body motion
+    /// fluid only: start from the hydrostatic pressure below the set's top and the matching
+    /// density (initialPressure hydrostatic), instead of p = 0 and rho0
+    bool hydrostatic = false;
+    int hydrostaticLine = 0; ///< where the file asked for it
     std::vector<Vec3> positions;             ///< at t = 0
 };
 

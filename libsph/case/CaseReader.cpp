@@ -162,6 +162,25 @@ SphSchemes readSphSchemes(const fs::path& file) {
             s.viscosity.alpha = v->requireNonNegative("alpha", v->getScalar("alpha", 0.02));
         v->finish();
     }
+    if (auto rho = d.optionalSubDict("density")) {
+        DensityConfig& c = s.density;
+        c.model = rho->getChoice("model", words(DensityConfig::validModels()), "summation") ==
+                          "continuity"
+                      ? DensityModel::continuity
+                      : DensityModel::summation;
+        const std::string diffusion = rho->getChoice(
+            "diffusion", words(DensityConfig::validDiffusions()),
+            c.model == DensityModel::continuity ? "fourtakas" : "none");
+        c.diffusion = diffusion == "molteni"     ? DensityDiffusion::molteni
+                      : diffusion == "fourtakas" ? DensityDiffusion::fourtakas
+                                                 : DensityDiffusion::none;
+        if (c.diffusion != DensityDiffusion::none && c.model == DensityModel::summation)
+            rho->fail("diffusion", "needs model continuity (summation makes the density from the "
+                                   "positions; there is no density to diffuse)");
+        c.delta = rho->requireNonNegative("delta", rho->getScalar("delta", c.delta));
+        if (c.delta > 1.0) rho->fail("delta", "must be at most 1 (DualSPHysics uses 0.1)");
+        rho->finish();
+    }
     d.finish();
     return s;
 }
@@ -402,6 +421,11 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
         spec.kind = s.getChoice("type", {"fluid", "wall"}) == "wall" ? ParticleKind::wall
                                                                      : ParticleKind::fluid;
         spec.velocity = s.getVector("velocity", pp.dimension, Vec3::Zero());
+        if (spec.kind == ParticleKind::fluid && s.has("initialPressure")) {
+            spec.hydrostatic =
+                s.getChoice("initialPressure", {"zero", "hydrostatic"}) == "hydrostatic";
+            spec.hydrostaticLine = s.line("initialPressure");
+        }
         if (spec.kind == ParticleKind::wall) {
             spec.condition = s.getChoice("condition", {"noSlip", "slip"}, "noSlip") == "slip"
                                  ? WallCondition::slip
@@ -520,6 +544,13 @@ CaseConfig readCase(const fs::path& caseDir, const ReadLimits& limits) {
                                        caseDir / "constant" / "g.yaml", c.particles.dimension);
     c.sets = readParticleSets(caseDir / "0" / "particles.yaml", c.particles, c.warnings, limits);
     checkSets(c, caseDir / "0" / "particles.yaml");
+    for (const ParticleSetSpec& s : c.sets)
+        if (s.hydrostatic && c.schemes.density.model == DensityModel::summation)
+            throw InputError((caseDir / "0" / "particles.yaml").string(), s.hydrostaticLine,
+                             s.name + ".initialPressure",
+                             "hydrostatic needs the density by continuity (system/sphSchemes.yaml: "
+                             "density: {model: continuity}); density summation makes the density "
+                             "from the positions, which start on a uniform lattice");
     addWarnings(c);
     // A function object's frame must be a wall set.
     for (const FunctionObjectConfig& f : c.control.functions) {

@@ -49,6 +49,7 @@ public:
     std::vector<double> vx, vy, vz; ///< velocity [m/s]; for a wall, the wall's own velocity
     std::vector<double> ax, ay, az; ///< acceleration [m/s^2]; for a wall, the wall's own
     std::vector<double> rho;        ///< density [kg/m^3]
+    std::vector<double> drho;       ///< d rho/dt [kg/m^3/s] (density by continuity)
     std::vector<double> p;          ///< pressure [Pa]
     std::vector<double> mass;       ///< mass [kg]
     std::vector<double> gx, gy, gz; ///< wall only: velocity of the no-slip ghost [m/s]

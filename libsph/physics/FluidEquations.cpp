@@ -36,6 +36,53 @@ void sumDensity(ParticleSet& fluid, const std::vector<Interaction>& with, const 
         kernel);
 }
 
+void continuityRate(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel,
+                    const DensityConfig& density, const EquationOfState& eos, double h,
+                    const Vec3& g) {
+    const double c0 = eos.soundSpeed();
+    const double coeff =
+        density.diffusion == DensityDiffusion::none ? 0.0 : 2.0 * density.delta * h * c0;
+    const double eps2 = 0.01 * h * h;
+    // fourtakas: psi_ij less the hydrostatic density difference rho0 g . x_ij / c0^2
+    const Vec3 hydro = density.diffusion == DensityDiffusion::fourtakas
+                           ? Vec3(eos.rho0() / (c0 * c0) * g)
+                           : Vec3::Zero();
+    std::visit(
+        [&](const auto& kernelRef) {
+            const auto W = kernelRef;
+            const std::size_t n = fluid.size();
+#pragma omp parallel for schedule(dynamic, 256)
+            for (std::size_t i = 0; i < n; ++i) {
+                const double rhoI = fluid.rho[i];
+                const double vxi = fluid.vx[i], vyi = fluid.vy[i], vzi = fluid.vz[i];
+                double rate = 0.0;
+                for (const Interaction& t : with) {
+                    const double* m = t.target.mass.data();
+                    const double* rho = t.target.rho.data();
+                    const double *ux = t.target.vx.data(), *uy = t.target.vy.data(),
+                                 *uz = t.target.vz.data();
+                    const double diffuse = t.target.isWall() ? 0.0 : coeff;
+                    const NeighbourRange nb = t.neighbours.of(i);
+#pragma omp simd reduction(+ : rate)
+                    for (std::size_t k = 0; k < nb.n; ++k) {
+                        const std::uint32_t j = nb.j[k];
+                        const double dx = nb.dx(j), dy = nb.dy(j), dz = nb.dz(j);
+                        const double r2 = dx * dx + dy * dy + dz * dz;
+                        const double F = W.F(std::sqrt(r2));
+                        const double vDotX =
+                            (vxi - ux[j]) * dx + (vyi - uy[j]) * dy + (vzi - uz[j]) * dz;
+                        const double psi =
+                            rhoI - rho[j] - (hydro.x() * dx + hydro.y() * dy + hydro.z() * dz);
+                        rate += continuityTerm(m[j], vDotX, F) +
+                                diffusionTerm(diffuse, psi, F, r2, eps2, m[j], rho[j]);
+                    }
+                }
+                fluid.drho[i] = rate;
+            }
+        },
+        kernel);
+}
+
 void applyEquationOfState(ParticleSet& fluid, const EquationOfState& eos) {
     const std::size_t n = fluid.size();
 #pragma omp parallel for schedule(static)

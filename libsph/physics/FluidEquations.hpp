@@ -4,6 +4,7 @@
 // a gather: particle i sums over its own neighbours in a fixed order, in parallel over i.
 
 #include "kernels/Kernels.hpp"
+#include "physics/DensityModel.hpp"
 #include "physics/EquationOfState.hpp"
 #include "physics/Interaction.hpp"
 #include "physics/Viscosity.hpp"
@@ -14,6 +15,13 @@ namespace sph {
 
 /// rho_i = sum over every target set of sum_j m_j W_ij (eq. 2.3).
 void sumDensity(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel);
+
+/// drho_i = d rho_i/dt by continuity, sum_j m_j v_ij . grad_i W_ij over every target set (a
+/// wall with its own velocity), plus the density diffusion over the fluid sets
+/// (DensityModel.hpp). `h` is the smoothing length h_s.
+void continuityRate(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel,
+                    const DensityConfig& density, const EquationOfState& eos, double h,
+                    const Vec3& g);
 
 /// p_i = p(rho_i) (eq. 2.6).
 void applyEquationOfState(ParticleSet& fluid, const EquationOfState& eos);

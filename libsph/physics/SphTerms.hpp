@@ -10,6 +10,18 @@ inline double densityTerm(double mj, double Wij) {
     return mj * Wij;
 }
 
+/// Continuity: d rho_i/dt = sum_j m_j (v_ij . x_ij) F_ij, with grad_i W_ij = F_ij x_ij.
+inline double continuityTerm(double mj, double vDotX, double Fij) {
+    return mj * vDotX * Fij;
+}
+
+/// Density diffusion (delta-SPH): D_i = sum_j coeff psi_ij F_ij |x_ij|^2 / (|x_ij|^2 + eps2)
+/// m_j / rho_j, with coeff = 2 delta h_s c0 and psi_ij the density difference (DensityModel.hpp).
+inline double diffusionTerm(double coeff, double psi, double Fij, double r2, double eps2,
+                            double mj, double rhoJ) {
+    return coeff * psi * Fij * r2 / (r2 + eps2) * mj / rhoJ;
+}
+
 /// eq. 2.7, pressure acceleration: a_i = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) grad W_ij.
 inline double pressureTerm(double mj, double pOverRho2I, double pOverRho2J, double Fij) {
     return -mj * (pOverRho2I + pOverRho2J) * Fij;

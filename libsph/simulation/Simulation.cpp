@@ -3,10 +3,14 @@
 #include "boundary/AdamiWall.hpp"
 #include "physics/FluidEquations.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <utility>
 
 namespace sph {
 
@@ -43,6 +47,7 @@ Simulation::Simulation(const CaseConfig& config)
             lo = lo.cwiseMin(x);
             hi = hi.cwiseMax(x);
         }
+        if (spec.hydrostatic) startHydrostatic(s, config.particles.spacing);
         conditions_.push_back(spec.condition);
         if (spec.motion && !spec.positions.empty())
             movingWalls_.push_back({sets_.size() - 1, RigidMotion(*spec.motion),
@@ -71,6 +76,33 @@ Simulation::Simulation(const CaseConfig& config)
                 targetCells_[q].push_back(&cells_[t]);
             }
     interactions_.resize(sets_.size());
+}
+
+void Simulation::startHydrostatic(ParticleSet& fluid, double spacing) const {
+    // p = rho0 |g| (top - z), z along -g, with top half a spacing above the highest particle
+    // of the set in the particle's own column (columns dp wide across g), so that a tilted or
+    // stepped surface (a sloshing mode, a dam-break column) gets the pressure of the water
+    // above each particle; rho = the equation of state's inverse of p.
+    const double gNorm = config_.physics.g.norm();
+    if (fluid.empty() || !(gNorm > 0.0)) return;
+    const Vec3 up = -config_.physics.g / gNorm;
+    const Vec3 across1 = up.unitOrthogonal(), across2 = up.cross(across1);
+    const auto column = [&](std::size_t i) {
+        const Vec3 x = fluid.position(i);
+        return std::pair(std::llround(x.dot(across1) / spacing),
+                         std::llround(x.dot(across2) / spacing));
+    };
+    std::map<std::pair<long long, long long>, double> top;
+    for (std::size_t i = 0; i < fluid.size(); ++i) {
+        const double z = fluid.position(i).dot(up);
+        const auto [at, added] = top.try_emplace(column(i), z);
+        if (!added) at->second = std::max(at->second, z);
+    }
+    for (std::size_t i = 0; i < fluid.size(); ++i) {
+        const double depth = top[column(i)] + 0.5 * spacing - fluid.position(i).dot(up);
+        fluid.p[i] = eos_.rho0() * gNorm * depth;
+        fluid.rho[i] = eos_.density(fluid.p[i]);
+    }
 }
 
 std::size_t Simulation::count(ParticleKind kind) const {
@@ -218,9 +250,10 @@ void Simulation::updateFields() {
     fieldsCurrent_ = true;
     {
         const PhaseTimer timer(times_.density);
+        const bool summation = config_.schemes.density.model == DensityModel::summation;
         for (std::size_t q = 0; q < sets_.size(); ++q) {
             if (sets_[q].isWall() || sets_[q].empty()) continue;
-            sumDensity(sets_[q], interactions_[q], kernel_);
+            if (summation) sumDensity(sets_[q], interactions_[q], kernel_);
             applyEquationOfState(sets_[q], eos_);
         }
     }
@@ -238,6 +271,15 @@ void Simulation::evaluate() {
             computeAcceleration(sets_[q], interactions_[q], kernel_, viscosity_, config_.physics.g);
 }
 
+void Simulation::densityRates() {
+    if (config_.schemes.density.model != DensityModel::continuity) return;
+    const PhaseTimer timer(times_.density);
+    for (std::size_t q = 0; q < sets_.size(); ++q)
+        if (!sets_[q].isWall() && !sets_[q].empty())
+            continuityRate(sets_[q], interactions_[q], kernel_, config_.schemes.density, eos_,
+                           config_.particles.smoothingLength(), config_.physics.g);
+}
+
 void Simulation::step(double dt) {
     const double before = times_.neighbourSearch + times_.density + times_.walls + times_.forces;
     const auto start = std::chrono::steady_clock::now();
@@ -248,11 +290,12 @@ void Simulation::step(double dt) {
     fieldsCurrent_ = false; // the integrator moves the particles
     // An evaluation inside the step (leapfrog's closing kick) is at the step's end: the clock
     // goes to t1 first, so updateFields moves the walls there (it moves them to time_).
-    integrator_->advance(fluids_, dt, [this, t1] {
+    const auto evaluateAtEnd = [this, t1] {
         time_ = t1;
         fieldsCurrent_ = false;
         evaluate();
-    });
+    };
+    integrator_->advance(fluids_, dt, {evaluateAtEnd, [this] { densityRates(); }});
     time_ = t1;
     moveWalls(t1); // after a step every set stands at t1, the walls too
     fieldsCurrent_ = false;

@@ -97,6 +97,12 @@ public:
     const Vec3& domainMax() const { return domainMax_; }
 
 private:
+    /// d rho/dt by continuity at the current positions and velocities, with the neighbour
+    /// lists of the last evaluation (the positions have not moved since); nothing with
+    /// density summation.
+    void densityRates();
+    /// The hydrostatic pressure below the set's free surface and the matching density.
+    void startHydrostatic(ParticleSet& fluid, double spacing) const;
     void searchNeighbours();
     /// Make the grid cover every particle (kept while it does, so static walls stay binned).
     void updateGrid();

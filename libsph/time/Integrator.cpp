@@ -5,6 +5,7 @@
 namespace sph {
 
 namespace {
+/// v += dt a
 void kick(ParticleSet& s, double dt) {
     const std::size_t n = s.size();
 #pragma omp parallel for schedule(static)
@@ -15,6 +16,8 @@ void kick(ParticleSet& s, double dt) {
     }
 }
 
+/// x += dt v, rho += dt drho: the density moves with the positions, its rate taken with the
+/// kicked velocities (drho is zero unless the density is found by continuity)
 void drift(ParticleSet& s, double dt) {
     const std::size_t n = s.size();
 #pragma omp parallel for schedule(static)
@@ -22,6 +25,7 @@ void drift(ParticleSet& s, double dt) {
         s.x[i] += dt * s.vx[i];
         s.y[i] += dt * s.vy[i];
         s.z[i] += dt * s.vz[i];
+        s.rho[i] += dt * s.drho[i];
     }
 }
 
@@ -33,19 +37,17 @@ Registry<std::unique_ptr<Integrator>> integratorRegistry() {
 }
 } // namespace
 
-void SymplecticEuler::advance(std::vector<ParticleSet*>& fluids, double dt, const Evaluate&) {
-    for (ParticleSet* s : fluids) {
-        kick(*s, dt);
-        drift(*s, dt);
-    }
+void SymplecticEuler::advance(std::vector<ParticleSet*>& fluids, double dt, const Rates& rates) {
+    for (ParticleSet* s : fluids) kick(*s, dt);
+    rates.density();
+    for (ParticleSet* s : fluids) drift(*s, dt);
 }
 
-void Leapfrog::advance(std::vector<ParticleSet*>& fluids, double dt, const Evaluate& evaluate) {
-    for (ParticleSet* s : fluids) {
-        kick(*s, 0.5 * dt);
-        drift(*s, dt);
-    }
-    evaluate();
+void Leapfrog::advance(std::vector<ParticleSet*>& fluids, double dt, const Rates& rates) {
+    for (ParticleSet* s : fluids) kick(*s, 0.5 * dt);
+    rates.density();
+    for (ParticleSet* s : fluids) drift(*s, dt);
+    rates.evaluate();
     for (ParticleSet* s : fluids) kick(*s, 0.5 * dt);
 }
 
