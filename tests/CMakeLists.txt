@@ -32,6 +32,7 @@ add_executable(validationTests
   testBlowUp.cpp
   testFaults.cpp
   testOutputFormats.cpp
+  testRecommendedSetup.cpp
 )
 target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE

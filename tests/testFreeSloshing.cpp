@@ -2,14 +2,13 @@
 // with its surface tilted (eta = 15 mm cos(pi x / L)); the gauge's period against linear
 // theory, T1 = 2 pi / w1, w1^2 = g k1 tanh(k1 h), k1 = pi / L.
 
+#include "DampedSineFit.hpp"
 #include "RunHelpers.hpp"
 #include "case/CaseConfig.hpp"
 #include "functionObjects/SurfaceElevation.hpp"
 
-#include <Eigen/Dense>
 #include <cmath>
 #include <gtest/gtest.h>
-#include <limits>
 #include <numbers>
 
 using namespace sph;
@@ -31,37 +30,9 @@ TEST(FreeSloshing, FirstModePeriodAgainstLinearTheory) {
         eta.push_back(
             SurfaceElevation::height(sim.fieldView(0), Vec3(0.05, 0.0, 0.0), Vec3(0.0, 1.0, 0.0)));
     }
-    // The period of a damped sine fitted to the gauge after the first quarter period,
-    // eta = a + b t + exp(-lambda t) (C cos wt + S sin wt): linear least squares in a, b, C, S
-    // for each (w, lambda) of a fine grid, the best fit kept. The line a + b t takes the slow
-    // drift of the mean level as the particles settle. Every sample counts, so the estimate
-    // does not hinge on a few zero crossings of the late, small (3 mm) oscillation, which the
-    // gauge's particle-scale noise moves by several percent of a period.
-    double bestResidual = std::numeric_limits<double>::max(), bestW = 0.0;
-    for (int iw = 0; iw <= 600; ++iw) {
-        const double ww = w * (0.85 + 0.3 * iw / 600.0);
-        for (int il = 0; il <= 80; ++il) {
-            const double lambda = 2.0 * il / 80.0;
-            Eigen::Matrix4d normal = Eigen::Matrix4d::Zero();
-            Eigen::Vector4d rhs = Eigen::Vector4d::Zero();
-            double ee = 0.0;
-            for (std::size_t i = 0; i < t.size(); ++i) {
-                if (t[i] <= 0.25) continue;
-                const double env = std::exp(-lambda * t[i]);
-                const Eigen::Vector4d basis(1.0, t[i], env * std::cos(ww * t[i]),
-                                            env * std::sin(ww * t[i]));
-                normal += basis * basis.transpose();
-                rhs += basis * eta[i];
-                ee += eta[i] * eta[i];
-            }
-            const Eigen::Vector4d c = normal.ldlt().solve(rhs);
-            const double residual = ee - c.dot(rhs); // |A c - eta|^2 at the optimum
-            if (residual < bestResidual) {
-                bestResidual = residual;
-                bestW = ww;
-            }
-        }
-    }
+    // The period of a damped sine fitted to the gauge after the first quarter period
+    // (DampedSineFit.hpp).
+    const double bestW = test::fitDampedSine(t, eta, w, 0.25).omega;
     ASSERT_GT(bestW, 0.0) << "the surface must oscillate";
     const double measured = 2.0 * std::numbers::pi / bestW;
     const double error = measured / period - 1.0;

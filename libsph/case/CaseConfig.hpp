@@ -82,8 +82,8 @@ struct ParticleSetSpec {
     /// fluid only: start from the hydrostatic pressure below the set's top and the matching
     /// density (initialPressure hydrostatic), instead of p = 0 and rho0
     bool hydrostatic = false;
-    int hydrostaticLine = 0; ///< where the file asked for it
-    std::vector<Vec3> positions;             ///< at t = 0
+    int hydrostaticLine = 0;     ///< where the file asked for it
+    std::vector<Vec3> positions; ///< at t = 0
 };
 
 struct CaseConfig {

@@ -168,9 +168,9 @@ SphSchemes readSphSchemes(const fs::path& file) {
                           "continuity"
                       ? DensityModel::continuity
                       : DensityModel::summation;
-        const std::string diffusion = rho->getChoice(
-            "diffusion", words(DensityConfig::validDiffusions()),
-            c.model == DensityModel::continuity ? "fourtakas" : "none");
+        const std::string diffusion =
+            rho->getChoice("diffusion", words(DensityConfig::validDiffusions()),
+                           c.model == DensityModel::continuity ? "fourtakas" : "none");
         c.diffusion = diffusion == "molteni"     ? DensityDiffusion::molteni
                       : diffusion == "fourtakas" ? DensityDiffusion::fourtakas
                                                  : DensityDiffusion::none;

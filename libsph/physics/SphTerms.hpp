@@ -17,8 +17,8 @@ inline double continuityTerm(double mj, double vDotX, double Fij) {
 
 /// Density diffusion (delta-SPH): D_i = sum_j coeff psi_ij F_ij |x_ij|^2 / (|x_ij|^2 + eps2)
 /// m_j / rho_j, with coeff = 2 delta h_s c0 and psi_ij the density difference (DensityModel.hpp).
-inline double diffusionTerm(double coeff, double psi, double Fij, double r2, double eps2,
-                            double mj, double rhoJ) {
+inline double diffusionTerm(double coeff, double psi, double Fij, double r2, double eps2, double mj,
+                            double rhoJ) {
     return coeff * psi * Fij * r2 / (r2 + eps2) * mj / rhoJ;
 }
 

@@ -4,7 +4,6 @@
 #include "physics/FluidEquations.hpp"
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
