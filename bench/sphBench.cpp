@@ -1,13 +1,15 @@
 // sphBench: the speed of sphFoam's WCSPH step on the SPHERIC test 2 dam break in 3D (tank
 // 3.22 x 1 x 1 m, water 1.228 x 1 x 0.55 m, a box obstacle; Kleefsman et al. 2005), with
 // ghost-particle walls, the seed's support radius 2 dp, no output.
-//   sphBench [--spacing dp ...] [--steps N] [--write-formats]
+//   sphBench [--spacing dp ...] [--steps N] [--write-formats] [--continuity]
 // Prints per spacing: particles (fluid, wall), steps, wall time, fluid particle-steps per
 // second, neighbour pairs per second, the share of time per phase, threads, the peak memory
 // per particle (getrusage), and the cost of writing one time directory (every set as a .vtp
 // in the default encoding, binary, as the solver writes it) in steps. With --write-formats,
 // then a table of every writeFormat and writeCompression: the time to write the time directory
-// (the fastest of three), its size and bytes per particle. Run on purpose; CI does not.
+// (the fastest of three), its size and bytes per particle. --continuity finds the density by
+// continuity with Fourtakas et al.'s diffusion (delta 0.1) instead of the seed's summation.
+// Run on purpose; CI does not.
 
 #include "case/CaseConfig.hpp"
 #include "geometry/Shapes.hpp"
@@ -29,8 +31,12 @@ using namespace sph;
 
 namespace {
 
-CaseConfig sphericDamBreak(double dp) {
+CaseConfig sphericDamBreak(double dp, bool continuity) {
     CaseConfig c;
+    if (continuity) {
+        c.schemes.density.model = DensityModel::continuity;
+        c.schemes.density.diffusion = DensityDiffusion::fourtakas;
+    }
     c.control.endTime = 1.0;
     c.control.deltaT = 1e-5;
     c.particles.dimension = 3;
@@ -110,7 +116,7 @@ double peakMemoryBytes() {
 int main(int argc, char** argv) {
     std::vector<double> spacings;
     int steps = 50;
-    bool writeFormats = false;
+    bool writeFormats = false, continuity = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--spacing" && i + 1 < argc) {
@@ -119,9 +125,11 @@ int main(int argc, char** argv) {
             steps = std::atoi(argv[++i]);
         } else if (a == "--write-formats") {
             writeFormats = true;
+        } else if (a == "--continuity") {
+            continuity = true;
         } else {
-            std::fprintf(stderr,
-                         "usage: sphBench [--spacing dp ...] [--steps N] [--write-formats]\n");
+            std::fprintf(stderr, "usage: sphBench [--spacing dp ...] [--steps N] [--write-formats] "
+                                 "[--continuity]\n");
             return 1;
         }
     }
@@ -131,7 +139,7 @@ int main(int argc, char** argv) {
                 "fluid", "wall", "steps", "time[s]", "fluidPS/s", "pairs/s", "nbr%", "rho%",
                 "wall%", "force%", "int%", "thr", "B/particle", "write[s]", "w/steps");
     for (const double dp : spacings) {
-        Simulation sim(sphericDamBreak(dp));
+        Simulation sim(sphericDamBreak(dp, continuity));
         sim.updateFields();
         const double neighbours = sim.meanNeighbourCount();
         const PhaseTimes before = sim.phaseTimes();
