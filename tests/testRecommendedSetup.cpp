@@ -57,6 +57,19 @@ std::vector<std::vector<double>> readColumns(const fs::path& file) {
     return rows;
 }
 
+/// The share of the particles whose nearest neighbour is closer than `distance`: particles
+/// that pair up (the pairing instability) halve the resolution they seem to have.
+double pairedShare(const std::vector<sph::Vec3>& x, double distance) {
+    std::size_t paired = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+        for (std::size_t j = 0; j < x.size(); ++j)
+            if (j != i && (x[i] - x[j]).norm() < distance) {
+                ++paired;
+                break;
+            }
+    return static_cast<double>(paired) / static_cast<double>(x.size());
+}
+
 fs::path onlyFileIn(const fs::path& dir) {
     for (const auto& f : fs::directory_iterator(dir)) return f.path();
     return {};
@@ -102,15 +115,19 @@ TEST(RecommendedSetup, HydrostaticTankStartsAndStaysAtRest) {
         worst = std::max(worst, row.at(2));
     std::cout << "hydrostatic start: kinetic energy at most " << worst / MgH << " M g H\n";
     EXPECT_LT(worst, 1e-4 * MgH);
+    // No pairing at the end: the issue's bound, fewer than 2 % of the particles with a
+    // neighbour closer than dp/2 (measured 0 %; the seed's setup pairs 92 % of them by 3 s).
+    EXPECT_LT(pairedShare(sph::readVtp(dir / "2/water.vtp").points, 0.005), 0.02);
     fs::remove_all(dir);
 }
 
 TEST(RecommendedSetup, FreeSloshingKeepsItsPeriodAndAmplitude) {
     const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/cases/freeSloshing", "rec");
     applyRecommendedSetup(dir);
+    replaceInFile(dir / "system/controlDict.yaml", "endTime: 4", "endTime: 5");
     ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
 
-    // The gauge 5 cm from the left wall, every 5 ms for 4 s (four periods).
+    // The gauge 5 cm from the left wall, every 5 ms for 5 s (five periods).
     std::vector<double> t, eta;
     for (const auto& row : readColumns(onlyFileIn(dir / "postProcessing/gauges/0"))) {
         t.push_back(row.at(0));
@@ -128,13 +145,15 @@ TEST(RecommendedSetup, FreeSloshingKeepsItsPeriodAndAmplitude) {
               << period << " s (" << 100 * error << " %), amplitude kept per period " << kept
               << "\n";
     // Linear theory holds to (kA)^2 = 0.6 % here, and the depth is known to dp/2 (0.7 % of the
-    // period at most): 1 % either way, the issue's bound. Measured -0.60 % at dp = 0.01 m
-    // (h/dp = 20), -0.25 % at dp = 0.005 m (docs/validation.md).
+    // period at most): 1 % either way, the issue's bound. Measured -0.50 % at dp = 0.01 m
+    // (h/dp = 20; -0.60 % fitted over 4 s), -0.25 % at dp = 0.005 m (docs/validation.md).
     EXPECT_LT(std::abs(error), 0.01);
     // Water keeps over 0.99 of its amplitude per period at this scale (the viscous decay of a
-    // 0.6 m tank); the issue asks at least 0.95 (measured 0.980 at h/dp = 20; the fit's grid in
+    // 0.6 m tank); the issue asks at least 0.95 (measured 0.990 at h/dp = 20; the fit's grid in
     // lambda is 0.01 1/s, 1 % of a period's decay).
     EXPECT_GT(kept, 0.95);
     EXPECT_LE(kept, 1.0);
+    // No pairing after 5 s of sloshing (issue 9's bound 2 %; measured 0 %, the seed's setup 92 %).
+    EXPECT_LT(pairedShare(sph::readVtp(dir / "5/water.vtp").points, 0.005), 0.02);
     fs::remove_all(dir);
 }
