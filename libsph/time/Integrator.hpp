@@ -44,8 +44,8 @@ public:
 };
 
 /// Leapfrog, kick-drift-kick: v += dt/2 a; x += dt v, rho += dt drho(x, v); a = a(x, v);
-/// v += dt/2 a. Second order in time (the density's rate is taken before the drift) with one
-/// evaluation per step.
+/// v += dt/2 a, one evaluation per step. Second order in time for the positions and velocities;
+/// the density's rate is taken at the positions before the drift, first order in those.
 class Leapfrog : public Integrator {
 public:
     void prepare(const Evaluate& evaluate) override {
