@@ -15,12 +15,14 @@
 #include "geometry/Shapes.hpp"
 #include "io/VtkParticleIO.hpp"
 #include "simulation/Simulation.hpp"
+#include "time/TimeStep.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <omp.h>
 #include <string>
 #include <sys/resource.h>
@@ -144,10 +146,14 @@ int main(int argc, char** argv) {
         const double neighbours = sim.meanNeighbourCount();
         const PhaseTimes before = sim.phaseTimes();
         const auto start = std::chrono::steady_clock::now();
-        double dt = 1e-5;
+        // The solver's own step choice (no write time to land on, no end time).
+        const ControlDict& control = sim.config().control;
+        const double inf = std::numeric_limits<double>::infinity();
+        double dt = control.deltaT;
         for (int s = 0; s < steps; ++s) {
             sim.prepareStep();
-            dt = std::min(sim.stableDeltaT(0.25).min(), 1.2 * dt);
+            dt = nextDeltaT({control.adjustTimeStep, control.deltaT, control.maxDeltaT},
+                            sim.stableDeltaT(control.maxCo).min(), dt, sim.time(), inf, inf);
             sim.step(dt);
         }
         const double seconds =

@@ -68,9 +68,9 @@ TEST(DamBreakMartinMoyce, SurgeFrontFollowsExperiment) {
 
     // The simulated front every 0.02 in T.
     std::vector<Sample> front{{0.0, 1.0}};
-    double time = 0.0;
+    test::Stepper stepper(sim);
     for (double T = 0.02; T <= 3.2 + 1e-9; T += 0.02) {
-        time = test::advance(sim, time, T / tScale);
+        stepper.advanceTo(T / tScale);
         front.push_back({T, frontPosition(sim.sets()[0], dp) / a});
     }
 

@@ -16,7 +16,7 @@ std::vector<ParticleSet> runWithThreads(int threads) {
     omp_set_num_threads(threads);
     const CaseConfig config = readCase(SPH_SOURCE_DIR "/tutorials/damBreak");
     Simulation sim(config);
-    test::advance(sim, 0.0, 0.05); // the column is falling and spreading: every term is active
+    test::Stepper(sim).advanceTo(0.05); // the column is falling and spreading: every term is active
     sim.updateFields();
     omp_set_num_threads(before);
     return sim.sets();

@@ -22,11 +22,10 @@ TEST(FreeSloshing, FirstModePeriodAgainstLinearTheory) {
 
     // The gauge 5 cm from the left wall, every 5 ms for 4 s (four periods).
     std::vector<double> t, eta;
-    double time = 0.0;
+    test::Stepper stepper(sim);
     for (double next = 0.0; next <= 4.0 + 1e-9; next += 0.005) {
-        time = test::advance(sim, time, next);
+        t.push_back(stepper.advanceTo(next));
         sim.updateFields();
-        t.push_back(time);
         eta.push_back(
             SurfaceElevation::height(sim.fieldView(0), Vec3(0.05, 0.0, 0.0), Vec3(0.0, 1.0, 0.0)));
     }
@@ -41,10 +40,11 @@ TEST(FreeSloshing, FirstModePeriodAgainstLinearTheory) {
     // The amplitude (kA = 0.08) shifts the period by (kA)^2 terms, under 0.1 %, and the depth is
     // known to dp/2, 0.7 % of the period. What is left is sphFoam's own free-surface error: the
     // surface layer, one support radius thick, lacks neighbours in the density sum and carries
-    // no pressure (the seed's clamp), which makes the mode fast. Measured here: see the output
-    // (-2.1 %); the same fit to validation/Allrun's gauge (the solver's own time steps) says
-    // -3.9 % (dp = 0.01 m), -3.3 % at dp = 0.005 m. This tolerance characterises that known error,
-    // so that it cannot grow unnoticed; it is not the 1-2 % a corrected free surface should reach.
+    // no pressure (the seed's clamp), which makes the mode fast. Measured here, with the
+    // solver's own time steps (test::Stepper): -3.2 % (-2.1 % when this test restarted each
+    // 5 ms from deltaT); validation/Allrun's gauge says -3.9 % (dp = 0.01 m), -3.3 % at
+    // dp = 0.005 m. This tolerance characterises that known error of the seed's setup, so that it
+    // cannot grow unnoticed; the recommended setup reaches -0.5 % (testRecommendedSetup.cpp).
     EXPECT_LT(error, 0.0) << "the known error makes the mode fast";
     EXPECT_GT(error, -0.06);
 }

@@ -48,10 +48,11 @@ TEST(HydrostaticTank, LongRunNoDriftNoLeakEnergyDecays) {
         if (t > 1.0 && t <= 2.0) keEarly += kineticEnergy(f), ++nEarly;
         if (t > 5.0) keLate += kineticEnergy(f), ++nLate;
     };
-    double t = test::advance(sim, 0.0, 2.0, watch);
+    test::Stepper stepper(sim);
+    stepper.advanceTo(2.0, watch);
     sim.updateFields();
     const double error2 = bottomPressureError(sim.sets()[0], dp, rho0, 9.81, 0.3);
-    t = test::advance(sim, t, 6.0, watch);
+    stepper.advanceTo(6.0, watch);
     sim.updateFields();
     const double error6 = bottomPressureError(sim.sets()[0], dp, rho0, 9.81, 0.3);
     keEarly /= nEarly;
@@ -86,7 +87,7 @@ TEST(HydrostaticTank3D, SettlesToHydrostaticPressureWithoutLeaking) {
     const std::size_t n0 = sim.count(ParticleKind::fluid);
 
     double minZ = 1e9, outside = -1e9; // the furthest any centre got beyond a side wall
-    test::advance(sim, 0.0, 2.5, [&](double) {
+    test::Stepper(sim).advanceTo(2.5, [&](double) {
         const ParticleSet& f = sim.sets()[0];
         for (std::size_t i = 0; i < f.size(); ++i) {
             minZ = std::min(minZ, f.z[i]);

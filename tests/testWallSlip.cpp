@@ -45,7 +45,7 @@ CaseConfig slidingLayer(WallCondition condition) {
 
 double meanVelocityAfterSliding(WallCondition condition) {
     Simulation sim(slidingLayer(condition));
-    test::advance(sim, 0.0, 0.05);
+    test::Stepper(sim).advanceTo(0.05);
     const ParticleSet& f = sim.sets()[0];
     double sum = 0.0;
     for (std::size_t i = 0; i < f.size(); ++i) sum += f.vx[i];

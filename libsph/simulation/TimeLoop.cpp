@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace sph {
@@ -172,18 +173,12 @@ SimulationError TimeLoop::densityErrorTooLarge(double time, std::size_t step) co
 }
 
 double TimeLoop::nextDeltaT(double time, double previous) {
-    double dt = control_.deltaT;
-    if (control_.adjustTimeStep) {
-        dt = std::min({sim_.stableDeltaT(control_.maxCo).min(), control_.maxDeltaT,
-                       1.2 * previous}); // grow by at most 20 % a step, as OpenFOAM does
-    }
-    if (control_.writeControl == WriteControl::adjustableRunTime) {
-        // Land exactly on the next write time, in equal steps.
-        const double remaining = nextWriteTime_ - time;
-        const double steps = std::ceil(remaining / dt - 1e-9);
-        if (steps >= 1.0) dt = remaining / steps;
-    }
-    return std::min(dt, control_.endTime - time);
+    const double landOn = control_.writeControl == WriteControl::adjustableRunTime
+                              ? nextWriteTime_
+                              : std::numeric_limits<double>::infinity();
+    return sph::nextDeltaT({control_.adjustTimeStep, control_.deltaT, control_.maxDeltaT},
+                           control_.adjustTimeStep ? sim_.stableDeltaT(control_.maxCo).min() : 0.0,
+                           previous, time, landOn, control_.endTime);
 }
 
 RunSummary TimeLoop::run() {
