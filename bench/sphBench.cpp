@@ -44,7 +44,6 @@ CaseConfig sphericDamBreak(double dp, bool continuity) {
     c.particles.dimension = 3;
     c.particles.spacing = dp;
     c.particles.supportRadius = 2.0 * dp;
-    c.physics.rho0 = 1000.0;
     c.physics.eos.rho0 = 1000.0;
     c.physics.eos.stiffness = EquationOfState::stiffnessFor("tait", 1000.0, 35.0, 7.0);
     c.physics.g = Vec3(0.0, 0.0, -9.81);

@@ -213,7 +213,6 @@ TEST(CaseReading, PhysicalPropertiesC0GivesTaitStiffness) {
     c.write("constant/g.yaml", minimalG);
     const PhysicalProperties p = readPhysicalProperties(c.path("constant/physicalProperties.yaml"),
                                                         c.path("constant/g.yaml"), 2);
-    EXPECT_DOUBLE_EQ(p.rho0, 1000.0);
     EXPECT_DOUBLE_EQ(p.nu, 0.0);
     EXPECT_EQ(p.eos.model, "tait");
     EXPECT_DOUBLE_EQ(p.eos.rho0, 1000.0);

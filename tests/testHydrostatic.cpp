@@ -35,7 +35,7 @@ TEST(HydrostaticTank, LongRunNoDriftNoLeakEnergyDecays) {
     // Several seconds at rest: 6 s, 40 acoustic periods of the column and 4 of its sloshing.
     const CaseConfig config = readCase(SPH_SOURCE_DIR "/cases/hydrostaticTank");
     Simulation sim(config);
-    const double dp = config.particles.spacing, rho0 = config.physics.rho0;
+    const double dp = config.particles.spacing, rho0 = config.physics.eos.rho0;
     const std::size_t n0 = sim.count(ParticleKind::fluid);
     double minY = 1e9, outside = -1e9, keEarly = 0.0, keLate = 0.0;
     int nEarly = 0, nLate = 0;
@@ -82,7 +82,7 @@ TEST(HydrostaticTank, LongRunNoDriftNoLeakEnergyDecays) {
 TEST(HydrostaticTank3D, SettlesToHydrostaticPressureWithoutLeaking) {
     const CaseConfig config = readCase(SPH_SOURCE_DIR "/cases/hydrostaticTank3D");
     Simulation sim(config);
-    const double H = 0.2, L = 0.2, rho0 = config.physics.rho0, g = 9.81;
+    const double H = 0.2, L = 0.2, rho0 = config.physics.eos.rho0, g = 9.81;
     const double dp = config.particles.spacing;
     const std::size_t n0 = sim.count(ParticleKind::fluid);
 

@@ -24,7 +24,6 @@ CaseConfig slidingLayer(WallCondition condition) {
     c.particles.dimension = 2;
     c.particles.spacing = 0.005;
     c.particles.supportRadius = 3 * c.particles.spacing;
-    c.physics.rho0 = 1000.0;
     c.physics.nu = 0.01;
     c.physics.eos.rho0 = 1000.0;
     c.physics.eos.stiffness = EquationOfState::stiffnessFor("tait", 1000.0, 20.0, 7.0);

@@ -55,10 +55,9 @@ struct SphSchemes {
 
 /// constant/physicalProperties.yaml and constant/g.yaml
 struct PhysicalProperties {
-    double rho0 = 1000.0; ///< [kg/m^3]
-    double nu = 0.0;      ///< kinematic viscosity [m^2/s]
-    EquationOfStateConfig eos;
-    Vec3 g = Vec3::Zero(); ///< [m/s^2]
+    double nu = 0.0;           ///< kinematic viscosity [m^2/s]
+    EquationOfStateConfig eos; ///< rho0, the rest density, is the equation of state's
+    Vec3 g = Vec3::Zero();     ///< [m/s^2]
 };
 
 /// constant/particleProperties.yaml

@@ -224,11 +224,10 @@ ParticleProperties readParticleProperties(const fs::path& file) {
 PhysicalProperties readPhysicalProperties(const fs::path& file, const fs::path& gFile, int dim) {
     Dictionary d = Dictionary::load(file);
     PhysicalProperties p;
-    p.rho0 = d.requirePositive("rho0", d.getScalar("rho0"));
+    EquationOfStateConfig& eos = p.eos;
+    eos.rho0 = d.requirePositive("rho0", d.getScalar("rho0"));
     p.nu = d.requireNonNegative("nu", d.getScalar("nu", 0.0));
     Dictionary e = d.subDict("equationOfState");
-    EquationOfStateConfig& eos = p.eos;
-    eos.rho0 = p.rho0;
     eos.model = e.getChoice("model", words(EquationOfState::validModels()), "tait");
     if (eos.model == "tait")
         eos.exponent = e.requirePositive("exponent", e.getScalar("exponent", 7.0));
@@ -236,7 +235,7 @@ PhysicalProperties readPhysicalProperties(const fs::path& file, const fs::path& 
         e.fail("c0", "give either c0 (speed of sound, m/s) or stiffness (k1, Pa), one of the two");
     if (e.has("c0")) {
         const double c0 = e.requirePositive("c0", e.getScalar("c0"));
-        eos.stiffness = EquationOfState::stiffnessFor(eos.model, p.rho0, c0, eos.exponent);
+        eos.stiffness = EquationOfState::stiffnessFor(eos.model, eos.rho0, c0, eos.exponent);
     } else {
         eos.stiffness = e.requirePositive("stiffness", e.getScalar("stiffness"));
     }

@@ -33,8 +33,7 @@ Simulation::Simulation(const CaseConfig& config)
       kernel_(makeKernel(config.schemes.kernel, dim_, h_)), eos_(config.physics.eos),
       viscosity_(config.schemes.viscosity, dim_, config.physics.nu, eos_.soundSpeed(), h_),
       integrator_(makeIntegrator(config.schemes.integrator)) {
-    const double mass =
-        config.physics.rho0 / latticeKernelSum(kernel_, config.particles.spacing, dim_);
+    const double mass = eos_.rho0() / latticeKernelSum(kernel_, config.particles.spacing, dim_);
     std::int64_t nextId = 0;
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
     Vec3 hi = -lo;
@@ -42,7 +41,7 @@ Simulation::Simulation(const CaseConfig& config)
         ParticleSet& s = sets_.emplace_back(spec.name, spec.kind);
         s.reserve(spec.positions.size());
         for (const Vec3& x : spec.positions) {
-            s.add(x, spec.velocity, mass, config.physics.rho0, nextId++);
+            s.add(x, spec.velocity, mass, eos_.rho0(), nextId++);
             lo = lo.cwiseMin(x);
             hi = hi.cwiseMax(x);
         }
