@@ -421,6 +421,33 @@ TEST(CaseReading, WallMotionReadsEveryComponentAndTheRamp) {
                                 "    - boxWalls: {min: [0, 0], max: [1, 0.6]}\n");
     EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD()), "particles.yaml", 9,
                        "tank.motion.rampTime", "must not be negative");
+
+    // A table read as a cubic spline; interpolation without a table is an error.
+    c.write("constant/motion.csv", "t,dx,dy,angle\n0,0,0,0\n1,0.01,0,1\n2,0,0,0\n");
+    const std::string fluid = "water:\n"
+                              "  type: fluid\n"
+                              "  shapes:\n"
+                              "    - box: {min: [0.1, 0.1], max: [0.3, 0.2]}\n";
+    c.write("0/particles.yaml", fluid + "tank:\n"
+                                        "  type: wall\n"
+                                        "  motion:\n"
+                                        "    table: constant/motion.csv\n"
+                                        "    interpolation: cubicSpline\n"
+                                        "  shapes:\n"
+                                        "    - boxWalls: {min: [0, 0], max: [1, 0.6]}\n");
+    const auto withTable = readParticleSets(c.path("0/particles.yaml"), twoD());
+    ASSERT_TRUE(withTable[1].motion && withTable[1].motion->table);
+    EXPECT_EQ(withTable[1].motion->table->interpolation, MotionTable::Interpolation::cubicSpline);
+    EXPECT_EQ(withTable[1].motion->table->time.size(), 3u);
+    c.write("0/particles.yaml", fluid + "tank:\n"
+                                        "  type: wall\n"
+                                        "  motion:\n"
+                                        "    rotation: {amplitude: 3, omega: 4.7638}\n"
+                                        "    interpolation: cubicSpline\n"
+                                        "  shapes:\n"
+                                        "    - boxWalls: {min: [0, 0], max: [1, 0.6]}\n");
+    EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD()), "particles.yaml", 9,
+                       "tank.motion.interpolation", "applies to a motion table");
 }
 
 } // namespace

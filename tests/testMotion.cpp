@@ -92,6 +92,47 @@ TEST(RigidMotion, TableIsInterpolatedLinearlyAndHeldAtTheEnds) {
     EXPECT_EQ(p.velocity, Vec3::Zero());
 }
 
+// A table of y = 0.05 sin(2 t) sampled every 0.05 s: the cubic spline passes through every
+// row, its velocity and acceleration are its derivatives and continuous across rows, and they
+// follow the sampled function (second-order accurate in the row spacing).
+TEST(RigidMotion, CubicSplineTableHasContinuousAcceleration) {
+    RigidMotionConfig c;
+    MotionTable tab;
+    for (int k = 0; k <= 80; ++k) {
+        const double t = 0.05 * k;
+        tab.time.push_back(t);
+        tab.displacement.emplace_back(0.05 * std::sin(2.0 * t), 0.0, 0.0);
+        tab.angle.push_back(0.1 * std::sin(2.0 * t));
+    }
+    tab.interpolation = MotionTable::Interpolation::cubicSpline;
+    c.table = tab;
+    const RigidMotion m(c);
+    for (std::size_t k = 0; k < tab.time.size(); ++k) {
+        const RigidPose p = m.pose(tab.time[k]);
+        EXPECT_NEAR(p.displacement.x(), tab.displacement[k].x(), 1e-15) << "row " << k;
+        EXPECT_NEAR(p.angle, tab.angle[k], 1e-15) << "row " << k;
+    }
+    const double e = 1e-6;
+    for (double t = 0.5; t < 3.5; t += 0.0731) {
+        const RigidPose p = m.pose(t), lo = m.pose(t - e), hi = m.pose(t + e);
+        EXPECT_NEAR(p.velocity.x(), (hi.displacement.x() - lo.displacement.x()) / (2 * e), 1e-8);
+        EXPECT_NEAR(p.acceleration.x(), (hi.velocity.x() - lo.velocity.x()) / (2 * e), 1e-6);
+        EXPECT_NEAR(p.angularAcceleration, (hi.angularVelocity - lo.angularVelocity) / (2 * e),
+                    1e-6);
+        // Away from the natural ends (zero acceleration there), the function's own rates.
+        EXPECT_NEAR(p.velocity.x(), 0.1 * std::cos(2.0 * t), 1e-4) << t;
+        EXPECT_NEAR(p.acceleration.x(), -0.2 * std::sin(2.0 * t), 2e-3) << t;
+    }
+    // Continuous across a row: the velocity and acceleration just before and after t = 1 agree;
+    // the linear table's velocity jumps there.
+    EXPECT_NEAR(m.pose(1.0 - 1e-9).acceleration.x(), m.pose(1.0 + 1e-9).acceleration.x(), 1e-7);
+    EXPECT_NEAR(m.pose(1.0 - 1e-9).velocity.x(), m.pose(1.0 + 1e-9).velocity.x(), 1e-7);
+    c.table->interpolation = MotionTable::Interpolation::linear;
+    const RigidMotion linear(c);
+    EXPECT_GT(std::abs(linear.pose(1.0 - 1e-9).velocity.x() - linear.pose(1.0 + 1e-9).velocity.x()),
+              1e-4);
+}
+
 TEST(RigidMotion, RampStartsFromRestAndReachesTheFullMotion) {
     RigidMotionConfig c = swayAndRoll();
     c.rampTime = 1.3;

@@ -396,7 +396,11 @@ RigidMotionConfig readMotion(Dictionary& m, int dim, const fs::path& caseDir) {
             tab.displacement.emplace_back(row[1], row[2], dim == 3 ? row[3] : 0.0);
             tab.angle.push_back(row[dim + 1] * degrees);
         }
+        if (m.getChoice("interpolation", {"linear", "cubicSpline"}, "linear") == "cubicSpline")
+            tab.interpolation = MotionTable::Interpolation::cubicSpline;
         c.table = tab;
+    } else if (m.has("interpolation")) {
+        m.fail("interpolation", "applies to a motion table: give table too, or leave it out");
     }
     if (!c.translation && !c.rotation && !c.table)
         m.fail("translation", "a motion needs at least one of translation, rotation, table");

@@ -7,8 +7,37 @@
 
 namespace sph {
 
+namespace {
+/// The second derivatives M_k of the natural cubic spline through (t_k, y_k): M_0 = M_n = 0 and
+/// h_{k-1} M_{k-1} + 2 (h_{k-1} + h_k) M_k + h_k M_{k+1} = 6 (slope_k - slope_{k-1}) inside,
+/// solved by the tridiagonal (Thomas) algorithm.
+template <class Y>
+std::vector<Y> naturalSplineD2(const std::vector<double>& t, const std::vector<Y>& y) {
+    const std::size_t n = t.size();
+    std::vector<Y> m(n, y[0] * 0.0);
+    if (n < 3) return m;
+    std::vector<double> diag(n, 1.0), upper(n, 0.0);
+    std::vector<Y> rhs(n, y[0] * 0.0);
+    for (std::size_t k = 1; k + 1 < n; ++k) {
+        const double h0 = t[k] - t[k - 1], h1 = t[k + 1] - t[k];
+        const double lower = h0;
+        diag[k] = 2.0 * (h0 + h1) - lower * upper[k - 1];
+        upper[k] = h1 / diag[k];
+        rhs[k] = (6.0 * ((y[k + 1] - y[k]) / h1 - (y[k] - y[k - 1]) / h0) - lower * rhs[k - 1]) /
+                 diag[k];
+    }
+    for (std::size_t k = n - 2; k >= 1; --k) m[k] = rhs[k] - upper[k] * m[k + 1];
+    return m;
+}
+} // namespace
+
 RigidMotion::RigidMotion(const RigidMotionConfig& config) : c_(config) {
     c_.axis.normalize();
+    if (c_.table && c_.table->interpolation == MotionTable::Interpolation::cubicSpline &&
+        !c_.table->time.empty()) {
+        tableD2_ = naturalSplineD2(c_.table->time, c_.table->displacement);
+        tableAngleD2_ = naturalSplineD2(c_.table->time, c_.table->angle);
+    }
 }
 
 namespace {
@@ -55,27 +84,42 @@ RigidPose RigidMotion::unrampedPose(double t) const {
         p.angularVelocity += s.amplitude * s.omega * std::cos(arg);
         p.angularAcceleration -= s.amplitude * s.omega * s.omega * std::sin(arg);
     }
-    if (c_.table && !c_.table->time.empty()) {
-        const MotionTable& tab = *c_.table;
-        const std::size_t n = tab.time.size();
-        if (n == 1 || t <= tab.time.front()) {
-            p.displacement += tab.displacement.front();
-            p.angle += tab.angle.front();
-        } else if (t >= tab.time.back()) {
-            p.displacement += tab.displacement.back();
-            p.angle += tab.angle.back();
-        } else {
-            const std::size_t k =
-                std::upper_bound(tab.time.begin(), tab.time.end(), t) - tab.time.begin();
-            const double dt = tab.time[k] - tab.time[k - 1];
-            const double w = (t - tab.time[k - 1]) / dt;
-            p.displacement += (1.0 - w) * tab.displacement[k - 1] + w * tab.displacement[k];
-            p.velocity += (tab.displacement[k] - tab.displacement[k - 1]) / dt;
-            p.angle += (1.0 - w) * tab.angle[k - 1] + w * tab.angle[k];
-            p.angularVelocity += (tab.angle[k] - tab.angle[k - 1]) / dt;
-        }
-    }
+    if (c_.table && !c_.table->time.empty()) addTable(t, p);
     return p;
+}
+
+void RigidMotion::addTable(double t, RigidPose& p) const {
+    const MotionTable& tab = *c_.table;
+    const std::size_t n = tab.time.size();
+    if (n == 1 || t <= tab.time.front()) {
+        p.displacement += tab.displacement.front();
+        p.angle += tab.angle.front();
+        return;
+    }
+    if (t >= tab.time.back()) {
+        p.displacement += tab.displacement.back();
+        p.angle += tab.angle.back();
+        return;
+    }
+    const std::size_t k = std::upper_bound(tab.time.begin(), tab.time.end(), t) - tab.time.begin();
+    const double h = tab.time[k] - tab.time[k - 1];
+    const double b = (t - tab.time[k - 1]) / h, a = 1.0 - b;
+    // linear: y = a y0 + b y1, y' = (y1 - y0) / h
+    p.displacement += a * tab.displacement[k - 1] + b * tab.displacement[k];
+    p.velocity += (tab.displacement[k] - tab.displacement[k - 1]) / h;
+    p.angle += a * tab.angle[k - 1] + b * tab.angle[k];
+    p.angularVelocity += (tab.angle[k] - tab.angle[k - 1]) / h;
+    if (tableD2_.empty()) return;
+    // cubicSpline adds: y += ((a^3 - a) M0 + (b^3 - b) M1) h^2 / 6,
+    // y' += (-(3a^2 - 1) M0 + (3b^2 - 1) M1) h / 6,  y'' = a M0 + b M1
+    const double c0 = (a * a * a - a) * h * h / 6.0, c1 = (b * b * b - b) * h * h / 6.0;
+    const double d0 = -(3.0 * a * a - 1.0) * h / 6.0, d1 = (3.0 * b * b - 1.0) * h / 6.0;
+    p.displacement += c0 * tableD2_[k - 1] + c1 * tableD2_[k];
+    p.velocity += d0 * tableD2_[k - 1] + d1 * tableD2_[k];
+    p.acceleration += a * tableD2_[k - 1] + b * tableD2_[k];
+    p.angle += c0 * tableAngleD2_[k - 1] + c1 * tableAngleD2_[k];
+    p.angularVelocity += d0 * tableAngleD2_[k - 1] + d1 * tableAngleD2_[k];
+    p.angularAcceleration += a * tableAngleD2_[k - 1] + b * tableAngleD2_[k];
 }
 
 Vec3 RigidMotion::rotate(const RigidPose& pose, const Vec3& direction) const {

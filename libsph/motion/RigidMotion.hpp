@@ -30,12 +30,16 @@ struct SinusoidalRotation {
     double phase = 0.0;     ///< [rad]
 };
 
-/// Rows (t, d, theta), times ascending; linear in between, held beyond the ends. The velocity
-/// is the slope of the segment, and the acceleration within a segment is zero.
+/// Rows (t, d, theta), times ascending, held beyond the ends. `linear`: straight segments, the
+/// velocity each segment's slope (a jump at every row), no acceleration inside a segment.
+/// `cubicSpline`: the natural cubic spline through the rows, whose velocity and acceleration
+/// are continuous (the acceleration linear in each segment, zero at the first and last rows).
 struct MotionTable {
+    enum class Interpolation { linear, cubicSpline };
     std::vector<double> time;
     std::vector<Vec3> displacement;
     std::vector<double> angle; ///< [rad]
+    Interpolation interpolation = Interpolation::linear;
 };
 
 struct RigidMotionConfig {
@@ -67,7 +71,11 @@ public:
 
 private:
     RigidPose unrampedPose(double t) const; ///< the sum of the components, without the ramp
+    void addTable(double t, RigidPose& p) const;
     RigidMotionConfig c_;
+    /// The table's second derivatives at its rows (cubicSpline), found once.
+    std::vector<Vec3> tableD2_;
+    std::vector<double> tableAngleD2_;
 };
 
 } // namespace sph
