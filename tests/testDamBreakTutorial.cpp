@@ -268,29 +268,32 @@ TEST(SloshingTutorial, TankRollsAndProbesWriteInTheTanksFrame) {
     fs::remove_all(dir);
     copyCase(SPH_SOURCE_DIR "/tutorials/sloshing", dir);
     const fs::path control = dir / "system/controlDict.yaml";
-    replaceInFile(control, "endTime: [0-9.eE+-]+", "endTime: 0.33");
+    replaceInFile(control, "endTime: [0-9.eE+-]+", "endTime: 1.65");
     replaceInFile(control, "\nwriteInterval: [0-9.eE+-]+", "\nwriteInterval: 0.33");
     ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log.sphFoam"), 0) << readText(dir / "log.sphFoam");
 
-    // A quarter period (0.33 s of 1.3189 s): the tank has rolled by its full 3 degrees about
-    // (0.5, 0.3), so its lower-left corner wall particle has moved up by about 0.5 sin 3 deg.
+    // The motion ramps in over its first period (rampTime 1.3189 s): at t = 0 the tank is at
+    // rest. At 1.65 s, a quarter period after the ramp, the tank has rolled by its full 3 degrees
+    // about (0.5, 0.3), so its top corner has risen by about 0.5 sin 3 deg = 0.026 m.
     auto tank0 = readPolyData(dir / "0" / "tank.vtp");
-    auto tank1 = readPolyData(dir / "0.33" / "tank.vtp");
+    auto tank1 = readPolyData(dir / "1.65" / "tank.vtp");
     ASSERT_EQ(tank0->GetNumberOfPoints(), tank1->GetNumberOfPoints());
     const double* b0 = tank0->GetBounds();
     const double* b1 = tank1->GetBounds();
     EXPECT_GT(b1[3] - b0[3], 0.02) << "the tank's top corner rose as it rolled";
-    // The wall particles carry the motion's velocity w x r: at t = 0 the roll rate peaks at
-    // 3 deg x 4.76 rad/s = 0.25 rad/s (0.14 m/s at the corners); a quarter period later it
-    // passes through zero.
-    const double vmax = tank1->GetPointData()->GetArray("velocity")->GetMaxNorm();
-    EXPECT_LT(vmax, 0.05);
-    EXPECT_GT(tank0->GetPointData()->GetArray("velocity")->GetMaxNorm(), 0.1);
+    // The wall particles carry the motion's velocity w x r: none at t = 0 (the ramp); at
+    // 0.66 s, half way through the ramp, half the full roll rate, 0.5 x 3 deg x 4.76 rad/s =
+    // 0.12 rad/s (0.07 m/s at the corners); at 1.65 s the rate passes through zero.
+    EXPECT_EQ(tank0->GetPointData()->GetArray("velocity")->GetMaxNorm(), 0.0);
+    EXPECT_GT(
+        readPolyData(dir / "0.66" / "tank.vtp")->GetPointData()->GetArray("velocity")->GetMaxNorm(),
+        0.05);
+    EXPECT_LT(tank1->GetPointData()->GetArray("velocity")->GetMaxNorm(), 0.05);
 
     // The water stays inside the rolling tank: in the tank's frame, every particle is within
     // [0, 1] x [0, 0.6].
-    auto water = readPolyData(dir / "0.33" / "water.vtp");
-    const double theta = 3.0 * std::numbers::pi / 180.0 * std::sin(4.7638 * 0.33);
+    auto water = readPolyData(dir / "1.65" / "water.vtp");
+    const double theta = 3.0 * std::numbers::pi / 180.0 * std::sin(4.7638 * 1.65);
     for (vtkIdType i = 0; i < water->GetNumberOfPoints(); ++i) {
         double p[3];
         water->GetPoint(i, p);
@@ -303,6 +306,23 @@ TEST(SloshingTutorial, TankRollsAndProbesWriteInTheTanksFrame) {
     // Probe and gauge files in OpenFOAM's layout.
     EXPECT_EQ(readText(dir / "postProcessing/wallPressure/0/p").rfind("# Probe 0 (0 0.05 0)", 0),
               0u);
+    // A start at rest: the wall probes, 5 cm above the floor, read the hydrostatic
+    // rho0 g (0.3 - 0.05) = 2452 Pa from the first step on (the hydrostatic start and the
+    // ramp). Measured within +2.1 % over the first 0.2 s; the seed's start from p = 0 read
+    // 6.4 kPa there. 5 % allows the probe's one-sided Shepard interpolation beside the wall
+    // (3 % in the hydrostatic tank, docs/validation.md).
+    std::istringstream probes(readText(dir / "postProcessing/wallPressure/0/p"));
+    int rows = 0;
+    for (std::string line; std::getline(probes, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        double t, left, right;
+        std::istringstream(line) >> t >> left >> right;
+        if (t > 0.2) break;
+        EXPECT_NEAR(left / 2452.5, 1.0, 0.05) << "t = " << t;
+        EXPECT_NEAR(right / 2452.5, 1.0, 0.05) << "t = " << t;
+        ++rows;
+    }
+    EXPECT_GT(rows, 30);
     EXPECT_EQ(readText(dir / "postProcessing/gauges/0/height").rfind("# Gauge 0 (0.05 0 0)", 0),
               0u);
     fs::remove_all(dir);

@@ -3,6 +3,7 @@
 # surface, theta = 3 deg sin(w1 t), and the sloshing builds up at resonance.
 water:
   type: fluid
+  initialPressure: hydrostatic   # start at rest: p = rho0 g (0.3 m - y)
   shapes:
     - box: {min: [0, 0], max: [1, 0.3]}
 tank:
@@ -11,5 +12,6 @@ tank:
   motion:
     origin: [0.5, 0.3]
     rotation: {amplitude: 3, omega: 4.7638, phase: 0}   # degrees, rad/s, degrees
+    rampTime: 1.3189        # one period of smooth start (half-cosine), no jolt at t = 0
   shapes:
     - boxWalls: {min: [0, 0], max: [1, 0.6]}
