@@ -385,19 +385,23 @@ TEST(CaseReading, FunctionObjectsReadWithDefaults) {
 
 TEST(CaseReading, WallMotionReadsEveryComponentAndTheRamp) {
     TempCase c("cr");
-    c.write("0/particles.yaml", "water:\n"
-                                "  type: fluid\n"
-                                "  shapes:\n"
-                                "    - box: {min: [0.1, 0.1], max: [0.3, 0.2]}\n"
-                                "tank:\n"
-                                "  type: wall\n"
-                                "  motion:\n"
-                                "    origin: [0.5, 0.3]\n"
-                                "    rotation: {amplitude: 3, omega: 4.7638}\n"
-                                "    translation: {amplitude: [0.01, 0], omega: 2.0, phase: 90}\n"
-                                "    rampTime: 2.5\n"
-                                "  shapes:\n"
-                                "    - boxWalls: {min: [0, 0], max: [1, 0.6]}\n");
+    // A fluid set and a tank whose motion block is `motion` (its lines indented by four).
+    const auto withMotion = [&](const std::string& motion) {
+        c.write("0/particles.yaml", "water:\n"
+                                    "  type: fluid\n"
+                                    "  shapes:\n"
+                                    "    - box: {min: [0.1, 0.1], max: [0.3, 0.2]}\n"
+                                    "tank:\n"
+                                    "  type: wall\n"
+                                    "  motion:\n" +
+                                        motion +
+                                        "  shapes:\n"
+                                        "    - boxWalls: {min: [0, 0], max: [1, 0.6]}\n");
+    };
+    withMotion("    origin: [0.5, 0.3]\n"
+               "    rotation: {amplitude: 3, omega: 4.7638}\n"
+               "    translation: {amplitude: [0.01, 0], omega: 2.0, phase: 90}\n"
+               "    rampTime: 2.5\n");
     const auto sets = readParticleSets(c.path("0/particles.yaml"), twoD());
     ASSERT_EQ(sets.size(), 2u);
     ASSERT_TRUE(sets[1].motion.has_value());
@@ -408,44 +412,21 @@ TEST(CaseReading, WallMotionReadsEveryComponentAndTheRamp) {
     EXPECT_DOUBLE_EQ(m.translation->phase, std::numbers::pi / 2.0);
     EXPECT_DOUBLE_EQ(m.rampTime, 2.5);
 
-    c.write("0/particles.yaml", "water:\n"
-                                "  type: fluid\n"
-                                "  shapes:\n"
-                                "    - box: {min: [0.1, 0.1], max: [0.3, 0.2]}\n"
-                                "tank:\n"
-                                "  type: wall\n"
-                                "  motion:\n"
-                                "    rotation: {amplitude: 3, omega: 4.7638}\n"
-                                "    rampTime: -1\n"
-                                "  shapes:\n"
-                                "    - boxWalls: {min: [0, 0], max: [1, 0.6]}\n");
+    withMotion("    rotation: {amplitude: 3, omega: 4.7638}\n"
+               "    rampTime: -1\n");
     EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD()), "particles.yaml", 9,
                        "tank.motion.rampTime", "must not be negative");
 
     // A table read as a cubic spline; interpolation without a table is an error.
     c.write("constant/motion.csv", "t,dx,dy,angle\n0,0,0,0\n1,0.01,0,1\n2,0,0,0\n");
-    const std::string fluid = "water:\n"
-                              "  type: fluid\n"
-                              "  shapes:\n"
-                              "    - box: {min: [0.1, 0.1], max: [0.3, 0.2]}\n";
-    c.write("0/particles.yaml", fluid + "tank:\n"
-                                        "  type: wall\n"
-                                        "  motion:\n"
-                                        "    table: constant/motion.csv\n"
-                                        "    interpolation: cubicSpline\n"
-                                        "  shapes:\n"
-                                        "    - boxWalls: {min: [0, 0], max: [1, 0.6]}\n");
+    withMotion("    table: constant/motion.csv\n"
+               "    interpolation: cubicSpline\n");
     const auto withTable = readParticleSets(c.path("0/particles.yaml"), twoD());
     ASSERT_TRUE(withTable[1].motion && withTable[1].motion->table);
     EXPECT_EQ(withTable[1].motion->table->interpolation, MotionTable::Interpolation::cubicSpline);
     EXPECT_EQ(withTable[1].motion->table->time.size(), 3u);
-    c.write("0/particles.yaml", fluid + "tank:\n"
-                                        "  type: wall\n"
-                                        "  motion:\n"
-                                        "    rotation: {amplitude: 3, omega: 4.7638}\n"
-                                        "    interpolation: cubicSpline\n"
-                                        "  shapes:\n"
-                                        "    - boxWalls: {min: [0, 0], max: [1, 0.6]}\n");
+    withMotion("    rotation: {amplitude: 3, omega: 4.7638}\n"
+               "    interpolation: cubicSpline\n");
     EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD()), "particles.yaml", 9,
                        "tank.motion.interpolation", "applies to a motion table");
 }
