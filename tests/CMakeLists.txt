@@ -8,6 +8,7 @@ add_executable(unitTests
   testNeighbourSearch.cpp
   testParticleShifting.cpp
   testDensityAndState.cpp
+  testAdamiWall.cpp
   testViscosity.cpp
   testCaseReading.cpp
   testCaseReadingErrors.cpp

@@ -105,11 +105,11 @@ INSTANTIATE_TEST_SUITE_P(
                  "endTime:", "endTme:", "'endTme': unknown key (did you mean 'endTime'?)"},
         BadInput{"unknownKey", schemes,
                  "kernel:", "colour: blue\nkernel:", "'colour': unknown key"},
-        BadInput{"unknownKernel", schemes, "kernel: cubicSpline", "kernel: gaussian",
+        BadInput{"unknownKernel", schemes, "kernel: wendlandC2", "kernel: gaussian",
                  "Valid values are: cubicSpline wendlandC2"},
         BadInput{"unknownIntegrator", schemes, "integrator: symplecticEuler",
                  "integrator: rungeKutta", "Valid values are: leapfrog symplecticEuler"},
-        BadInput{"unknownViscosity", schemes, "model: artificial", "model: sps",
+        BadInput{"unknownViscosity", schemes, "model: laplacian", "model: sps",
                  "Valid values are: artificial laplacian morris"},
         BadInput{"unknownEos", physics, "model: tait", "model: cole",
                  "Valid values are: linear tait"},
@@ -118,9 +118,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"zeroSpacing", particleProps, "spacing: 0.00365", "spacing: 0",
                  "'spacing': must be positive"},
         BadInput{"zeroDensity", physics, "rho0: 1000", "rho0: 0", "'rho0': must be positive"},
-        BadInput{"supportBelowSpacing", particleProps, "supportRadiusRatio: 3",
+        BadInput{"supportBelowSpacing", particleProps, "supportRadiusRatio: 4",
                  "supportRadius: 0.002", "'supportRadius': must be larger than the spacing"},
-        BadInput{"ratioBelowOne", particleProps, "supportRadiusRatio: 3", "supportRadiusRatio: 0.5",
+        BadInput{"ratioBelowOne", particleProps, "supportRadiusRatio: 4", "supportRadiusRatio: 0.5",
                  "'supportRadiusRatio': must be larger than 1"},
         BadInput{"zeroDeltaT", control, "deltaT: 1.0e-5", "deltaT: 0",
                  "'deltaT': must be positive"},
@@ -128,7 +128,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "'endTime': must be after startTime"},
         BadInput{"zeroWriteInterval", control, "\nwriteInterval: 0.05", "\nwriteInterval: 0",
                  "'writeInterval': must be positive"},
-        BadInput{"noFluid", sets, "type: fluid", "type: wall",
+        BadInput{"noFluid", sets, "type: fluid\n  initialPressure: hydrostatic", "type: wall",
                  "no fluid particles: add a set with type fluid"},
         BadInput{"badDimension", particleProps, "dimension: 2", "dimension: 4",
                  "'dimension': must be 2 or 3"},
@@ -166,7 +166,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "water.vtp: not a valid VTK XML PolyData (.vtp) file (VTK: Error parsing XML",
                  "constant/water.vtp", truncatedVtp},
         BadInput{"vtpReferencedFromLine", sets, waterBox, "- file: constant/water.vtp",
-                 "0/particles.yaml:7)", "constant/water.vtp", emptyVtp},
+                 "0/particles.yaml:8)", "constant/water.vtp", emptyVtp},
         BadInput{"csvBadRow", sets, waterBox, "- file: constant/water.csv",
                  "water.csv:3: row 3 is not 2 comma-separated numbers (x,y): '0.02;0.01' (the "
                  "particle file of 'water.shapes[0].file' at ",
@@ -187,7 +187,7 @@ TEST(Warnings, LegalButLikelyWrongInputWarnsAndRuns) {
     EXPECT_EQ(runSolver(SPH_SOLVER, dir, dir / "log", " -dry-run"), 0);
     const std::string log = readText(dir / "log");
     EXPECT_NE(log.find("is below 10 sqrt(2 g H)"), std::string::npos) << log;
-    EXPECT_NE(log.find("particles.yaml:12: 1 wall layers are thinner than the kernel's support (3"),
+    EXPECT_NE(log.find("particles.yaml:13: 1 wall layers are thinner than the kernel's support (4"),
               std::string::npos)
         << log;
     EXPECT_NE(log.find("is above the acoustic (CFL) bound"), std::string::npos) << log;

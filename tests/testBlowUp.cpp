@@ -79,7 +79,7 @@ protected:
             listed.insert(file);
             ASSERT_TRUE(fs::is_regular_file(dir_ / file)) << file;
             const sph::VtpParticles p = sph::readVtp(dir_ / file);
-            const std::size_t expected = file.ends_with("walls.vtp") ? 1549 : 3200;
+            const std::size_t expected = file.ends_with("walls.vtp") ? 2043 : 3200;
             EXPECT_LE(p.points.size(), expected) << file;
             EXPECT_GT(p.points.size(), expected - 50) << file;
             EXPECT_EQ(p.id.size(), p.points.size()) << file;

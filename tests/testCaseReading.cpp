@@ -254,6 +254,18 @@ TEST(CaseReading, PhysicalPropertiesC0GivesTaitStiffness) {
     EXPECT_DOUBLE_EQ(p.eos.stiffness, 1000.0 * 20.0 * 20.0 / 7.0);
     EXPECT_TRUE(p.eos.clampNegativePressure);
     EXPECT_EQ(p.g, Vec3(0.0, -9.81, 0.0)); // 2D: padded with z = 0
+    // The clamp's default is the density model's: on with summation, off with continuity
+    // (EquationOfState.hpp); a value given wins over either default.
+    const auto read = [&](DensityModel density) {
+        return readPhysicalProperties(c.path("constant/physicalProperties.yaml"),
+                                      c.path("constant/g.yaml"), 2, density)
+            .eos.clampNegativePressure;
+    };
+    EXPECT_TRUE(read(DensityModel::summation));
+    EXPECT_FALSE(read(DensityModel::continuity));
+    c.write("constant/physicalProperties.yaml",
+            std::string(minimalPhysicalProperties) + "  clampNegativePressure: yes\n");
+    EXPECT_TRUE(read(DensityModel::continuity));
 }
 
 TEST(CaseReading, PhysicalPropertiesLinearAndStiffness) {

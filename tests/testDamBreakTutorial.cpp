@@ -145,11 +145,15 @@ TEST_F(DamBreakTutorial, FunctionObjectsWriteOpenFoamColumns) {
         last = values;
         ++n;
     }
-    EXPECT_GT(n, 30) << "one row every 10 steps";
+    // One row every 10 steps from step 0: the log's last line says how many steps ran.
+    std::smatch steps;
+    const std::string log = readText(dir_ / "log.sphFoam");
+    ASSERT_TRUE(std::regex_search(log, steps, std::regex(R"(\n([0-9]+) steps, )"))) << log;
+    EXPECT_EQ(n, std::stoi(steps[1]) / 10 + 1) << "one row every 10 steps";
     // At 0.02 s the surge is still far from the right wall: those probes are dry (nan, with a
-    // warning). The probe at the foot of the column is wet: its pressure rings between 0.2 and
-    // 0.7 rho0 g H (2865 Pa) while the column, released at rest density, compresses and
-    // collapses; a sanity range, not a validation.
+    // warning). The probe at the foot of the column is wet: the column starts at its hydrostatic
+    // pressure, rho0 g H = 2865 Pa at the floor, which falls as the column collapses; a sanity
+    // range, not a validation.
     for (int k = 1; k <= 3; ++k) EXPECT_TRUE(std::isnan(last[k])) << k;
     EXPECT_GT(last[4], 0.1 * 2865.0);
     EXPECT_LT(last[4], 1.5 * 2865.0);

@@ -57,7 +57,7 @@ protected:
             const std::string file = (*it)[1];
             sph::VtpParticles p;
             EXPECT_NO_THROW(p = sph::readVtp(dir_ / file)) << file;
-            EXPECT_EQ(p.points.size(), file.ends_with("walls.vtp") ? 1549u : 3200u) << file;
+            EXPECT_EQ(p.points.size(), file.ends_with("walls.vtp") ? 2043u : 3200u) << file;
         }
         return files / 2;
     }

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -351,5 +352,64 @@ TEST(RecommendedSetup, FreeSloshing3DDoesNotPair) {
     std::cout << "3D free sloshing, recommended setup: " << 100 * paired
               << " % paired at 5 s, largest speed " << vMax << " m/s\n";
     EXPECT_LT(paired, 0.02); // measured 0.8 %
+    fs::remove_all(dir);
+}
+
+TEST(RecommendedSetup, DamBreakImpactKeepsTheWaterWeaklyCompressible) {
+    // The damBreak tutorial (its own recommended setup) at half its resolution, dp = 7.3 mm, to
+    // 0.6 s: the surge jumps the obstacle, hits the far wall and falls back. Weak
+    // compressibility means the water's density stays within about 1 % of rho0 (c0 = 25 m/s is
+    // ten times sqrt(2 g H)): the 95th percentile of rho/rho0 - 1, which leaves out the few
+    // particles at an impact point, stays below 1 % at every write, and the mean within 0.5 %
+    // of rho0 either way. Measured: at most +0.59 % and +0.16 %. With the seed's clamp
+    // p >= 0 and its floor rho >= rho0 on the density by continuity, a splash that thins is not
+    // given back what it lost and comes back denser than it left: +1.33 % at 0.45 s.
+    const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/tutorials/damBreak", "rec");
+    replaceInFile(dir / "constant/particleProperties.yaml", "spacing: 0.00365", "spacing: 0.0073");
+    replaceInFile(dir / "system/controlDict.yaml", "endTime: 1", "endTime: 0.6");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
+    int writes = 0;
+    for (int k = 0; k <= 12; ++k) {
+        std::ostringstream name;
+        name << 0.05 * k;
+        const sph::VtpParticles w = sph::readVtp(dir / (k == 0 ? "0" : name.str()) / "water.vtp");
+        std::vector<double> e;
+        for (double rho : w.density) e.push_back(rho / 1000.0 - 1.0);
+        ASSERT_EQ(e.size(), 800u) << "no particle lost";
+        double mean = 0.0;
+        for (double x : e) mean += x / static_cast<double>(e.size());
+        std::nth_element(e.begin(), e.begin() + 760, e.end());
+        EXPECT_LT(e[760], 0.01) << "95th percentile at t = " << name.str();
+        EXPECT_NEAR(mean, 0.0, 0.005) << "t = " << name.str();
+        ++writes;
+    }
+    EXPECT_EQ(writes, 13);
+    // The far wall's pressure 1 cm above the floor, averaged over 5 ms, peaks below 2 rho0 U^2,
+    // U = 2 sqrt(g H) = 3.4 m/s the surge front's speed (Kleefsman et al.'s P1 peaked near
+    // 0.5 rho0 U^2 in a like dam break): 23 kPa. Measured 9.2 kPa (the seed's setup 12 kPa at
+    // this resolution, 8.3 kPa at the tutorial's); with the clamp on continuity, 38 kPa.
+    std::vector<std::pair<double, double>> p0; // (time, probe 0), nan while the wall is dry
+    std::istringstream rows(readText(dir / "postProcessing/wallPressure/0/p"));
+    for (std::string line; std::getline(rows, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream row(line);
+        std::string t, p;
+        row >> t >> p;
+        p0.emplace_back(std::strtod(t.c_str(), nullptr), std::strtod(p.c_str(), nullptr));
+    }
+    ASSERT_GT(p0.size(), 100u);
+    double peak = 0.0;
+    for (std::size_t i = 0; i < p0.size(); ++i) {
+        double sum = 0.0;
+        int n = 0;
+        for (std::size_t k = i; k < p0.size() && p0[k].first < p0[i].first + 0.005; ++k)
+            if (!std::isnan(p0[k].second)) sum += p0[k].second, ++n;
+        if (n > 0) peak = std::max(peak, sum / n);
+    }
+    const double U = 2.0 * std::sqrt(9.81 * 0.292);
+    std::cout << "recommended dam break: far-wall pressure, 5 ms mean, peaks at " << peak
+              << " Pa\n";
+    EXPECT_GT(peak, 0.1 * 1000.0 * U * U);
+    EXPECT_LT(peak, 2.0 * 1000.0 * U * U);
     fs::remove_all(dir);
 }

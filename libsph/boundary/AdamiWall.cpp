@@ -1,5 +1,6 @@
 #include "boundary/AdamiWall.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sph {
@@ -41,7 +42,9 @@ void extrapolateWallState(ParticleSet& wall, const std::vector<Interaction>& flu
                     const double hydrostatic = (g.x() - wall.ax[w]) * sumRx +
                                                (g.y() - wall.ay[w]) * sumRy +
                                                (g.z() - wall.az[w]) * sumRz;
-                    const double pw = eos.clampPressure((sumPW + hydrostatic) / sumW);
+                    // Walls push and never pull, whether the fluid's pressure is clamped or
+                    // not: water leaves a wall freely (a wall in tension drew a jet into it).
+                    const double pw = std::max(0.0, (sumPW + hydrostatic) / sumW);
                     wall.p[w] = pw;
                     wall.rho[w] = eos.density(pw);                        // eq. 28
                     wall.gm[w] = wall.rho[w] * wall.mass[w] / eos.rho0(); // m_w = rho_w V_w

@@ -3,6 +3,8 @@
 // Wall particles are fixed (or moving) layers as deep as the kernel's support. Each evaluation,
 // after the fluid's pressure is known, every wall particle w takes from its fluid neighbours f:
 //   p_w   = [ sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf ] / sum_f W_wf    (eq. 27)
+//           and at least 0: a wall pushes and never pulls, even where the fluid may
+//           (clampNegativePressure off) hold tension
 //   rho_w = rho(p_w), the inverted equation of state                              (eq. 28)
 //   m_w   = rho_w V_w, the ghost's mass, with the wall particle's volume V_w fixed
 //   u_w   = 2 v_w - sum_f v_f W_wf / sum_f W_wf, the no-slip ghost velocity       (eqs. 22-23)

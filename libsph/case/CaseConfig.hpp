@@ -112,8 +112,11 @@ CaseConfig readCase(const std::filesystem::path& caseDir, const ReadLimits& limi
 ControlDict readControlDict(const std::filesystem::path& file, int dimension = 2,
                             std::vector<std::string>* warnings = nullptr);
 SphSchemes readSphSchemes(const std::filesystem::path& file);
+/// `density` is sphSchemes.yaml's density model: it sets the clamp's default (see
+/// readEquationOfState).
 PhysicalProperties readPhysicalProperties(const std::filesystem::path& file,
-                                          const std::filesystem::path& gFile, int dim);
+                                          const std::filesystem::path& gFile, int dim,
+                                          DensityModel density = DensityModel::summation);
 ParticleProperties readParticleProperties(const std::filesystem::path& file);
 std::vector<ParticleSetSpec> readParticleSets(const std::filesystem::path& file,
                                               const ParticleProperties& particles,

@@ -199,13 +199,14 @@ ParticleProperties readParticleProperties(const fs::path& file) {
     return p;
 }
 
-PhysicalProperties readPhysicalProperties(const fs::path& file, const fs::path& gFile, int dim) {
+PhysicalProperties readPhysicalProperties(const fs::path& file, const fs::path& gFile, int dim,
+                                          DensityModel density) {
     Dictionary d = Dictionary::load(file);
     PhysicalProperties p;
     const double rho0 = d.requirePositive("rho0", d.getScalar("rho0"));
     p.nu = d.requireNonNegative("nu", d.getScalar("nu", 0.0));
     Dictionary e = d.subDict("equationOfState");
-    p.eos = readEquationOfState(e, rho0);
+    p.eos = readEquationOfState(e, rho0, density == DensityModel::summation);
     d.finish();
 
     Dictionary g = Dictionary::load(gFile);
@@ -509,7 +510,8 @@ CaseConfig readCase(const fs::path& caseDir, const ReadLimits& limits) {
                                 &c.warnings);
     c.schemes = readSphSchemes(caseDir / "system" / "sphSchemes.yaml");
     c.physics = readPhysicalProperties(caseDir / "constant" / "physicalProperties.yaml",
-                                       caseDir / "constant" / "g.yaml", c.particles.dimension);
+                                       caseDir / "constant" / "g.yaml", c.particles.dimension,
+                                       c.schemes.density.model);
     c.sets = readParticleSets(caseDir / "0" / "particles.yaml", c.particles, c.warnings, limits);
     checkSets(c, caseDir / "0" / "particles.yaml");
     for (const ParticleSetSpec& s : c.sets)

@@ -24,7 +24,7 @@ Registry<EquationOfStateConfig, Dictionary&> eosRegistry() {
 }
 } // namespace
 
-EquationOfStateConfig readEquationOfState(Dictionary& e, double rho0) {
+EquationOfStateConfig readEquationOfState(Dictionary& e, double rho0, bool clampByDefault) {
     const auto models = eosRegistry();
     EquationOfStateConfig eos = models.create(e.getChoice("model", models.names(), "tait"), e);
     eos.rho0 = rho0;
@@ -36,7 +36,7 @@ EquationOfStateConfig readEquationOfState(Dictionary& e, double rho0) {
     } else {
         eos.stiffness = e.requirePositive("stiffness", e.getScalar("stiffness"));
     }
-    eos.clampNegativePressure = e.getBool("clampNegativePressure", true);
+    eos.clampNegativePressure = e.getBool("clampNegativePressure", clampByDefault);
     e.finish();
     return eos;
 }

@@ -18,8 +18,12 @@ struct EquationOfStateConfig {
 };
 
 /// constant/physicalProperties.yaml's `equationOfState` block, for water of rest density rho0:
-/// `model`, c0 or stiffness, and the chosen model's own coefficients (tait: exponent).
-EquationOfStateConfig readEquationOfState(Dictionary& eos, double rho0);
+/// `model`, c0 or stiffness, the chosen model's own coefficients (tait: exponent), and
+/// `clampNegativePressure`, whose default is the density model's (clampByDefault): on with
+/// summation, whose free surface has too low a density and would pull (the seed's clamp); off
+/// with continuity, whose surface keeps rho0: there the clamp makes a splash that thinned
+/// come back denser than it left (measured in docs/validation.md).
+EquationOfStateConfig readEquationOfState(Dictionary& eos, double rho0, bool clampByDefault = true);
 
 class EquationOfState {
 public:
@@ -31,7 +35,7 @@ public:
         const double ratio = rho * invRho0_;
         return clampPressure(stiffness_ * (power(ratio) - 1.0));
     }
-    /// The seed's clamp p = max(0, p), applied wherever a pressure is made (walls too).
+    /// The seed's clamp p = max(0, p), when it is on.
     double clampPressure(double p) const { return clamp_ && p < 0.0 ? 0.0 : p; }
     /// The inverse: rho = rho0 (p/k1 + 1)^(1/k2) (tait), rho0 (p/k1 + 1) (linear).
     double density(double p) const {
@@ -43,7 +47,9 @@ public:
     /// The least density a particle integrates to: rho0 with the clamp, 0 without. Under the
     /// clamp a density below rho0 holds no pressure, only a delay: a splash thins by continuity
     /// (measured: 260 kg/m^3 in the damBreak tutorial's jet) and must be compressed back to rho0
-    /// before it pushes on what it hits, and it went through the wall meanwhile.
+    /// before it pushes on what it hits, and it went through the wall meanwhile. The floor
+    /// has its own cost: what a splash loses in expanding is not given back, so it comes back
+    /// denser than it left (a ratchet; why continuity's default is no clamp).
     double densityFloor() const { return clamp_ ? rho0_ : 0.0; }
     double rho0() const { return rho0_; }
 

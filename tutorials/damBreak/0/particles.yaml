@@ -2,6 +2,7 @@
 # against the left wall, obstacle 0.024 m wide and 0.048 m high at x = 0.292 m.
 water:
   type: fluid
+  initialPressure: hydrostatic   # p = rho0 g (surface - y) and its density: at rest at t = 0
   velocity: [0, 0]
   shapes:
     - box: {min: [0, 0], max: [0.1461, 0.292]}
