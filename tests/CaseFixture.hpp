@@ -59,6 +59,24 @@ inline std::filesystem::path copyCaseForThisTest(const std::filesystem::path& fr
     return dir;
 }
 
+/// A fresh copy of a case (copyCaseForThisTest) with the seed's setup in place of the case's
+/// own, the recommended one (docs/caseFormat.md): the cubic spline at 3 dp in 2D and 2 dp in
+/// 3D, density summation, Monaghan's artificial viscosity alpha = 0.02 and water that starts at
+/// rest density (p = 0). For the tests that bound what the seed's setup does.
+inline std::filesystem::path copyCaseWithSeedSetup(const std::filesystem::path& from,
+                                                   const std::string& tag, int dim) {
+    const std::filesystem::path dir = copyCaseForThisTest(from, tag);
+    std::ofstream(dir / "system/sphSchemes.yaml") << "kernel: cubicSpline\n"
+                                                     "integrator: symplecticEuler\n"
+                                                     "wallModel: adami\n"
+                                                     "viscosity: {model: artificial, alpha: 0.02}\n"
+                                                     "density: {model: summation}\n";
+    replaceInFile(dir / "constant/particleProperties.yaml", "supportRadiusRatio: [0-9.]+",
+                  dim == 3 ? "supportRadiusRatio: 2" : "supportRadiusRatio: 3");
+    replaceInFile(dir / "0/particles.yaml", "\n *initialPressure: hydrostatic[^\n]*", "");
+    return dir;
+}
+
 class TempCase {
 public:
     explicit TempCase(const std::string& tag) {

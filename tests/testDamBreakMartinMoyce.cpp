@@ -110,8 +110,11 @@ FrontErrors runAgainstExperiment(const CaseConfig& config) {
 } // namespace
 
 TEST(DamBreakMartinMoyce, SurgeFrontFollowsExperiment) {
-    const FrontErrors e =
-        runAgainstExperiment(readCase(SPH_SOURCE_DIR "/cases/damBreakMartinMoyce"));
+    // The seed's setup (test::copyCaseWithSeedSetup) over the case's recommended one.
+    const fs::path dir =
+        test::copyCaseWithSeedSetup(SPH_SOURCE_DIR "/cases/damBreakMartinMoyce", "mmseed", 2);
+    const FrontErrors e = runAgainstExperiment(readCase(dir));
+    fs::remove_all(dir);
     // Position, as a time lead: the experiment's gate took a finite time to lift, so a release
     // at once runs ahead of the data by a near-constant time (published SPH, MPS and VOF
     // results lead Martin & Moyce by 0.1-0.3 in T up to T = 3; Colagrossi & Landrini 2003,
@@ -132,15 +135,8 @@ TEST_P(MartinMoyceRecommended, SurgeFrontFollowsExperiment) {
     const double dp = GetParam();
     const fs::path dir = test::copyCaseForThisTest(SPH_SOURCE_DIR "/cases/damBreakMartinMoyce",
                                                    "mm" + std::to_string(std::lround(0.146 / dp)));
-    std::ofstream(dir / "system/sphSchemes.yaml") << "kernel: wendlandC2\n"
-                                                     "viscosity: {model: laplacian}\n"
-                                                     "density: {model: continuity}\n";
-    test::replaceInFile(dir / "constant/particleProperties.yaml", "supportRadiusRatio: [0-9.]+",
-                        "supportRadiusRatio: 4");
     test::replaceInFile(dir / "constant/particleProperties.yaml", "\nspacing: [0-9.]+",
                         "\nspacing: " + std::to_string(dp));
-    test::replaceInFile(dir / "0/particles.yaml", "  type: fluid\n",
-                        "  type: fluid\n  initialPressure: hydrostatic\n");
     const FrontErrors e = runAgainstExperiment(readCase(dir));
     // The speed: the seed's bound, on both sides; measured +1.9 % at a/20 and +3.7 % at a/40
     // (the seed's -3.7 % at a/40). The lead: measured 0.25 and 0.31 in T (the seed's 0.24).

@@ -2,19 +2,24 @@
 // with its surface tilted (eta = 15 mm cos(pi x / L)); the gauge's period against linear
 // theory, T1 = 2 pi / w1, w1^2 = g k1 tanh(k1 h), k1 = pi / L.
 
+#include "CaseFixture.hpp"
 #include "DampedSineFit.hpp"
 #include "RunHelpers.hpp"
 #include "case/CaseConfig.hpp"
 #include "functionObjects/SurfaceElevation.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <gtest/gtest.h>
 #include <numbers>
 
 using namespace sph;
 
 TEST(FreeSloshing, FirstModePeriodAgainstLinearTheory) {
-    const CaseConfig config = readCase(SPH_SOURCE_DIR "/cases/freeSloshing");
+    // The seed's setup (test::copyCaseWithSeedSetup); RecommendedSetup runs the case's own.
+    const auto dir = test::copyCaseWithSeedSetup(SPH_SOURCE_DIR "/cases/freeSloshing", "seed", 2);
+    const CaseConfig config = readCase(dir);
+    std::filesystem::remove_all(dir);
     Simulation sim(config);
     const double L = 0.6, h = 0.2, g = 9.81;
     const double k = std::numbers::pi / L, w = std::sqrt(g * k * std::tanh(k * h));

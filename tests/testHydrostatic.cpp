@@ -1,10 +1,12 @@
 // A tank of water at rest settles to hydrostatic pressure with no particle leaving the tank:
 // cases/hydrostaticTank (2D) and cases/hydrostaticTank3D.
 
+#include "CaseFixture.hpp"
 #include "RunHelpers.hpp"
 #include "case/CaseConfig.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <gtest/gtest.h>
 
 using namespace sph;
@@ -33,7 +35,11 @@ double kineticEnergy(const ParticleSet& f) {
 
 TEST(HydrostaticTank, LongRunNoDriftNoLeakEnergyDecays) {
     // Several seconds at rest: 6 s, 40 acoustic periods of the column and 4 of its sloshing.
-    const CaseConfig config = readCase(SPH_SOURCE_DIR "/cases/hydrostaticTank");
+    // The seed's setup (test::copyCaseWithSeedSetup); RecommendedSetup runs the case's own.
+    const auto dir =
+        test::copyCaseWithSeedSetup(SPH_SOURCE_DIR "/cases/hydrostaticTank", "seed", 2);
+    const CaseConfig config = readCase(dir);
+    std::filesystem::remove_all(dir);
     Simulation sim(config);
     const double dp = config.particles.spacing, rho0 = config.physics.eos.rho0;
     const std::size_t n0 = sim.count(ParticleKind::fluid);
@@ -78,7 +84,10 @@ TEST(HydrostaticTank, LongRunNoDriftNoLeakEnergyDecays) {
 }
 
 TEST(HydrostaticTank3D, SettlesToHydrostaticPressureWithoutLeaking) {
-    const CaseConfig config = readCase(SPH_SOURCE_DIR "/cases/hydrostaticTank3D");
+    const auto dir =
+        test::copyCaseWithSeedSetup(SPH_SOURCE_DIR "/cases/hydrostaticTank3D", "seed", 3);
+    const CaseConfig config = readCase(dir);
+    std::filesystem::remove_all(dir);
     Simulation sim(config);
     const double H = 0.2, L = 0.2, rho0 = config.physics.eos.rho0, g = 9.81;
     const double dp = config.particles.spacing;

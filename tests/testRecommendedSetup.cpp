@@ -30,22 +30,6 @@ using sph::test::runSolver;
 
 namespace {
 
-/// The recommended schemes, replacing the case's own, and a hydrostatic start of its water.
-void applyRecommendedSetup(const fs::path& dir) {
-    std::ofstream(dir / "system/sphSchemes.yaml") << "kernel: wendlandC2\n"
-                                                     "integrator: symplecticEuler\n"
-                                                     "wallModel: adami\n"
-                                                     "viscosity: {model: laplacian}\n"
-                                                     "density:\n"
-                                                     "  model: continuity\n"
-                                                     "  diffusion: fourtakas\n"
-                                                     "  delta: 0.1\n";
-    replaceInFile(dir / "constant/particleProperties.yaml", "supportRadiusRatio: [0-9.]+",
-                  "supportRadiusRatio: 4");
-    replaceInFile(dir / "0/particles.yaml", "  type: fluid\n",
-                  "  type: fluid\n  initialPressure: hydrostatic\n");
-}
-
 /// The rows of an OpenFOAM-style column file (comment lines start with #).
 std::vector<std::vector<double>> readColumns(const fs::path& file) {
     std::vector<std::vector<double>> rows;
@@ -105,7 +89,6 @@ fs::path onlyFileIn(const fs::path& dir) {
 
 TEST(RecommendedSetup, HydrostaticTankStartsAndStaysAtRest) {
     const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/cases/hydrostaticTank", "rec");
-    applyRecommendedSetup(dir);
     replaceInFile(dir / "system/controlDict.yaml", "endTime: 6", "endTime: 2");
     ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
 
@@ -154,7 +137,6 @@ struct Sloshing {
 };
 Sloshing runFreeSloshing(const std::string& name, double h, double dp, double endTime) {
     const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/cases/freeSloshing", name);
-    applyRecommendedSetup(dir);
     const double L = 0.6, A = 0.015, g = 9.81;
     {
         std::ofstream csv(dir / "constant/water.csv");
@@ -241,16 +223,6 @@ INSTANTIATE_TEST_SUITE_P(TwoDepths, FreeSloshingConvergence, ::testing::Values(0
 // and at 4 dp (+1.6 %) it costs 2.4 times the neighbours of 3 dp.
 TEST(RecommendedSetup, HydrostaticTank3DStartsAtRestWithoutPairing) {
     const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/cases/hydrostaticTank3D", "rec");
-    std::ofstream(dir / "system/sphSchemes.yaml") << "kernel: wendlandC2\n"
-                                                     "viscosity: {model: morris}\n"
-                                                     "density:\n"
-                                                     "  model: continuity\n"
-                                                     "  diffusion: fourtakas\n"
-                                                     "  delta: 0.1\n";
-    replaceInFile(dir / "constant/particleProperties.yaml", "supportRadiusRatio: [0-9.]+",
-                  "supportRadiusRatio: 3");
-    replaceInFile(dir / "0/particles.yaml", "  type: fluid\n",
-                  "  type: fluid\n  initialPressure: hydrostatic\n");
     ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
 
     // The bottom layer (z = dp/2, away from the side walls) against rho0 g (H - z), H = 0.2 m,

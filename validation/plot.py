@@ -49,17 +49,18 @@ for name, m in markers.items():
     ax.plot(T, Z, m, mfc="none", color="k", label=name.replace("martin_moyce_", "M&M "))
 Tref, Zref = reference("martin_moyce_table2")
 print("Martin & Moyce surge front, T <= 3 (n^2 = 2 table):")
-for res, style in (("a20", "--"), ("a40", "-")):
+for res, style, label in (("a20", "--", "sphFoam dp = a/20"), ("a40", "-", "sphFoam dp = a/40"),
+                          ("a40-seed", ":", "seed's setup, dp = a/40")):
     d = columns(os.path.join(runs, "damBreakMartinMoyce-" + res, "postProcessing/surge/0/front"))
     T, Z = d[:, 0] * scale, d[:, 1] / a
-    ax.plot(T, Z, style, label="sphFoam dp = a/%s" % res[1:])
+    ax.plot(T, Z, style, label=label)
     sel = Tref <= 3
     zsim = np.interp(Tref[sel], T, Z)
     lead = [Tr - np.interp(Zr, Z, T) for Tr, Zr in zip(Tref[sel], Zref[sel])]
     fit = lambda TT, ZZ, lo, hi: np.polyfit(TT[(TT >= lo) & (TT <= hi)], ZZ[(TT >= lo) & (TT <= hi)], 1)[0]
     speed, speed_ref = fit(T, Z, 1.5, 3.0), fit(Tref, Zref, 1.5, 3.0)
-    print("  dp = a/%s: max |Z error| %.1f %%, mean %.1f %%, max lead %.2f in T, speed dZ/dT %.3f "
-          "against %.3f (%.1f %%)" % (res[1:], 100 * np.max(np.abs(zsim / Zref[sel] - 1)),
+    print("  %s: max |Z error| %.1f %%, mean %.1f %%, max lead %.2f in T, speed dZ/dT %.3f "
+          "against %.3f (%.1f %%)" % (label, 100 * np.max(np.abs(zsim / Zref[sel] - 1)),
                                       100 * np.mean(np.abs(zsim / Zref[sel] - 1)), max(lead),
                                       speed, speed_ref, 100 * abs(speed / speed_ref - 1)))
 ax.set_xlim(0, 4)
@@ -76,19 +77,22 @@ fig.savefig(os.path.join(images, "validation_martinMoyce.png"), dpi=110)
 L, h, A = 0.6, 0.2, 0.015
 k = math.pi / L
 w = math.sqrt(g * k * math.tanh(k * h))
-d = columns(os.path.join(runs, "freeSloshing/postProcessing/gauges/0/height"))
-t, eta = d[:, 0], d[:, 1]
-# The period from the upward crossings of the gauge about a straight line fitted to it after
-# the first quarter period (the mean level drifts down slowly as the particles settle).
-sel = t > 0.25
-e = eta - np.polyval(np.polyfit(t[sel], eta[sel], 1), t)
-up = [t[i] - e[i] * (t[i + 1] - t[i]) / (e[i + 1] - e[i]) for i in range(len(t) - 1)
-      if t[i] > 0.25 and e[i] < 0 <= e[i + 1]]
-period = np.mean(np.diff(up)) if len(up) > 1 else float("nan")
-print("Free sloshing, first mode: period %.4f s from %d upward crossings, linear theory %.4f s "
-      "(%.1f %%)" % (period, len(up), 2 * math.pi / w, 100 * (period * w / (2 * math.pi) - 1)))
 fig, ax = plt.subplots(figsize=(6.4, 3.6))
-ax.plot(t, eta, label="sphFoam, gauge at x = 0.05 m")
+for run, label in (("freeSloshing", "sphFoam, gauge at x = 0.05 m"),
+                   ("freeSloshing-seed", "the seed's setup")):
+    d = columns(os.path.join(runs, run, "postProcessing/gauges/0/height"))
+    t, eta = d[:, 0], d[:, 1]
+    # The period from the upward crossings of the gauge about a straight line fitted to it
+    # after the first quarter period (the mean level drifts down slowly as the particles settle).
+    sel = t > 0.25
+    e = eta - np.polyval(np.polyfit(t[sel], eta[sel], 1), t)
+    up = [t[i] - e[i] * (t[i + 1] - t[i]) / (e[i + 1] - e[i]) for i in range(len(t) - 1)
+          if t[i] > 0.25 and e[i] < 0 <= e[i + 1]]
+    period = np.mean(np.diff(up)) if len(up) > 1 else float("nan")
+    print("Free sloshing, first mode (%s): period %.4f s from %d upward crossings, linear theory "
+          "%.4f s (%.1f %%)" % (run, period, len(up), 2 * math.pi / w,
+                                100 * (period * w / (2 * math.pi) - 1)))
+    ax.plot(t, eta, label=label)
 ax.plot(t, h + A * math.cos(k * 0.05) * np.cos(w * t), "k--", lw=1,
         label="linear theory (undamped), T1 = %.3f s" % (2 * math.pi / w))
 ax.set_xlabel("t [s]")
@@ -100,33 +104,33 @@ fig.tight_layout()
 fig.savefig(os.path.join(images, "validation_freeSloshing.png"), dpi=110)
 
 # 3. Hydrostatics over 6 s: the bottom probe against rho0 g (H - y), and the kinetic energy.
-d = columns(os.path.join(runs, "hydrostaticTank/postProcessing/bottomPressure/0/p"))
-ig = columns(os.path.join(runs, "hydrostaticTank/postProcessing/integrals/0/integrals"))
+d = columns(os.path.join(runs, "hydrostaticTank-seed/postProcessing/bottomPressure/0/p"))
+ig = columns(os.path.join(runs, "hydrostaticTank-seed/postProcessing/integrals/0/integrals"))
 exact = 1000 * g * (0.3 - 0.005)
 late = d[d[:, 0] > 2, 1]
-print("Hydrostatic tank: probe 5 mm above the floor, 2-6 s: mean %.0f Pa against %.0f Pa "
+print("Hydrostatic tank, the seed's setup: probe 5 mm above the floor, 2-6 s: mean %.0f Pa against %.0f Pa "
       "(%.2f %%), drift %.2f %% of rho0 g H; kinetic energy %.2e J at 1 s, %.2e J at 6 s"
       % (np.mean(late), exact, 100 * (np.mean(late) / exact - 1),
          100 * (np.mean(d[d[:, 0] > 5, 1]) - np.mean(d[(d[:, 0] > 2) & (d[:, 0] < 3), 1])) / exact,
          np.interp(1.0, ig[:, 0], ig[:, 2]), ig[-1, 2]))
-rec = os.path.join(runs, "hydrostaticTank-recommended/postProcessing")
+rec = os.path.join(runs, "hydrostaticTank/postProcessing")
 dr = columns(os.path.join(rec, "bottomPressure/0/p"))
 igr = columns(os.path.join(rec, "integrals/0/integrals"))
-print("Hydrostatic tank, recommended setup: probe 5 mm above the floor %.2f to %.2f %% of "
+print("Hydrostatic tank (the case, recommended setup): probe 5 mm above the floor %.2f to %.2f %% of "
       "rho0 g (H - y) over 0-6 s (%.2f to %.2f %% from 0.1 s); kinetic energy at most %.2e J"
       % (100 * (dr[:, 1].min() / exact - 1), 100 * (dr[:, 1].max() / exact - 1),
          100 * (dr[dr[:, 0] >= 0.1, 1].min() / exact - 1),
          100 * (dr[dr[:, 0] >= 0.1, 1].max() / exact - 1), igr[:, 2].max()))
 fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(6.4, 5.2), sharex=True)
-ax1.plot(d[:, 0], d[:, 1], label="sphFoam, case's setup, probe at (0.2, 0.005)")
-ax1.plot(dr[:, 0], dr[:, 1], label="recommended setup, hydrostatic start")
+ax1.plot(dr[:, 0], dr[:, 1], label="sphFoam, probe at (0.2, 0.005), hydrostatic start")
+ax1.plot(d[:, 0], d[:, 1], label="the seed's setup, started at p = 0")
 ax1.axhline(exact, color="k", ls="--", lw=1, label="rho0 g (H - y)")
 ax1.set_ylabel("p [Pa]")
 ax1.legend(fontsize=8)
 ax1.grid(alpha=0.3)
 ax1.set_title("Hydrostatic tank at rest, 6 s")
-ax2.semilogy(ig[:, 0], np.maximum(ig[:, 2], 1e-12), label="case's setup")
-ax2.semilogy(igr[:, 0], np.maximum(igr[:, 2], 1e-12), label="recommended setup")
+ax2.semilogy(igr[:, 0], np.maximum(igr[:, 2], 1e-12), label="sphFoam (recommended setup)")
+ax2.semilogy(ig[:, 0], np.maximum(ig[:, 2], 1e-12), label="the seed's setup")
 ax2.legend(fontsize=8)
 ax2.set_xlabel("t [s]")
 ax2.set_ylabel("kinetic energy [J]")
@@ -134,11 +138,21 @@ ax2.grid(alpha=0.3)
 fig.tight_layout()
 fig.savefig(os.path.join(images, "validation_hydrostatic.png"), dpi=110)
 
-# 4. The damBreak tutorial: pressure on the right wall (no trustworthy reference: a sanity range).
-d = columns(os.path.join(runs, "damBreak/postProcessing/wallPressure/0/p"))
+# 4. The damBreak tutorial: pressure on the right wall (no trustworthy reference: a sanity
+# range), with its peaks averaged over 5 ms and 20 ms, for its setup and the seed's.
 fig, ax = plt.subplots(figsize=(6.4, 3.6))
-for i, y in enumerate((0.01, 0.05, 0.1)):
-    ax.plot(d[:, 0], d[:, 1 + i], lw=0.8, label="x = 0.584 m, y = %g m" % y)
+for run, label, lw in (("damBreak", "sphFoam", 0.9), ("damBreak-seed", "the seed's setup", 0.6)):
+    d = columns(os.path.join(runs, run, "postProcessing/wallPressure/0/p"))
+    ax.plot(d[:, 0], d[:, 1], lw=lw, label="%s, x = 0.584 m, y = 0.01 m" % label)
+    wet = ~np.isnan(d[:, 1])
+    first = d[wet, 0][0] if wet.any() else float("nan")
+    tt = np.arange(d[0, 0], d[-1, 0], 5e-4)
+    pi = np.interp(tt, d[:, 0], np.nan_to_num(d[:, 1]))
+    peaks = [np.convolve(pi, np.ones(n) / n, mode="valid").max() for n in (10, 40)]
+    print("damBreak right-wall pressure at y = 0.01 m (%s): first wet at t = %.3f s, peak %.0f Pa, "
+          "5 ms mean %.0f Pa, 20 ms mean %.0f Pa, mean over 0.6-1 s %.0f Pa"
+          % (run, first, np.nanmax(d[:, 1]), peaks[0], peaks[1],
+             np.nanmean(d[d[:, 0] > 0.6, 1])))
 ax.set_xlabel("t [s]")
 ax.set_ylabel("p [Pa]")
 ax.set_title("damBreak: pressure on the right wall")
@@ -146,11 +160,6 @@ ax.legend(fontsize=8)
 ax.grid(alpha=0.3)
 fig.tight_layout()
 fig.savefig(os.path.join(images, "validation_damBreakWallPressure.png"), dpi=110)
-wet = d[:, 1][~np.isnan(d[:, 1])]
-first = d[~np.isnan(d[:, 1]), 0][0] if len(wet) else float("nan")
-print("damBreak right-wall pressure at y = 0.01 m: first wet at t = %.3f s, peak %.0f Pa, "
-      "mean over 0.6-1 s %.0f Pa" % (first, np.nanmax(d[:, 1]),
-                                      np.nanmean(d[d[:, 0] > 0.6, 1])))
 
 # 5. The sloshing tutorial: the gauges in the rolling tank build up at resonance.
 path = os.path.join(runs, "sloshing/postProcessing/gauges/0/height")

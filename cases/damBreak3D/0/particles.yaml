@@ -2,6 +2,7 @@
 # centred at x = 2.5, y = 0.5 (front face at x = 2.42, where the pressure probes sit).
 water:
   type: fluid
+  initialPressure: hydrostatic   # p = rho0 g (surface - height) and its density: at rest at t = 0
   shapes:
     - box: {min: [0, 0, 0], max: [1.228, 1, 0.55]}
 walls:

@@ -2,6 +2,7 @@
 # 0.876 m = 6a long, so the surge runs free to x = 6a.
 water:
   type: fluid
+  initialPressure: hydrostatic   # p = rho0 g (surface - height) and its density: at rest at t = 0
   shapes:
     - box: {min: [0, 0], max: [0.146, 0.292]}
 walls:

@@ -1,6 +1,7 @@
 # constant/water.csv (made by ./makeParticles.py): the first mode's tilted surface, at rest.
 water:
   type: fluid
+  initialPressure: hydrostatic   # the mode at rest: p = rho0 g (surface - y) in each column below the tilt
   shapes:
     - file: constant/water.csv
 walls:

@@ -1,3 +1,3 @@
 dimension: 2
 spacing: 0.01
-supportRadiusRatio: 3       # as the other 2D cases (docs/caseFormat.md)
+supportRadiusRatio: 4       # support radius h = 4 dp (Wendland C2 in 2D: see docs/caseFormat.md)

@@ -1,3 +1,3 @@
 dimension: 3
 spacing: 0.02               # 10 x 10 x 10 water particles
-supportRadiusRatio: 2       # the seed's ratio; in 3D the cubic spline at 3 dp pairs up (docs/caseFormat.md)
+supportRadiusRatio: 3       # support radius h = 3 dp (Wendland C2 in 3D: see docs/caseFormat.md)

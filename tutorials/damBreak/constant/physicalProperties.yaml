@@ -2,7 +2,6 @@
 rho0: 1000                  # rest density [kg/m^3]
 nu: 1.0e-6                  # kinematic viscosity [m^2/s] (viscosity models laplacian, morris)
 equationOfState:
-  model: tait               # p = k1((rho/rho0)^k2 - 1)
+  model: tait               # p = k1((rho/rho0)^k2 - 1); not clamped with continuity
   c0: 25                    # speed of sound [m/s], about 10 sqrt(2 g H): k1 = rho0 c0^2 / k2
   exponent: 7               # k2
-  # clampNegativePressure: no by default with density by continuity (yes with summation)
