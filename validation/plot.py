@@ -39,6 +39,26 @@ def reference(set_name):
     return np.array(t), np.array(z)
 
 
+def damped_sine(t, eta, omega_guess):
+    """eta = a + b t + exp(-lam t)(C cos wt + S sin wt) by linear least squares over a grid of
+    (w, lam), as tests/DampedSineFit.hpp: returns (w, lam)."""
+    lams = np.linspace(0.0, 1.0, 101)
+    best = (np.inf, omega_guess, 0.0)
+    for w in omega_guess * np.linspace(0.9, 1.1, 401):
+        env = np.exp(-lams[:, None] * t[None, :])
+        basis = np.stack([np.ones_like(env), np.broadcast_to(t, env.shape),
+                          env * np.cos(w * t), env * np.sin(w * t)], axis=-1)
+        normal = np.einsum("lni,lnj->lij", basis, basis)
+        rhs = np.einsum("lni,n->li", basis, eta)
+        c = np.linalg.solve(normal, rhs[..., None])[..., 0]
+        residual = eta @ eta - np.einsum("li,li->l", c, rhs)
+        k = int(np.argmin(residual))
+        if residual[k] < best[0]:
+            best = (residual[k], w, lams[k])
+    return best[1], best[2]
+
+
+
 # 1. Martin & Moyce surge front at two resolutions.
 a = 0.146
 scale = math.sqrt(2 * g / a)
@@ -89,9 +109,12 @@ for run, label in (("freeSloshing", "sphFoam, gauge at x = 0.05 m"),
     up = [t[i] - e[i] * (t[i + 1] - t[i]) / (e[i + 1] - e[i]) for i in range(len(t) - 1)
           if t[i] > 0.25 and e[i] < 0 <= e[i + 1]]
     period = np.mean(np.diff(up)) if len(up) > 1 else float("nan")
-    print("Free sloshing, first mode (%s): period %.4f s from %d upward crossings, linear theory "
-          "%.4f s (%.1f %%)" % (run, period, len(up), 2 * math.pi / w,
-                                100 * (period * w / (2 * math.pi) - 1)))
+    wfit, lam = damped_sine(t[sel], eta[sel], w)
+    print("Free sloshing, first mode (%s): period %.4f s from %d upward crossings (%.1f %%), "
+          "%.4f s by a damped-sine fit (%.2f %%, %.3f of the amplitude kept per period); linear "
+          "theory %.4f s" % (run, period, len(up), 100 * (period * w / (2 * math.pi) - 1),
+                             2 * math.pi / wfit, 100 * (w / wfit - 1),
+                             math.exp(-lam * 2 * math.pi / wfit), 2 * math.pi / w))
     ax.plot(t, eta, label=label)
 ax.plot(t, h + A * math.cos(k * 0.05) * np.cos(w * t), "k--", lw=1,
         label="linear theory (undamped), T1 = %.3f s" % (2 * math.pi / w))
@@ -179,25 +202,6 @@ if os.path.exists(path):
           % (np.min(d[d[:, 0] > d[-1, 0] - 1.32, 1]), np.max(d[d[:, 0] > d[-1, 0] - 1.32, 1])))
 
 # 6. Free sloshing with the recommended setup: three depths, two spacings each.
-def damped_sine(t, eta, omega_guess):
-    """eta = a + b t + exp(-lam t)(C cos wt + S sin wt) by linear least squares over a grid of
-    (w, lam), as tests/DampedSineFit.hpp: returns (w, lam)."""
-    lams = np.linspace(0.0, 1.0, 101)
-    best = (np.inf, omega_guess, 0.0)
-    for w in omega_guess * np.linspace(0.9, 1.1, 401):
-        env = np.exp(-lams[:, None] * t[None, :])
-        basis = np.stack([np.ones_like(env), np.broadcast_to(t, env.shape),
-                          env * np.cos(w * t), env * np.sin(w * t)], axis=-1)
-        normal = np.einsum("lni,lnj->lij", basis, basis)
-        rhs = np.einsum("lni,n->li", basis, eta)
-        c = np.linalg.solve(normal, rhs[..., None])[..., 0]
-        residual = eta @ eta - np.einsum("li,li->l", c, rhs)
-        k = int(np.argmin(residual))
-        if residual[k] < best[0]:
-            best = (residual[k], w, lams[k])
-    return best[1], best[2]
-
-
 rows = []
 for h in (0.12, 0.2, 0.3):
     for dp in (0.01, 0.005):
