@@ -8,6 +8,8 @@ add_library(sph
   functionObjects/Probes.cpp
   functionObjects/SurfaceElevation.cpp
   geometry/Shapes.cpp
+  io/AtomicFile.cpp
+  io/CaseLock.cpp
   io/CsvPoints.cpp
   io/Log.cpp
   io/SeriesFile.cpp
@@ -18,6 +20,7 @@ add_library(sph
   neighbors/CellGrid.cpp
   neighbors/CellList.cpp
   neighbors/NeighbourList.cpp
+  particles/MemoryEstimate.cpp
   particles/ParticleSet.cpp
   physics/DensityModel.cpp
   physics/EquationOfState.cpp

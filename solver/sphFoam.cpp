@@ -3,13 +3,16 @@
 
 #include "case/CaseConfig.hpp"
 #include "core/Error.hpp"
+#include "io/CaseLock.hpp"
 #include "io/Log.hpp"
 #include "io/StopSignals.hpp"
+#include "particles/MemoryEstimate.hpp"
 #include "simulation/TimeLoop.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <new>
 #include <string>
 
 namespace {
@@ -41,11 +44,25 @@ void printDryRun(const sph::Simulation& sim, std::ostream& out) {
         << "  particle mass " << mass << " kg\n"
         << "  c0 " << sim.eos().soundSpeed() << " m/s, acoustic time step bound " << b.courant
         << " s\n";
-    if (c.control.adjustTimeStep) {
-        const double dt = std::min(b.min(), c.control.maxDeltaT);
-        out << "  estimated steps to endTime: "
-            << std::ceil((c.control.endTime - c.control.startTime) / dt) << "\n";
-    }
+    const double dt =
+        c.control.adjustTimeStep ? std::min(b.min(), c.control.maxDeltaT) : c.control.deltaT;
+    const double steps = std::ceil((c.control.endTime - c.control.startTime) / dt);
+    out << "  estimated steps to endTime: " << steps << "\n";
+    // Memory: the reader's estimate a particle (particles/MemoryEstimate.hpp) against what the
+    // machine has. Time: bench/README.md's 2 million fluid particle-steps a second a thread at
+    // 28 neighbours, scaled by the neighbour count (the pair loops' cost): rough, +-50 %.
+    const double particles = static_cast<double>(sim.count(sph::ParticleKind::fluid) +
+                                                 sim.count(sph::ParticleKind::wall));
+    const double bytes =
+        particles * sph::estimatedBytesPerParticle(c.particles.dimension,
+                                                   c.particles.supportRadius / c.particles.spacing);
+    out << "  estimated memory: " << bytes / (1 << 20) << " MiB";
+    if (const auto available = sph::availableMemory())
+        out << " (" << *available / (1 << 20) << " MiB available)";
+    const double rate = 2e6 * 28.0 / std::max(1.0, sim.meanNeighbourCount()) * sph::threadCount();
+    out << "\n  estimated wall time: "
+        << steps * static_cast<double>(sim.count(sph::ParticleKind::fluid)) / rate << " s on "
+        << sph::threadCount() << " thread(s)\n";
 }
 
 } // namespace
@@ -83,6 +100,7 @@ int main(int argc, char** argv) {
             printDryRun(sim, std::cout);
             return 0;
         }
+        const sph::CaseLock lock(caseDir);  // one run per case, and a writable case directory
         const sph::StopSignals stopSignals; // SIGINT, SIGTERM: write and stop cleanly
         sph::TimeLoop loop(sim, std::cout);
         const sph::RunSummary summary = loop.run();
@@ -96,6 +114,20 @@ int main(int argc, char** argv) {
     } catch (const sph::SimulationError& e) {
         std::cerr << "\n--> FOAM FATAL ERROR:\n" << e.what() << "\n";
         return 2;
+    } catch (const sph::WriteError& e) {
+        std::cerr
+            << "\n--> FOAM FATAL ERROR:\n"
+            << e.what()
+            << "\nThe time directories written before are intact and listed in the series "
+               "file; free space (or lift the limit) and restart with startFrom latestTime.\n";
+        return 4;
+    } catch (const sph::CaseLockedError& e) {
+        std::cerr << "\n--> FOAM FATAL ERROR:\n" << e.what() << "\n";
+        return 5;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "\n--> FOAM FATAL ERROR:\nout of memory: the case needs more memory than "
+                     "this machine has (sphFoam -dry-run prints its estimate)\n";
+        return 3;
     } catch (const std::exception& e) {
         std::cerr << "\n--> FOAM FATAL ERROR:\n" << e.what() << "\n";
         return 3;

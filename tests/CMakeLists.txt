@@ -37,6 +37,7 @@ add_executable(validationTests
   testOutputFormats.cpp
   testRecommendedSetup.cpp
   testCouette.cpp
+  testDataSafety.cpp
 )
 target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE

@@ -5,6 +5,7 @@
 #include "io/VtkParticleIO.hpp"
 #include "particles/ParticleSet.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -47,6 +48,33 @@ void csvWithBadRow(const fs::path& file) {
     std::ofstream(file) << "x,y\n0.01,0.01\n0.02;0.01\n0.03,0.01\n";
 }
 
+/// A .vtp of three water particles: `second` where the second one is.
+void vtpWithSecondAt(const fs::path& file, const sph::Vec3& second) {
+    sph::ParticleSet s("water", sph::ParticleKind::fluid);
+    s.add(sph::Vec3(0.01, 0.01, 0.0), sph::Vec3::Zero(), 0.01, 1000.0, 0);
+    s.add(second, sph::Vec3::Zero(), 0.01, 1000.0, 1);
+    s.add(sph::Vec3(0.05, 0.01, 0.0), sph::Vec3::Zero(), 0.01, 1000.0, 2);
+    sph::writeVtp(s, file, 0.0, {sph::WriteFormat::ascii});
+}
+void vtpWithNaN(const fs::path& file) {
+    vtpWithSecondAt(file, sph::Vec3(0.03, std::nan(""), 0.0));
+}
+void vtpWithDuplicate(const fs::path& file) {
+    vtpWithSecondAt(file, sph::Vec3(0.01, 0.01, 0.0));
+}
+/// A .vtp whose header claims a billion points (its data holds three).
+void vtpClaimingABillion(const fs::path& file) {
+    vtpWithSecondAt(file, sph::Vec3(0.03, 0.01, 0.0));
+    replaceInFile(file, "NumberOfPoints=\"3\"", "NumberOfPoints=\"1000000000\"");
+}
+/// CSV particle files whose first row is a number gone wrong, not a header.
+void csvNanFirstRow(const fs::path& file) {
+    std::ofstream(file) << "nan,0.01\n0.02,0.01\n";
+}
+void csvTypoFirstRow(const fs::path& file) {
+    std::ofstream(file) << "0.01;0.01\n0.02,0.01\n";
+}
+
 void PrintTo(const BadInput& b, std::ostream* os) {
     *os << b.name;
 }
@@ -87,6 +115,7 @@ const char* physics = "constant/physicalProperties.yaml";
 const char* particleProps = "constant/particleProperties.yaml";
 const char* sets = "0/particles.yaml";
 const char* waterBox = "- box: \\{min: \\[0, 0\\], max: \\[0.1461, 0.292\\]\\}";
+const std::string longSetName = std::string(65, 'w') + ":\n  type: fluid"; // 64 is the most
 
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadInputs,
@@ -147,6 +176,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"probeVectorLength", control, "\\[0.584, 0.01\\]", "[0.584, 0.01, 0]",
                  "'functions.wallPressure.probeLocations[0]'"},
         BadInput{"duplicateKey", control, "endTime: 1", "endTime: 1\nendTime: 2", "duplicate key"},
+        BadInput{"secondYamlDocument", control, "endTime: 1", "endTime: 1\n---\nendTime: 2",
+                 "controlDict.yaml:7: a second YAML document (after '---')"},
+        BadInput{"yamlMergeKey", physics,
+                 "equationOfState:", "base: &b {c0: 25}\nequationOfState:\n  <<: *b\n ",
+                 "'equationOfState.<<': YAML merge keys"},
         BadInput{"fluidInsideWall", sets, "max: \\[0.1461, 0.292\\]", "max: [0.3, 0.292]",
                  "the fluid overlaps the wall set 'walls'"},
         BadInput{"outsideDomain", particleProps, "dimension: 2",
@@ -167,6 +201,34 @@ INSTANTIATE_TEST_SUITE_P(
                  "constant/water.vtp", truncatedVtp},
         BadInput{"vtpReferencedFromLine", sets, waterBox, "- file: constant/water.vtp",
                  "0/particles.yaml:8)", "constant/water.vtp", emptyVtp},
+        BadInput{"setNameWithPath", sets, "water:\n  type: fluid", "../x:\n  type: fluid",
+                 "particles.yaml:3: '../x': not a valid particle set name"},
+        BadInput{"setNameEmpty", sets, "water:\n  type: fluid", "\"\":\n  type: fluid",
+                 "not a valid particle set name"},
+        BadInput{"setNameTooLong", sets, "water:\n  type: fluid", longSetName.c_str(),
+                 "not a valid particle set name"},
+        BadInput{"functionObjectNameXml", control,
+                 "  wallPressure:", "  wall&<Pressure\":", "not a valid function object name"},
+        BadInput{"vtpNaN", sets, waterBox, "- file: constant/water.vtp",
+                 "particle 1 at (0.03 nan 0) has a coordinate that is not a finite number",
+                 "constant/water.vtp", vtpWithNaN},
+        BadInput{"vtpDuplicates", sets, waterBox, "- file: constant/water.vtp",
+                 "particles 0 and 1 are both at (0.01 0.01 0): duplicate particles",
+                 "constant/water.vtp", vtpWithDuplicate},
+        BadInput{"vtpClaimsABillionPoints", sets, waterBox, "- file: constant/water.vtp",
+                 "the file says it holds 1000000000 points, more than the case may hold",
+                 "constant/water.vtp", vtpClaimingABillion},
+        BadInput{"csvNanFirstRow", sets, waterBox, "- file: constant/water.csv",
+                 "water.csv:1: row 1 is not 2 comma-separated numbers (x,y): 'nan,0.01'",
+                 "constant/water.csv", csvNanFirstRow},
+        BadInput{"csvTypoFirstRow", sets, waterBox, "- file: constant/water.csv",
+                 "water.csv:1: row 1 is not 2 comma-separated numbers (x,y): '0.01;0.01'",
+                 "constant/water.csv", csvTypoFirstRow},
+        BadInput{"fixedDeltaTTooSmall", control, "deltaT: 1.0e-5([^]*)adjustTimeStep: yes",
+                 "deltaT: 1e-300$1adjustTimeStep: no",
+                 "needs 1e+300 steps to endTime, more than 1000000000"},
+        BadInput{"timePrecisionTooLow", control, "timePrecision: 6", "timePrecision: 1",
+                 "controlDict.yaml:14: 'timePrecision': timePrecision 1 names the write times"},
         BadInput{"csvBadRow", sets, waterBox, "- file: constant/water.csv",
                  "water.csv:3: row 3 is not 2 comma-separated numbers (x,y): '0.02;0.01' (the "
                  "particle file of 'water.shapes[0].file' at ",
@@ -192,6 +254,25 @@ TEST(Warnings, LegalButLikelyWrongInputWarnsAndRuns) {
         << log;
     EXPECT_NE(log.find("is above the acoustic (CFL) bound"), std::string::npos) << log;
     EXPECT_NE(log.find("the run may blow up"), std::string::npos) << log;
+    fs::remove_all(dir);
+}
+
+TEST(Warnings, BoxWallsNotAWholeNumberOfSpacingsWarn) {
+    // A tank 0.585 m wide at dp = 3.65 mm is 160.27 spacings: the floor's particles beside the
+    // right wall sit 4.6 mm from its first layer instead of 3.65 mm.
+    const fs::path dir =
+        fs::temp_directory_path() / ("sphFoam-warnbox-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    copyCase(SPH_SOURCE_DIR "/tutorials/damBreak", dir);
+    replaceInFile(dir / sets, "max: \\[0.584, 0.584\\]", "max: [0.585, 0.584]");
+    EXPECT_EQ(runSolver(SPH_SOLVER, dir, dir / "log", " -dry-run"), 0);
+    const std::string log = readText(dir / "log");
+    EXPECT_NE(log.find("particles.yaml:13: boxWalls: the box is 160.274 spacings along x"),
+              std::string::npos)
+        << log;
+    EXPECT_NE(log.find("not a whole number"), std::string::npos) << log;
+    EXPECT_EQ(log.find("spacings along y"), std::string::npos) << "0.584 m is 160 spacings\n"
+                                                               << log;
     fs::remove_all(dir);
 }
 

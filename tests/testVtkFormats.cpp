@@ -4,6 +4,7 @@
 // (its expat cannot stop before raw appended bytes: VTK issue 19258); and the files of a run
 // written by an earlier sphFoam, raw appended, still read.
 
+#include "io/SeriesFile.hpp"
 #include "io/VtkParticleIO.hpp"
 
 #include <cmath>
@@ -186,6 +187,29 @@ TEST(VtkFormatsOfEarlierVersions, RawAppendedFilesStillRead) {
         ASSERT_GE(water.pressure[i], 0.0) << "particle " << i;
         ASSERT_GT(water.mass[i], 0.0) << "particle " << i;
     }
+}
+
+TEST(SeriesFile, EscapesNamesAndListsWhatItIsGivenOnce) {
+    // Names reach the series file's attributes: & < > " ' become entities, so that it stays
+    // well-formed XML whatever a name holds (the case reader allows only letters, digits and
+    // _ - . in set names; the file does not rely on it).
+    const fs::path dir =
+        fs::temp_directory_path() / ("sphFoam-series-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    SeriesFile series(dir / "case.pvd", {"a&b<c>\"d'"});
+    series.reset({{0.02, "0.02"}, {0.0, "0"}, {0.01, "0.01"}});
+    const std::string text = readBytes(dir / "case.pvd");
+    EXPECT_EQ(xmlError(text), "") << text;
+    EXPECT_NE(text.find("name=\"a&amp;b&lt;c&gt;&quot;d&apos;\""), std::string::npos) << text;
+    // In time order, each once; add() drops what lies at or after the time it adds.
+    EXPECT_LT(text.find("\"0/"), text.find("\"0.01/"));
+    EXPECT_LT(text.find("\"0.01/"), text.find("\"0.02/"));
+    series.add(0.015, "0.015");
+    const std::string after = readBytes(dir / "case.pvd");
+    EXPECT_EQ(after.find("\"0.02/"), std::string::npos) << after;
+    EXPECT_NE(after.find("\"0.015/"), std::string::npos) << after;
+    EXPECT_FALSE(fs::exists(dir / "case.pvd.tmp"));
+    fs::remove_all(dir);
 }
 
 } // namespace

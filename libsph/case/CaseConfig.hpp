@@ -102,6 +102,9 @@ struct CaseConfig {
 /// spacing of 1e-7 for 1e-3) is an error instead of filling the memory.
 struct ReadLimits {
     double maxParticles = 1e9; ///< over all the sets together
+    /// Why maxParticles is what it is, for the message of a case that exceeds it; readCase
+    /// lowers maxParticles to what the memory available holds (particles/MemoryEstimate.hpp).
+    std::string why;
 };
 
 /// Read and validate every file of a case directory. Throws InputError on the first problem.

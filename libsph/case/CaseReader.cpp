@@ -1,17 +1,22 @@
 #include "case/CaseConfig.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
+#include "core/TimeName.hpp"
 #include "functionObjects/FunctionObject.hpp"
 #include "geometry/Shapes.hpp"
 #include "io/CsvPoints.hpp"
 #include "kernels/Kernels.hpp"
 #include "neighbors/CellList.hpp"
+#include "particles/MemoryEstimate.hpp"
 #include "time/Integrator.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cmath>
 #include <iomanip>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 namespace sph {
@@ -23,6 +28,9 @@ constexpr double maxSupportRatio = 10.0;
 /// The most steps a writeInterval with writeControl timeStep may count (it is used as an
 /// integer).
 constexpr double maxStepInterval = 1e15;
+/// The most steps a fixed deltaT may take to endTime: a billion steps of even a small case are
+/// days; more is a typo (1e-320 s), and a run that never ends.
+constexpr double maxFixedSteps = 1e9;
 
 /// What an InputError says without its "file:line: 'key': " prefix.
 std::string bareMessage(const InputError& e) {
@@ -36,6 +44,21 @@ std::string countText(double n) {
     std::ostringstream s;
     s << std::setprecision(n < 1e15 ? 15 : 3) << n;
     return s.str();
+}
+
+/// A particle set's or function object's name becomes a file or directory name (<time>/<name>.vtp,
+/// postProcessing/<name>/) and an XML attribute: 1 to 64 letters, digits, '_', '-' or '.', not
+/// starting with '.' or '-' (no hidden files, no "..", no options), so that it names a file in
+/// its own directory on every system.
+void checkName(const Dictionary& d, const std::string& name, const char* what) {
+    constexpr std::size_t maxLength = 64;
+    const bool allowed = std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+    });
+    if (name.empty() || name.size() > maxLength || !allowed || name[0] == '.' || name[0] == '-')
+        d.fail(name, std::string("not a valid ") + what +
+                         " name: it names files, so it must be 1 to 64 letters, digits, '_', "
+                         "'-' or '.', not starting with '.' or '-'");
 }
 
 std::vector<std::string> words(const std::string& s) {
@@ -108,6 +131,11 @@ ControlDict readControlDict(const fs::path& file, int dimension,
         d.fail("endTime", "must be after startTime (" + std::to_string(c.startTime) + " s)");
     c.deltaT = d.requirePositive("deltaT", d.getScalar("deltaT"));
     c.adjustTimeStep = d.getBool("adjustTimeStep", true);
+    if (!c.adjustTimeStep && (c.endTime - c.startTime) / c.deltaT > maxFixedSteps)
+        d.fail("deltaT", "a fixed step of " + countText(c.deltaT) + " s needs " +
+                             countText((c.endTime - c.startTime) / c.deltaT) +
+                             " steps to endTime, more than " + countText(maxFixedSteps) +
+                             ": a typo in deltaT? (or adjustTimeStep: yes)");
     c.maxCo = d.requirePositive("maxCo", d.getScalar("maxCo", 0.25));
     if (c.maxCo > 1.0) d.fail("maxCo", "must be at most 1 for an explicit scheme");
     c.maxDeltaT = d.requirePositive("maxDeltaT", d.getScalar("maxDeltaT", 1.0));
@@ -139,9 +167,46 @@ ControlDict readControlDict(const fs::path& file, int dimension,
     c.timePrecision = d.getInt("timePrecision", 6);
     if (c.timePrecision < 1 || c.timePrecision > 17)
         d.fail("timePrecision", "must be between 1 and 17 significant digits");
+    // Every write time must get a directory of its own: two write times with one name would
+    // overwrite each other. With p significant digits a name resolves 10^(e - p + 1) at a time
+    // of exponent e: enough below the last write but one when that is at most the interval;
+    // the last pairs (and endTime, written when it is off the grid) are compared by name.
+    if (c.writeControl != WriteControl::timeStep) {
+        const double n = std::floor((c.endTime - c.startTime) / c.writeInterval + 1e-9);
+        const double last = c.startTime + n * c.writeInterval;
+        std::vector<std::pair<double, double>> pairs;
+        if (n >= 1) pairs.emplace_back(last - c.writeInterval, last);
+        if (c.endTime > last + 1e-9 * c.writeInterval) pairs.emplace_back(last, c.endTime);
+        const auto clashAt = [&](int p) -> std::optional<std::pair<double, double>> {
+            for (const auto& [a, b] : pairs)
+                if (timeName(a, p) == timeName(b, p)) return std::make_pair(a, b);
+            const double below = n >= 1 ? last - c.writeInterval : 0.0;
+            if (below > 0.0 && std::pow(10.0, std::floor(std::log10(below)) - p + 1) >
+                                   c.writeInterval * (1 + 1e-9)) {
+                // an example: the first neighbours from the top with one name
+                for (double k = n - 1; k >= std::max(1.0, n - 1e5); --k) {
+                    const double b = c.startTime + k * c.writeInterval;
+                    if (timeName(b - c.writeInterval, p) == timeName(b, p))
+                        return std::make_pair(b - c.writeInterval, b);
+                }
+            }
+            return std::nullopt;
+        };
+        if (const auto clash = clashAt(c.timePrecision)) {
+            int needed = c.timePrecision;
+            while (needed < 17 && clashAt(needed)) ++needed;
+            d.fail(d.has("timePrecision") ? "timePrecision" : "writeInterval",
+                   "timePrecision " + std::to_string(c.timePrecision) + " names the write times " +
+                       countText(clash->first) + " and " + countText(clash->second) + " both '" +
+                       timeName(clash->first, c.timePrecision) +
+                       "', so one would overwrite the other: use timePrecision " +
+                       std::to_string(needed) + " or more");
+        }
+    }
     c.maxDensityError = d.requirePositive("maxDensityError", d.getScalar("maxDensityError", 0.3));
     if (auto functions = d.optionalSubDict("functions")) {
         for (const std::string& name : functions->keys()) {
+            checkName(*functions, name, "function object");
             Dictionary f = functions->subDict(name);
             c.functions.push_back(readFunctionObject(name, f, dimension));
         }
@@ -246,10 +311,48 @@ double particlesInBox(const Vec3& min, const Vec3& max, double dp, int dim, int 
     return layers == 0 ? inside : all - inside;
 }
 
+/// "; the limit: <why>" for a particle budget's message, or nothing without a reason.
+std::string limitText(const std::string& why) {
+    return why.empty() ? std::string() : "; the limit: " + why;
+}
+
+/// What every particle file must hold, whatever its format: finite coordinates, and no two
+/// particles at one place (closer than 1e-6 dp: a file pasted twice, a set exported with its
+/// ghosts), which would give a zero distance in every pair term.
+void checkParticlePoints(const std::vector<Vec3>& points, const fs::path& file, double dp) {
+    auto where = [](const Vec3& x) {
+        std::ostringstream s;
+        s << "(" << x.x() << " " << x.y() << " " << x.z() << ")";
+        return s.str();
+    };
+    for (std::size_t k = 0; k < points.size(); ++k)
+        if (!points[k].allFinite())
+            throw InputError(file.string(), 0, "",
+                             "particle " + std::to_string(k) + " at " + where(points[k]) +
+                                 " has a coordinate that is not a finite number");
+    // Sorted by their coordinates rounded to 1e-6 dp, coincident particles are neighbours.
+    const double q = 1e-6 * dp;
+    auto key = [&](const Vec3& x) {
+        return std::array<double, 3>{std::round(x.x() / q), std::round(x.y() / q),
+                                     std::round(x.z() / q)};
+    };
+    std::vector<std::size_t> order(points.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return key(points[a]) < key(points[b]); });
+    for (std::size_t k = 1; k < order.size(); ++k)
+        if (key(points[order[k]]) == key(points[order[k - 1]]))
+            throw InputError(file.string(), 0, "",
+                             "particles " + std::to_string(std::min(order[k], order[k - 1])) +
+                                 " and " + std::to_string(std::max(order[k], order[k - 1])) +
+                                 " are both at " + where(points[order[k]]) +
+                                 ": duplicate particles");
+}
+
 /// `budget`: how many particles the case may still hold (ReadLimits), lowered by this shape's.
 std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
                             const fs::path& caseDir, std::vector<std::string>& warnings,
-                            double& budget) {
+                            double& budget, const std::string& why) {
     const int dim = pp.dimension;
     const double dp = pp.spacing;
     const std::vector<std::string> keys = entry.keys();
@@ -270,12 +373,13 @@ std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
         const fs::path file = name.is_absolute() ? name : caseDir / name;
         try {
             if (file.extension() == ".vtp") {
-                points = readVtp(file).points;
+                points = readVtp(file, budget).points; // its header's count checked first
                 for (auto& p : points)
                     for (int k = dim; k < 3; ++k) p[k] = 0.0;
             } else {
                 points = readCsvPoints(file, dim);
             }
+            checkParticlePoints(points, file, dp);
         } catch (const InputError& e) {
             // The particle file's own error (its file and row), and where the case names it.
             throw InputError(e.file(), e.line(), e.key(),
@@ -292,7 +396,7 @@ std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
                 entry.fail(keys[0], "the shape would hold " + countText(n) +
                                         " particles at the spacing " + std::to_string(dp) +
                                         " m, more than the case may hold (" + countText(budget) +
-                                        " more): check spacing and the size");
+                                        " more" + limitText(why) + "): check spacing and the size");
         };
         if (keys[0] == "box") {
             checkCount(particlesInBox(min, max, dp, dim, 0, BoxFaces{}));
@@ -308,6 +412,24 @@ std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
                                    " wall layers are thinner than the kernel's support (" +
                                    std::to_string(cover) + " layers): fluid may leak");
             const BoxFaces faces = readFaces(box, dim);
+            // The layers lie on the spacing's lattice from min: along an axis whose extent is
+            // not a whole number of spacings, the last particles before max and the wall at
+            // max are closer or further apart than dp (a gap at a lid, a bump in the wall).
+            for (int k = 0; k < dim; ++k) {
+                const double n = (max[k] - min[k]) / dp;
+                if (std::abs(n - std::round(n)) > 1e-6 * std::max(1.0, n)) {
+                    std::ostringstream w;
+                    w << entry.file() << ":" << entry.line(keys[0]) << ": boxWalls: the box is "
+                      << n << " spacings along "
+                      << "xyz"[k] << " (" << max[k] - min[k]
+                      << " m), not a whole number: the particles beside the walls at "
+                      << "xyz"[k] << " = " << max[k] << " are " << (n - std::round(n) + 1.0) * dp
+                      << " m"
+                      << " from the wall's first layer instead of " << dp
+                      << " m; make max - min a multiple of the spacing";
+                    warnings.push_back(w.str());
+                }
+            }
             checkCount(particlesInBox(min, max, dp, dim, layers, faces));
             points = boxWalls(min, max, dp, layers, faces, dim);
         }
@@ -318,7 +440,7 @@ std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
     if (static_cast<double>(points.size()) > budget)
         entry.fail(keys[0], "the file holds " + countText(static_cast<double>(points.size())) +
                                 " particles, more than the case may hold (" + countText(budget) +
-                                " more)");
+                                " more" + limitText(why) + ")");
     budget -= static_cast<double>(points.size());
     return points;
 }
@@ -384,6 +506,7 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
     const fs::path caseDir = file.parent_path().parent_path();
     std::vector<ParticleSetSpec> sets;
     for (const std::string& name : d.keys()) {
+        checkName(d, name, "particle set");
         Dictionary s = d.subDict(name);
         ParticleSetSpec spec;
         spec.name = name;
@@ -407,7 +530,7 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
             }
         }
         for (Dictionary& entry : s.subDictList("shapes")) {
-            std::vector<Vec3> pts = readShape(entry, pp, caseDir, warnings, budget);
+            std::vector<Vec3> pts = readShape(entry, pp, caseDir, warnings, budget, limits.why);
             spec.positions.insert(spec.positions.end(), pts.begin(), pts.end());
         }
         s.finish();
@@ -506,13 +629,25 @@ CaseConfig readCase(const fs::path& caseDir, const ReadLimits& limits) {
     c.caseDir = caseDir;
     // particleProperties first: its dimension sets the length of every vector.
     c.particles = readParticleProperties(caseDir / "constant" / "particleProperties.yaml");
+    // No more particles than the memory available holds, at the estimated bytes a particle.
+    ReadLimits fit = limits;
+    const double perParticle = estimatedBytesPerParticle(
+        c.particles.dimension, c.particles.supportRadius / c.particles.spacing);
+    if (const auto memory = availableMemory(); memory && *memory / perParticle < fit.maxParticles) {
+        fit.maxParticles = *memory / perParticle;
+        std::ostringstream why;
+        why << "the memory available, " << std::setprecision(3) << *memory / (1 << 30)
+            << " GiB, at an estimated " << std::setprecision(0) << std::fixed << perParticle
+            << " bytes a particle";
+        fit.why = why.str();
+    }
     c.control = readControlDict(caseDir / "system" / "controlDict.yaml", c.particles.dimension,
                                 &c.warnings);
     c.schemes = readSphSchemes(caseDir / "system" / "sphSchemes.yaml");
     c.physics = readPhysicalProperties(caseDir / "constant" / "physicalProperties.yaml",
                                        caseDir / "constant" / "g.yaml", c.particles.dimension,
                                        c.schemes.density.model);
-    c.sets = readParticleSets(caseDir / "0" / "particles.yaml", c.particles, c.warnings, limits);
+    c.sets = readParticleSets(caseDir / "0" / "particles.yaml", c.particles, c.warnings, fit);
     checkSets(c, caseDir / "0" / "particles.yaml");
     for (const ParticleSetSpec& s : c.sets)
         if (s.hydrostatic && c.schemes.density.model == DensityModel::summation)

@@ -52,7 +52,13 @@ Dictionary Dictionary::load(const std::filesystem::path& file) {
         throw InputError(name, 0, "", "file not found (a required case file)");
     YAML::Node root;
     try {
-        root = YAML::LoadFile(name);
+        // One document a file: LoadFile would read the first and drop the rest silently.
+        const std::vector<YAML::Node> documents = YAML::LoadAllFromFile(name);
+        if (documents.size() > 1)
+            throw InputError(name, documents[1].Mark().line + 1, "",
+                             "a second YAML document (after '---'): a case file holds one; "
+                             "merge the two or remove the '---'");
+        if (!documents.empty()) root = documents.front();
     } catch (const YAML::ParserException& e) {
         throw InputError(name, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
     } catch (const YAML::Exception& e) {
@@ -79,6 +85,10 @@ Dictionary::Dictionary(YAML::Node node, std::string file, std::string prefix)
                              std::string("a key must be a word, found a ") +
                                  (kv.first.IsSequence() ? "list" : "mapping"));
         const std::string key = kv.first.as<std::string>();
+        if (key == "<<")
+            throw InputError(file_, keyLine, prefix_ + key,
+                             "YAML merge keys ('<<: *anchor') are not read by sphFoam's YAML "
+                             "library: write the keys out");
         const auto [it, added] = seen.emplace(key, keyLine);
         if (!added)
             throw InputError(file_, keyLine, prefix_ + key,

@@ -30,8 +30,23 @@ private:
     std::string key_;
 };
 
-/// A run that cannot go on (a blow-up, a write that failed).
+/// A run that cannot go on (a blow-up).
 class SimulationError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// A file that could not be written whole (a full disk, a file-size limit, a directory that is
+/// not writable): the message names the file and the system's reason. What was there before
+/// is left as it was.
+class WriteError : public std::runtime_error {
+public:
+    WriteError(const std::string& file, const std::string& reason)
+        : std::runtime_error("cannot write " + file + ": " + reason) {}
+};
+
+/// The case is in use: another sphFoam holds its lock.
+class CaseLockedError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };

@@ -7,7 +7,9 @@
 #include "functionObjects/Probes.hpp"
 #include "functionObjects/SurfaceElevation.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 
 namespace sph {
 
@@ -54,12 +56,23 @@ std::ofstream& FunctionObject::open(const std::string& file,
                                     const std::vector<std::string>& header) {
     std::error_code ec;
     fs::create_directories(dir_, ec);
-    if (ec) throw SimulationError("cannot create " + dir_.string() + ": " + ec.message());
-    auto& out = files_.emplace_back(std::make_unique<std::ofstream>(dir_ / file));
-    if (!*out) throw SimulationError("cannot write " + (dir_ / file).string());
+    if (ec) throw WriteError(dir_.string(), ec.message());
+    errno = 0;
+    auto& [path, out] =
+        files_.emplace_back(dir_ / file, std::make_unique<std::ofstream>(dir_ / file));
+    if (!*out) throw WriteError(path.string(), errno ? std::strerror(errno) : "cannot open it");
     for (const std::string& line : header) *out << "# " << line << "\n";
     out->precision(8);
     return *out;
+}
+
+void FunctionObject::flush() {
+    for (auto& [path, out] : files_) {
+        errno = 0;
+        out->flush();
+        if (!*out)
+            throw WriteError(path.string(), errno ? std::strerror(errno) : "the stream failed");
+    }
 }
 
 namespace {

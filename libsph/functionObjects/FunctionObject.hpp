@@ -15,6 +15,7 @@
 #include <memory>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sph {
@@ -49,6 +50,9 @@ public:
     bool due(std::size_t step, double time, bool fieldsWritten, double eps);
     /// Sample the fields at `time` and append a row to each file.
     virtual void sample(double time, const FieldView& fields) = 0;
+    /// Hand the rows to the system and check that every file took them: WriteError naming the
+    /// file otherwise (a full disk, a file-size limit).
+    void flush();
 
 protected:
     /// Open postProcessing/<name>/<startTime>/<file> and write its header lines.
@@ -59,7 +63,7 @@ private:
     FunctionObjectConfig config_;
     std::filesystem::path dir_;
     std::ostream& log_;
-    std::vector<std::unique_ptr<std::ofstream>> files_;
+    std::vector<std::pair<std::filesystem::path, std::unique_ptr<std::ofstream>>> files_;
     double nextTime_ = -1.0;
 };
 

@@ -2,6 +2,8 @@
 
 #include "core/Error.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -18,6 +20,19 @@ bool parseNumber(std::string s, double& v) {
     s = s.substr(b, e - b + 1);
     const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
     return ec == std::errc() && ptr == s.data() + s.size() && std::isfinite(v);
+}
+/// A header cell is text, not a number gone wrong: it starts with a letter or '_' and is not
+/// nan or inf in any case ("x", "Points:0"; not "nan", "1e-3x", "0.02;0.01").
+bool isHeaderCell(std::string s) {
+    const auto b = s.find_first_not_of(" \t\r\"");
+    if (b == std::string::npos) return false;
+    s = s.substr(b);
+    if (!std::isalpha(static_cast<unsigned char>(s[0])) && s[0] != '_') return false;
+    std::string lower;
+    for (const char c : s)
+        if (std::isalpha(static_cast<unsigned char>(c)))
+            lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return lower != "nan" && lower != "inf" && lower != "infinity";
 }
 } // namespace
 
@@ -45,8 +60,8 @@ std::vector<std::vector<double>> readCsvTable(const std::filesystem::path& file,
         bool ok = static_cast<int>(cells.size()) == columns;
         for (int k = 0; ok && k < columns; ++k) ok = parseNumber(cells[k], values[k]);
         if (!ok) {
-            double dummy;
-            if (firstData && !cells.empty() && !parseNumber(cells[0], dummy)) {
+            if (firstData && !cells.empty() &&
+                std::all_of(cells.begin(), cells.end(), isHeaderCell)) {
                 firstData = false; // a header row such as "x,y,z"
                 continue;
             }

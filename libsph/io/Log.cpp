@@ -25,7 +25,7 @@ void printBanner(std::ostream& out, const std::string& exec, const std::filesyst
         << "Host   : " << host << "\n"
         << "PID    : " << getpid() << "\n"
         << "Case   : " << std::filesystem::absolute(caseDir).lexically_normal().string() << "\n"
-        << "nThreads : " << omp_get_max_threads() << "\n"
+        << "nThreads : " << threadCount() << "\n"
         << "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n";
 }
 
@@ -39,6 +39,10 @@ double executionTime() {
     getrusage(RUSAGE_SELF, &u);
     return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
            1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+int threadCount() {
+    return omp_get_max_threads();
 }
 
 } // namespace sph

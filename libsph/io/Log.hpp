@@ -13,5 +13,7 @@ void printBanner(std::ostream& out, const std::string& exec, const std::filesyst
 /// Seconds since the Unix epoch of the wall clock, and CPU seconds used by this process.
 double clockTime();
 double executionTime();
+/// The OpenMP threads a parallel loop runs on (OMP_NUM_THREADS, or every core).
+int threadCount();
 
 } // namespace sph

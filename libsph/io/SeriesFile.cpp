@@ -1,12 +1,40 @@
 #include "io/SeriesFile.hpp"
 
-#include "core/Error.hpp"
+#include "io/AtomicFile.hpp"
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 
 namespace sph {
+
+namespace {
+/// Text for an XML attribute value: & < > " ' as entities.
+std::string xmlEscaped(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        switch (c) {
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        case '\'':
+            out += "&apos;";
+            break;
+        default:
+            out += c;
+        }
+    }
+    return out;
+}
+} // namespace
 
 SeriesFile::SeriesFile(std::filesystem::path file, std::vector<std::string> setNames)
     : file_(std::move(file)), setNames_(std::move(setNames)) {}
@@ -18,27 +46,27 @@ void SeriesFile::add(double time, const std::string& timeName) {
     rewrite();
 }
 
+void SeriesFile::reset(std::vector<std::pair<double, std::string>> times) {
+    times_ = std::move(times);
+    std::sort(times_.begin(), times_.end());
+    rewrite();
+}
+
 void SeriesFile::rewrite() const {
-    std::filesystem::path tmp = file_;
-    tmp += ".tmp";
-    {
-        std::ofstream out(tmp);
-        out << "<?xml version=\"1.0\"?>\n"
-            << "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
-            << "  <Collection>\n";
-        for (const auto& [time, name] : times_) {
-            char t[64];
-            std::snprintf(t, sizeof t, "%.12g", time);
-            for (std::size_t k = 0; k < setNames_.size(); ++k)
-                out << "    <DataSet timestep=\"" << t << "\" part=\"" << k << "\" name=\""
-                    << setNames_[k] << "\" file=\"" << name << "/" << setNames_[k] << ".vtp\"/>\n";
+    std::string out = "<?xml version=\"1.0\"?>\n"
+                      "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+                      "  <Collection>\n";
+    for (const auto& [time, name] : times_) {
+        char t[64];
+        std::snprintf(t, sizeof t, "%.12g", time);
+        for (std::size_t k = 0; k < setNames_.size(); ++k) {
+            const std::string set = xmlEscaped(setNames_[k]);
+            out += "    <DataSet timestep=\"" + std::string(t) + "\" part=\"" + std::to_string(k) +
+                   "\" name=\"" + set + "\" file=\"" + xmlEscaped(name) + "/" + set + ".vtp\"/>\n";
         }
-        out << "  </Collection>\n</VTKFile>\n";
-        if (!out) throw SimulationError("cannot write " + tmp.string());
     }
-    std::error_code ec;
-    std::filesystem::rename(tmp, file_, ec);
-    if (ec) throw SimulationError("cannot write " + file_.string() + ": " + ec.message());
+    out += "  </Collection>\n</VTKFile>\n";
+    writeFileAtomically(file_, out);
 }
 
 } // namespace sph

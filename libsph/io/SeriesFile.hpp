@@ -1,7 +1,7 @@
 #pragma once
 // The ParaView collection (.pvd) at the case root that lists every written time and particle
-// set, so the whole run opens in one click. It is rewritten (through a temporary file renamed
-// into place) after every write, so ParaView can open a run that is still going.
+// set, so the whole run opens in one click. It is rewritten whole (io/AtomicFile.hpp) after
+// every write, so ParaView can open a run that is still going; names are XML-escaped.
 
 #include <filesystem>
 #include <string>
@@ -16,6 +16,8 @@ public:
     /// Add a written time whose files are <timeName>/<set>.vtp, replacing an entry of the same
     /// time, and rewrite the file.
     void add(double time, const std::string& timeName);
+    /// List exactly these (time, time name) entries, written once: what a restart found on disk.
+    void reset(std::vector<std::pair<double, std::string>> times);
 
     const std::filesystem::path& path() const { return file_; }
 

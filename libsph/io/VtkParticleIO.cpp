@@ -1,6 +1,7 @@
 #include "io/VtkParticleIO.hpp"
 
 #include "core/Error.hpp"
+#include "io/AtomicFile.hpp"
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
@@ -55,6 +56,30 @@ std::string firstVtkError(const std::string& text) {
         line = line.substr(colon + 3);
     return line;
 }
+
+/// While it lives, VTK's messages go to a string instead of the terminal (its error output
+/// is a dozen lines of pipeline log): sphFoam reports the first error in its own message.
+class VtkMessages {
+public:
+    VtkMessages()
+        : previous_(vtkOutputWindow::GetInstance()),
+          verbosity_(vtkLogger::GetCurrentVerbosityCutoff()) {
+        vtkOutputWindow::SetInstance(messages_);
+        vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+    }
+    ~VtkMessages() {
+        vtkLogger::SetStderrVerbosity(verbosity_);
+        vtkOutputWindow::SetInstance(previous_);
+    }
+    VtkMessages(const VtkMessages&) = delete;
+    VtkMessages& operator=(const VtkMessages&) = delete;
+    std::string firstError() const { return firstVtkError(messages_->GetOutput()); }
+
+private:
+    vtkNew<vtkStringOutputWindow> messages_;
+    vtkSmartPointer<vtkOutputWindow> previous_;
+    vtkLogger::Verbosity verbosity_;
+};
 
 std::vector<double> readScalars(vtkPointData* pd, const char* name, vtkIdType n) {
     std::vector<double> v;
@@ -111,10 +136,10 @@ void writeVtp(const ParticleSet& set, const std::filesystem::path& file, double 
     step->InsertNextValue(deltaT);
     poly->GetFieldData()->AddArray(step);
 
-    std::filesystem::path tmp = file;
-    tmp += ".tmp";
+    // VTK writes into memory; writeFileAtomically puts the bytes on the disk, checking every
+    // call (VTK's own file output reported success on a full disk, leaving empty files).
     vtkNew<vtkXMLPolyDataWriter> writer;
-    writer->SetFileName(tmp.string().c_str());
+    writer->WriteToOutputStringOn();
     writer->SetInputData(poly);
     switch (encoding.format) {
     case WriteFormat::ascii:
@@ -136,17 +161,18 @@ void writeVtp(const ParticleSet& set, const std::filesystem::path& file, double 
     } else {
         writer->SetCompressorTypeToNone();
     }
-    if (writer->Write() != 1) {
-        std::error_code ec;
-        std::filesystem::remove(tmp, ec);
-        throw SimulationError("cannot write " + file.string());
+    {
+        const VtkMessages messages;
+        if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
+            const std::string error = messages.firstError();
+            throw WriteError(file.string(),
+                             error.empty() ? "VTK's writer failed" : "VTK: " + error);
+        }
     }
-    std::error_code ec;
-    std::filesystem::rename(tmp, file, ec);
-    if (ec) throw SimulationError("cannot write " + file.string() + ": " + ec.message());
+    writeFileAtomically(file, writer->GetOutputString());
 }
 
-VtpParticles readVtp(const std::filesystem::path& file) {
+VtpParticles readVtp(const std::filesystem::path& file, double maxPoints) {
     const std::string name = file.string();
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec))
@@ -155,18 +181,25 @@ VtpParticles readVtp(const std::filesystem::path& file) {
     if (!reader->CanReadFile(name.c_str()))
         throw InputError(name, 0, "", "not a VTK XML PolyData (.vtp) file");
     reader->SetFileName(name.c_str());
-    // VTK prints its own errors (a broken file gives a dozen lines from the XML parser and the
-    // pipeline): catch them, keep them off the log and give one message instead.
-    vtkNew<vtkStringOutputWindow> vtkMessages;
-    const vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
-    vtkOutputWindow::SetInstance(vtkMessages);
-    const vtkLogger::Verbosity verbosity = vtkLogger::GetCurrentVerbosityCutoff();
-    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-    reader->Update();
-    vtkLogger::SetStderrVerbosity(verbosity);
-    vtkOutputWindow::SetInstance(previous);
+    // A broken file: one message with VTK's first error (VtkMessages).
+    std::string vtkError;
+    {
+        const VtkMessages messages;
+        reader->UpdateInformation(); // the header only: how many points the file says it holds
+        if (vtkError = messages.firstError(); vtkError.empty()) {
+            reader->SetupUpdateExtent(0, 1, 0); // every piece, as Update reads them
+            const double claimed = static_cast<double>(reader->GetNumberOfPoints());
+            if (claimed > maxPoints)
+                throw InputError(name, 0, "",
+                                 "the file says it holds " +
+                                     std::to_string(reader->GetNumberOfPoints()) +
+                                     " points, more than the case may hold (" +
+                                     std::to_string(static_cast<long long>(maxPoints)) + " more)");
+            reader->Update();
+            vtkError = messages.firstError();
+        }
+    }
     vtkPolyData* poly = reader->GetOutput();
-    const std::string vtkError = firstVtkError(vtkMessages->GetOutput());
     const bool noPoints = vtkError.find("No Points element") != std::string::npos;
     if ((!vtkError.empty() && !noPoints) || reader->GetErrorCode() != 0)
         throw InputError(name, 0, "",

@@ -6,6 +6,7 @@
 #include "particles/ParticleSet.hpp"
 
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,8 @@ struct VtpParticles {
 /// Read a .vtp in any format and compression VTK writes (ascii, inline binary, raw or base64
 /// appended; zlib, lz4 or lzma), so every run sphFoam has written restarts; throws InputError
 /// naming the file when it cannot be read or holds no points.
-VtpParticles readVtp(const std::filesystem::path& file);
+/// `maxPoints`: a file whose header claims more points is refused before they are read.
+VtpParticles readVtp(const std::filesystem::path& file,
+                     double maxPoints = std::numeric_limits<double>::infinity());
 
 } // namespace sph

@@ -2,6 +2,7 @@
 
 #include "core/Error.hpp"
 #include "core/TimeName.hpp"
+#include "io/AtomicFile.hpp"
 #include "io/Log.hpp"
 #include "io/StopSignals.hpp"
 #include "io/VtkParticleIO.hpp"
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <iomanip>
 #include <limits>
 
@@ -30,10 +32,29 @@ fs::path seriesFileOf(const fs::path& caseDir) {
     if (name.empty()) name = abs.parent_path().filename().string();
     return caseDir / (name + ".pvd");
 }
+
+/// Why a written .vtp is not whole, or "" when it looks whole: it exists, is not empty and
+/// ends with VTK's closing tag (what a cut-off or emptied file lacks). Reads 32 bytes.
+std::string incompleteBecause(const fs::path& file) {
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) return file.filename().string() + " is missing";
+    const auto size = fs::file_size(file, ec);
+    if (ec || size == 0) return file.filename().string() + " is empty";
+    std::ifstream in(file, std::ios::binary);
+    const std::string closing = "</VTKFile>";
+    const std::streamoff tail = std::min<std::streamoff>(static_cast<std::streamoff>(size), 32);
+    in.seekg(-tail, std::ios::end);
+    std::string end(static_cast<std::size_t>(tail), '\0');
+    in.read(end.data(), tail);
+    if (!in || end.find(closing) == std::string::npos)
+        return file.filename().string() + " is cut short (no closing </VTKFile>)";
+    return "";
+}
 } // namespace
 
 std::vector<std::pair<double, std::string>>
-listTimeDirectories(const fs::path& caseDir, const std::vector<std::string>& sets) {
+listTimeDirectories(const fs::path& caseDir, const std::vector<std::string>& sets,
+                    std::vector<std::string>* skipped) {
     std::vector<std::pair<double, std::string>> times;
     std::error_code ec;
     for (const auto& entry : fs::directory_iterator(caseDir, ec)) {
@@ -42,18 +63,47 @@ listTimeDirectories(const fs::path& caseDir, const std::vector<std::string>& set
         char* end = nullptr;
         const double t = std::strtod(name.c_str(), &end);
         if (name.empty() || *end != '\0' || !std::isfinite(t)) continue;
-        const bool complete = std::all_of(sets.begin(), sets.end(), [&](const std::string& s) {
-            return fs::is_regular_file(entry.path() / (s + ".vtp"));
-        });
-        if (complete) times.emplace_back(t, name);
+        std::string why;
+        for (const std::string& s : sets)
+            if (why.empty()) why = incompleteBecause(entry.path() / (s + ".vtp"));
+        if (why.empty())
+            times.emplace_back(t, name);
+        else if (skipped)
+            skipped->push_back(name + ": " + why);
     }
     std::sort(times.begin(), times.end());
     return times;
 }
 
+std::size_t removeStaleTemporaryFiles(const fs::path& caseDir) {
+    std::size_t removed = 0;
+    std::error_code ec;
+    auto removeIn = [&](const fs::path& dir, const std::string& ending) {
+        std::error_code e;
+        for (const auto& entry : fs::directory_iterator(dir, e)) {
+            const std::string name = entry.path().filename().string();
+            if (entry.is_regular_file(e) && name.ends_with(ending) && fs::remove(entry.path(), e))
+                ++removed;
+        }
+    };
+    const std::string tmp = temporarySuffix;
+    removeIn(caseDir, ".pvd" + tmp);
+    for (const auto& entry : fs::directory_iterator(caseDir, ec)) {
+        const std::string name = entry.path().filename().string();
+        char* end = nullptr;
+        std::strtod(name.c_str(), &end);
+        if (entry.is_directory() && !name.empty() && *end == '\0')
+            removeIn(entry.path(), ".vtp" + tmp);
+    }
+    return removed;
+}
+
 TimeLoop::TimeLoop(Simulation& sim, std::ostream& log)
     : sim_(sim), log_(log), control_(sim.config().control), caseDir_(sim.config().caseDir),
       series_(seriesFileOf(caseDir_), setNames(sim)), startTime_(control_.startTime) {
+    // What a run killed in mid-write left (io/AtomicFile.hpp): never a file anything lists.
+    if (const std::size_t stale = removeStaleTemporaryFiles(caseDir_))
+        log_ << "--> removed " << stale << " temporary file(s) a killed run left\n";
     if (control_.startFrom == StartFrom::latestTime) restoreLatestTime();
     std::error_code ec;
     controlDictTime_ = fs::last_write_time(caseDir_ / "system" / "controlDict.yaml", ec);
@@ -77,34 +127,47 @@ void TimeLoop::rereadControlDict() {
 }
 
 void TimeLoop::restoreLatestTime() {
-    const auto times = listTimeDirectories(caseDir_, setNames(sim_));
-    if (times.empty()) {
-        log_ << "--> startFrom latestTime: no time directory written yet, starting from "
-             << startTime_ << "\n";
+    // The newest time directory whose every file reads back whole; the ones after it are
+    // skipped, each with its reason, and left on disk for the run to overwrite.
+    std::vector<std::string> skipped;
+    const auto times = listTimeDirectories(caseDir_, setNames(sim_), &skipped);
+    for (const std::string& why : skipped)
+        log_ << "--> startFrom latestTime: skipping time directory " << why << "\n";
+    for (auto it = times.rbegin(); it != times.rend(); ++it) {
+        const auto& [time, name] = *it;
+        double exactTime = time;
+        double previousDeltaT = control_.deltaT;
+        std::vector<ParticleSet> restored;
+        try {
+            for (const ParticleSet& s : sim_.sets()) {
+                const fs::path file = caseDir_ / name / (s.name() + ".vtp");
+                const VtpParticles in = readVtp(file);
+                if (in.deltaT > 0.0) previousDeltaT = in.deltaT;
+                if (in.hasTime) exactTime = in.time; // the directory's name is rounded
+                if (in.velocity.size() != in.points.size() ||
+                    in.density.size() != in.points.size() || in.mass.size() != in.points.size() ||
+                    in.id.size() != in.points.size())
+                    throw InputError(file.string(), 0, "",
+                                     "the file lacks velocity, density, mass or id");
+                ParticleSet& r = restored.emplace_back(s.name(), s.kind());
+                r.reserve(in.points.size());
+                for (std::size_t i = 0; i < in.points.size(); ++i)
+                    r.add(in.points[i], in.velocity[i], in.mass[i], in.density[i], in.id[i]);
+            }
+        } catch (const InputError& e) {
+            log_ << "--> startFrom latestTime: skipping time directory " << name << ": " << e.what()
+                 << "\n";
+            continue;
+        }
+        sim_.restart(std::move(restored), exactTime, previousDeltaT);
+        startTime_ = exactTime;
+        restarted_ = true;
+        restartName_ = name;
+        log_ << "--> startFrom latestTime: restarting from time " << name << "\n";
         return;
     }
-    const auto& [time, name] = times.back();
-    double exactTime = time;
-    double previousDeltaT = control_.deltaT;
-    std::vector<ParticleSet> restored;
-    for (const ParticleSet& s : sim_.sets()) {
-        const fs::path file = caseDir_ / name / (s.name() + ".vtp");
-        const VtpParticles in = readVtp(file);
-        if (in.deltaT > 0.0) previousDeltaT = in.deltaT;
-        if (in.hasTime) exactTime = in.time; // the directory's name is rounded
-        if (in.velocity.size() != in.points.size() || in.density.size() != in.points.size() ||
-            in.mass.size() != in.points.size() || in.id.size() != in.points.size())
-            throw InputError(file.string(), 0, "",
-                             "cannot restart: the file lacks velocity, density, mass or id");
-        ParticleSet& r = restored.emplace_back(s.name(), s.kind());
-        r.reserve(in.points.size());
-        for (std::size_t i = 0; i < in.points.size(); ++i)
-            r.add(in.points[i], in.velocity[i], in.mass[i], in.density[i], in.id[i]);
-    }
-    sim_.restart(std::move(restored), exactTime, previousDeltaT);
-    startTime_ = exactTime;
-    restarted_ = true;
-    log_ << "--> startFrom latestTime: restarting from time " << name << "\n";
+    log_ << "--> startFrom latestTime: no complete time directory written yet, starting from "
+         << startTime_ << "\n";
 }
 
 void TimeLoop::write(double time) {
@@ -112,8 +175,7 @@ void TimeLoop::write(double time) {
     const fs::path dir = caseDir_ / name;
     std::error_code ec;
     fs::create_directories(dir, ec);
-    if (ec)
-        throw SimulationError("cannot create time directory " + dir.string() + ": " + ec.message());
+    if (ec) throw WriteError(dir.string(), ec.message());
     for (const ParticleSet& s : sim_.sets())
         writeVtp(s, dir / (s.name() + ".vtp"), time,
                  {control_.writeFormat, control_.writeCompression}, sim_.previousDeltaT());
@@ -130,7 +192,10 @@ void TimeLoop::createFunctionObjects() {
 void TimeLoop::executeFunctionObjects(std::size_t step, double time, bool fieldsWritten) {
     const double eps = 1e-9 * std::max(1.0, control_.endTime);
     for (auto& f : functions_)
-        if (f->due(step, time, fieldsWritten, eps)) f->sample(time, sim_.fieldView());
+        if (f->due(step, time, fieldsWritten, eps)) {
+            f->sample(time, sim_.fieldView());
+            f->flush();
+        }
 }
 
 RunSummary TimeLoop::run() {
@@ -139,9 +204,12 @@ RunSummary TimeLoop::run() {
     const double clock0 = clockTime();
     const double eps = 1e-9 * std::max(1.0, control_.endTime);
 
-    // The series lists what earlier runs wrote up to the start time.
+    // The series lists what earlier runs wrote before the start time, and the restart's own
+    // time directory (by its name: its rounded name may lie above the exact time), written once.
+    std::vector<std::pair<double, std::string>> earlier;
     for (const auto& [t, name] : listTimeDirectories(caseDir_, setNames(sim_)))
-        if (t < startTime_ - eps || (restarted_ && t <= startTime_ + eps)) series_.add(t, name);
+        if (t < startTime_ - eps || name == restartName_) earlier.emplace_back(t, name);
+    series_.reset(std::move(earlier));
 
     log_ << "Particles: " << sim_.count(ParticleKind::fluid) << " fluid, "
          << sim_.count(ParticleKind::wall) << " wall";
@@ -161,10 +229,12 @@ RunSummary TimeLoop::run() {
         log_ << "--> the start time " << time << " is not before endTime " << control_.endTime
              << ": nothing to run\n";
     const double interval = control_.writeInterval;
+    // Write times on the grid of controlDict's startTime, so that a restart writes (and, with
+    // adjustableRunTime, steps) where the uninterrupted run does.
+    const double base = control_.startTime;
     auto advanceWriteTime = [&] {
         if (control_.writeControl != WriteControl::timeStep)
-            nextWriteTime_ =
-                startTime_ + interval * std::floor((time - startTime_) / interval + 1.0 + 1e-9);
+            nextWriteTime_ = base + interval * std::floor((time - base) / interval + 1.0 + 1e-9);
     };
     advanceWriteTime();
     createFunctionObjects();
@@ -218,6 +288,7 @@ RunSummary TimeLoop::run() {
                  << " s  ClockTime = " << std::setprecision(0) << clockTime() - clock0 << " s\n\n"
                  << std::defaultfloat << std::setprecision(6);
             log_.flush();
+            if (!log_) throw WriteError("the log (standard output)", "the stream failed");
             stepsSinceWrite_ = 0;
             advanceWriteTime();
         }

@@ -21,9 +21,15 @@ struct RunSummary {
 };
 
 /// The written time directories of a case, ascending: (time, directory name), keeping only
-/// those that hold a .vtp for every set name.
+/// those whose .vtp for every set name looks whole (not empty, not cut short); the others go
+/// to `skipped`, when given, as "<name>: <reason>".
 std::vector<std::pair<double, std::string>>
-listTimeDirectories(const std::filesystem::path& caseDir, const std::vector<std::string>& sets);
+listTimeDirectories(const std::filesystem::path& caseDir, const std::vector<std::string>& sets,
+                    std::vector<std::string>* skipped = nullptr);
+
+/// Remove the temporary files a run killed in mid-write left (<case>.pvd.tmp,
+/// <time>/<set>.vtp.tmp); returns how many.
+std::size_t removeStaleTemporaryFiles(const std::filesystem::path& caseDir);
 
 class TimeLoop {
 public:
@@ -52,6 +58,7 @@ private:
     SeriesFile series_;
     double startTime_;
     bool restarted_ = false;
+    std::string restartName_; // the time directory a restart read
     double nextWriteTime_ = 0.0;
     std::size_t stepsSinceWrite_ = 0;
     std::vector<std::unique_ptr<FunctionObject>> functions_;

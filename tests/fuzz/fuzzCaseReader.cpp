@@ -47,7 +47,7 @@ const std::array<CaseFile, 8> baseCase = {{
 }};
 
 // Small enough that no input can fill the memory (-rss_limit_mb) or take seconds.
-const sph::ReadLimits limits{1.0e5};
+const sph::ReadLimits limits{1.0e5, "the fuzz target's 1e5"};
 
 fs::path caseDir;
 

@@ -1,0 +1,55 @@
+#include "io/AtomicFile.hpp"
+
+#include "core/Error.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <string>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace sph {
+
+namespace {
+/// Closes the descriptor and removes the temporary file unless released (after the rename).
+struct TemporaryFile {
+    std::string path;
+    int fd = -1;
+    bool keep = false;
+    ~TemporaryFile() {
+        if (fd >= 0) ::close(fd);
+        if (!keep) ::unlink(path.c_str());
+    }
+};
+
+[[noreturn]] void fail(const std::filesystem::path& file, int error) {
+    throw WriteError(file.string(), std::strerror(error));
+}
+} // namespace
+
+void writeFileAtomically(const std::filesystem::path& file, std::string_view bytes) {
+    TemporaryFile tmp{file.string() + temporarySuffix};
+    tmp.fd = ::open(tmp.path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    if (tmp.fd < 0) fail(file, errno);
+    for (std::size_t done = 0; done < bytes.size();) {
+        const ssize_t n = ::write(tmp.fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) fail(file, errno);
+        if (n == 0) fail(file, ENOSPC); // no progress: the device takes no more
+        done += static_cast<std::size_t>(n);
+    }
+    if (::fsync(tmp.fd) != 0) fail(file, errno);
+    struct stat st {};
+    if (::fstat(tmp.fd, &st) != 0) fail(file, errno);
+    if (static_cast<std::size_t>(st.st_size) != bytes.size())
+        throw WriteError(file.string(), std::to_string(st.st_size) + " bytes on disk, " +
+                                            std::to_string(bytes.size()) + " written");
+    const int fd = tmp.fd;
+    tmp.fd = -1;
+    if (::close(fd) != 0) fail(file, errno);
+    if (::rename(tmp.path.c_str(), file.c_str()) != 0) fail(file, errno);
+    tmp.keep = true;
+}
+
+} // namespace sph

@@ -1,0 +1,18 @@
+#pragma once
+// Files written whole or not at all. The bytes go to <file>.tmp, which is written in full,
+// flushed to the disk (fsync) and only then renamed over <file>: a full disk, a file-size limit
+// or a kill at any moment leaves either the old file or the new one, never a part of either.
+// Every system call is checked; a failure removes the temporary file and throws WriteError
+// naming the file and the system's reason ("No space left on device").
+
+#include <filesystem>
+#include <string_view>
+
+namespace sph {
+
+void writeFileAtomically(const std::filesystem::path& file, std::string_view bytes);
+
+/// The suffix of the temporary files writeFileAtomically leaves only when killed mid-write.
+inline constexpr const char* temporarySuffix = ".tmp";
+
+} // namespace sph

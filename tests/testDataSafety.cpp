@@ -1,0 +1,257 @@
+// No silent data loss (issue 10), end to end through the sphFoam executable on copies of the
+// damBreak tutorial: a full disk, restarts from what a failed or killed run left, restarts
+// bit-identical for every writeControl, a second run on one case, a case directory that
+// cannot be written, and what -dry-run estimates.
+
+#include "CaseFixture.hpp"
+#include "io/VtkParticleIO.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <map>
+#include <regex>
+#include <set>
+#include <string>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using sph::test::copyCaseForThisTest;
+using sph::test::readText;
+using sph::test::replaceInFile;
+using sph::test::runSolver;
+
+namespace {
+
+int exitStatus(int status) {
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// The damBreak tutorial to `endTime`, written every `interval` s.
+fs::path damBreakCase(const std::string& tag, const std::string& endTime,
+                      const std::string& interval) {
+    const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/tutorials/damBreak", tag);
+    replaceInFile(dir / "system/controlDict.yaml", "endTime: [0-9.eE+-]+", "endTime: " + endTime);
+    replaceInFile(dir / "system/controlDict.yaml", "\nwriteInterval: [0-9.eE+-]+",
+                  "\nwriteInterval: " + interval);
+    return dir;
+}
+
+/// The time directories the series file lists, each checked to read back whole.
+std::set<std::string> listedAndReadable(const fs::path& dir) {
+    const std::string pvd = readText(dir / (dir.filename().string() + ".pvd"));
+    EXPECT_NE(pvd.find("</VTKFile>"), std::string::npos) << pvd;
+    std::set<std::string> times;
+    const std::regex entry("file=\"([^\"/]+)/([^\"]+)\"");
+    for (auto it = std::sregex_iterator(pvd.begin(), pvd.end(), entry);
+         it != std::sregex_iterator(); ++it) {
+        times.insert((*it)[1]);
+        EXPECT_NO_THROW(sph::readVtp(dir / (*it)[1].str() / (*it)[2].str())) << (*it)[0];
+    }
+    return times;
+}
+
+/// No temporary file, and no empty .vtp, anywhere in the case.
+void expectNoTemporaryOrEmptyFiles(const fs::path& dir) {
+    for (const auto& e : fs::recursive_directory_iterator(dir)) {
+        EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+        if (e.path().extension() == ".vtp") {
+            EXPECT_GT(fs::file_size(e.path()), 0u) << e.path();
+        }
+    }
+}
+
+} // namespace
+
+TEST(DataSafety, AFullDiskStopsTheRunAndKeepsEveryCompleteTime) {
+    // A file-size limit (ulimit -f, with SIGXFSZ ignored so that write() fails with EFBIG, as
+    // on a full disk it fails with ENOSPC) above the first time directory's files (water.vtp
+    // 42 kB: the lattice compresses well) and below the later ones (210 kB).
+    const fs::path dir = damBreakCase("fulldisk", "0.03", "0.01");
+    const std::string cmd = "bash -c 'ulimit -f 100; trap \"\" XFSZ; exec " SPH_SOLVER " -case " +
+                            dir.string() + "' > " + (dir / "log").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    const std::string log = readText(dir / "log");
+    EXPECT_EQ(exitStatus(status), 4) << log; // a write failed (docs/reliability.md)
+    EXPECT_NE(
+        log.find("cannot write " + (dir / "0.01" / "water.vtp").string() + ": File too large"),
+        std::string::npos)
+        << log;
+    EXPECT_EQ(log.find("ERR|"), std::string::npos) << "VTK's own log\n" << log;
+    // The series lists the complete time directory 0, and only it; nothing half-written.
+    EXPECT_EQ(listedAndReadable(dir), std::set<std::string>{"0"});
+    expectNoTemporaryOrEmptyFiles(dir);
+
+    // Space freed: startFrom latestTime goes on from 0 and reaches the end.
+    replaceInFile(dir / "system/controlDict.yaml", "startFrom: startTime", "startFrom: latestTime");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log2"), 0) << readText(dir / "log2");
+    EXPECT_NE(readText(dir / "log2").find("restarting from time 0\n"), std::string::npos);
+    EXPECT_EQ(listedAndReadable(dir), (std::set<std::string>{"0", "0.01", "0.02", "0.03"}));
+    fs::remove_all(dir);
+}
+
+TEST(DataSafety, RestartSkipsBrokenTimeDirectoriesAndRemovesStaleFiles) {
+    const fs::path dir = damBreakCase("skip", "0.03", "0.01");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
+    // What a full disk under an older version, or a copy that did not finish, leaves: 0.03 with
+    // an empty water.vtp, 0.02 with a walls.vtp cut in half; and two stale temporary files.
+    std::ofstream(dir / "0.03" / "water.vtp", std::ios::trunc).flush();
+    const std::string walls = readText(dir / "0.02" / "walls.vtp");
+    std::ofstream(dir / "0.02" / "walls.vtp", std::ios::trunc) << walls.substr(0, walls.size() / 2);
+    std::ofstream(dir / "0.01" / "water.vtp.tmp") << "partial";
+    std::ofstream(dir / (dir.filename().string() + ".pvd.tmp")) << "partial";
+    replaceInFile(dir / "system/controlDict.yaml", "startFrom: startTime", "startFrom: latestTime");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log2"), 0) << readText(dir / "log2");
+    const std::string log = readText(dir / "log2");
+    EXPECT_NE(log.find("removed 2 temporary file(s)"), std::string::npos) << log;
+    EXPECT_NE(log.find("skipping time directory 0.02: walls.vtp is cut short"), std::string::npos)
+        << log;
+    EXPECT_NE(log.find("skipping time directory 0.03: water.vtp is empty"), std::string::npos)
+        << log;
+    EXPECT_NE(log.find("restarting from time 0.01\n"), std::string::npos) << log;
+    // The run rewrote 0.02 and 0.03; the series lists all four, each whole, once.
+    EXPECT_EQ(listedAndReadable(dir), (std::set<std::string>{"0", "0.01", "0.02", "0.03"}));
+    expectNoTemporaryOrEmptyFiles(dir);
+    fs::remove_all(dir);
+}
+
+class RestartEveryWriteControl : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RestartEveryWriteControl, IsBitIdenticalToAnUninterruptedRun) {
+    // One run to 0.03 s; another stopped at its first write after the start (stopAt
+    // nextWrite), then restarted from it (startFrom latestTime) to 0.03 s. Both write the
+    // same time directories, and the last holds the same bits. With runTime the writes fall on
+    // the first step after each grid time, off the grid: the restart keeps the grid of
+    // controlDict's startTime (it had taken the restart time for the grid's origin).
+    const std::string control = GetParam();
+    const std::string interval = control == std::string("timeStep") ? "100" : "0.01";
+    auto setUp = [&](const std::string& tag) {
+        const fs::path d = damBreakCase(tag, "0.03", interval);
+        replaceInFile(d / "system/controlDict.yaml", "\nwriteControl: [a-zA-Z]+",
+                      "\nwriteControl: " + control);
+        replaceInFile(d / "system/controlDict.yaml", "timePrecision: 6", "timePrecision: 12");
+        return d;
+    };
+    const fs::path whole = setUp("whole"), parts = setUp("parts");
+    ASSERT_EQ(runSolver(SPH_SOLVER, whole, whole / "log"), 0) << readText(whole / "log");
+    replaceInFile(parts / "system/controlDict.yaml", "startFrom: startTime",
+                  "startFrom: startTime\nstopAt: nextWrite");
+    ASSERT_EQ(runSolver(SPH_SOLVER, parts, parts / "log"), 0) << readText(parts / "log");
+    replaceInFile(parts / "system/controlDict.yaml", "startFrom: startTime\nstopAt: nextWrite",
+                  "startFrom: latestTime");
+    ASSERT_EQ(runSolver(SPH_SOLVER, parts, parts / "log2"), 0) << readText(parts / "log2");
+    const std::set<std::string> a = listedAndReadable(whole), b = listedAndReadable(parts);
+    EXPECT_EQ(a, b);
+    ASSERT_GE(a.size(), 3u);
+    const std::string last = *std::max_element(
+        a.begin(), a.end(), [](auto& x, auto& y) { return std::stod(x) < std::stod(y); });
+    for (const char* set : {"water.vtp", "walls.vtp"}) {
+        const sph::VtpParticles p = sph::readVtp(whole / last / set),
+                                q = sph::readVtp(parts / last / set);
+        ASSERT_EQ(p.points.size(), q.points.size());
+        EXPECT_EQ(p.time, q.time);
+        // Particle by particle (by id: the two runs sort their memory at different steps).
+        std::map<std::int64_t, std::size_t> at;
+        for (std::size_t j = 0; j < q.id.size(); ++j) at[q.id[j]] = j;
+        for (std::size_t i = 0; i < p.points.size(); ++i) {
+            ASSERT_EQ(at.count(p.id[i]), 1u) << set << " particle " << p.id[i];
+            const std::size_t j = at[p.id[i]];
+            ASSERT_EQ(p.points[i], q.points[j]) << set << " particle " << p.id[i];
+            ASSERT_EQ(p.velocity[i], q.velocity[j]) << set << " particle " << p.id[i];
+            ASSERT_EQ(p.density[i], q.density[j]) << set << " particle " << p.id[i];
+        }
+    }
+    fs::remove_all(whole);
+    fs::remove_all(parts);
+}
+
+INSTANTIATE_TEST_SUITE_P(DataSafety, RestartEveryWriteControl,
+                         ::testing::Values("adjustableRunTime", "runTime", "timeStep"),
+                         [](const auto& info) { return std::string(info.param); });
+
+TEST(DataSafety, ASecondRunOnTheCaseStopsAtOnceNamingThePid) {
+    const fs::path dir = damBreakCase("lock", "5", "1");
+    const std::string cmd = std::string(SPH_SOLVER) + " -case " + dir.string() + " > " +
+                            (dir / "log").string() + " 2>&1 & echo $! > " + (dir / "pid").string();
+    ASSERT_EQ(std::system(cmd.c_str()), 0);
+    for (int k = 0;
+         k < 200 && readText(dir / "log").find("Starting time loop") == std::string::npos; ++k)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const std::string pid = std::regex_replace(readText(dir / "pid"), std::regex("\\s+"), "");
+    const int status = runSolver(SPH_SOLVER, dir, dir / "log2");
+    const std::string log2 = readText(dir / "log2");
+    EXPECT_EQ(exitStatus(status), 5) << log2;
+    EXPECT_NE(log2.find("is in use by another sphFoam (PID " + pid + ")"), std::string::npos)
+        << log2;
+    // The first run is unharmed: stopped by SIGTERM, it writes and ends normally.
+    ASSERT_EQ(std::system(("kill -TERM " + pid).c_str()), 0);
+    for (int k = 0; k < 200 && readText(dir / "log").find("\nEnd\n") == std::string::npos; ++k)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    EXPECT_NE(readText(dir / "log").find("SIGTERM received, time directory written"),
+              std::string::npos)
+        << readText(dir / "log");
+    fs::remove_all(dir);
+}
+
+TEST(DataSafety, ALockFileThatCannotBeMadeStopsBeforeTheRun) {
+    // As root too (CI): a directory where the lock file belongs cannot be opened as a file.
+    const fs::path dir = damBreakCase("lockdir", "0.02", "0.01");
+    fs::create_directory(dir / ".sphFoam.lock");
+    const int status = runSolver(SPH_SOLVER, dir, dir / "log");
+    const std::string log = readText(dir / "log");
+    EXPECT_EQ(exitStatus(status), 4) << log;
+    EXPECT_NE(log.find(".sphFoam.lock: Is a directory"), std::string::npos) << log;
+    EXPECT_EQ(log.find("Starting time loop"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(dir / "0" / "water.vtp")) << "nothing written";
+    fs::remove_all(dir);
+}
+
+TEST(DataSafety, ACaseDirectoryThatCannotBeWrittenStopsBeforeTheRun) {
+    if (::geteuid() == 0) GTEST_SKIP() << "root writes into a read-only directory";
+    const fs::path dir = damBreakCase("readonly", "0.02", "0.01");
+    fs::permissions(dir, fs::perms::owner_write | fs::perms::group_write | fs::perms::others_write,
+                    fs::perm_options::remove);
+    const int status = runSolver(SPH_SOLVER, dir, fs::temp_directory_path() / "sphFoam-ro-log");
+    const std::string log = readText(fs::temp_directory_path() / "sphFoam-ro-log");
+    fs::permissions(dir, fs::perms::owner_write, fs::perm_options::add);
+    EXPECT_EQ(exitStatus(status), 4) << log;
+    EXPECT_NE(log.find(".sphFoam.lock: Permission denied"), std::string::npos) << log;
+    EXPECT_EQ(log.find("Starting time loop"), std::string::npos) << log;
+    fs::remove_all(dir);
+}
+
+TEST(DataSafety, DryRunEstimatesMemoryAndWallTime) {
+    const fs::path dir = damBreakCase("dry", "1", "0.05");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log", " -dry-run"), 0);
+    const std::string log = readText(dir / "log");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(log, m, std::regex(R"(estimated memory: ([0-9.]+) MiB)"))) << log;
+    // 5243 particles at the estimate's 500-odd bytes each (Wendland C2 at 4 dp: 50 neighbours).
+    EXPECT_GT(std::stod(m[1]), 1.0);
+    EXPECT_LT(std::stod(m[1]), 10.0);
+    EXPECT_NE(log.find("MiB available)"), std::string::npos) << log;
+    EXPECT_TRUE(std::regex_search(log, std::regex(R"(estimated wall time: [0-9.e+]+ s on)")))
+        << log;
+    EXPECT_FALSE(fs::exists(dir / "0" / "water.vtp")) << "-dry-run writes nothing";
+    fs::remove_all(dir);
+}
+
+TEST(DataSafety, ACaseLargerThanTheMemoryIsRefusedWithTheEstimate) {
+    // 10^8 particles (a spacing typo) under a 4 GiB address-space limit: refused by the reader,
+    // before anything is allocated, with the estimate and the limit.
+    const fs::path dir = damBreakCase("memory", "1", "0.05");
+    replaceInFile(dir / "constant/particleProperties.yaml", "spacing: 0.00365",
+                  "spacing: 0.000018");
+    const std::string cmd = "bash -c 'ulimit -v 4194304; exec " SPH_SOLVER " -case " +
+                            dir.string() + "' > " + (dir / "log").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    const std::string log = readText(dir / "log");
+    EXPECT_EQ(exitStatus(status), 1) << log;
+    EXPECT_NE(log.find("more than the case may hold"), std::string::npos) << log;
+    EXPECT_NE(log.find("the limit: the memory available"), std::string::npos) << log;
+    EXPECT_NE(log.find("bytes a particle"), std::string::npos) << log;
+    fs::remove_all(dir);
+}
