@@ -16,26 +16,26 @@ double estimatedBytesPerParticle(int dim, double supportRatio) {
     return fields + scratch + cells + 1.5 * 4.0 * neighbours;
 }
 
-std::optional<double> availableMemory() {
-    std::optional<double> available;
-    std::ifstream meminfo("/proc/meminfo");
-    for (std::string key; meminfo >> key;) {
+namespace {
+/// A "Key: value kB" line of a /proc file, in bytes; nullopt when the file has no such key.
+std::optional<double> procBytes(const char* file, const std::string& key) {
+    std::ifstream in(file);
+    for (std::string k; in >> k;) {
         double kB = 0.0;
-        meminfo >> kB;
-        if (key == "MemAvailable:") available = kB * 1024.0;
-        meminfo.ignore(256, '\n');
+        in >> kB;
+        if (k == key) return kB * 1024.0;
+        in.ignore(256, '\n');
     }
+    return std::nullopt;
+}
+} // namespace
+
+std::optional<double> availableMemory() {
+    std::optional<double> available = procBytes("/proc/meminfo", "MemAvailable:");
     rlimit limit{};
     if (::getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
         // Less what the process has mapped already (its libraries, VTK's among them).
-        double mapped = 0.0;
-        std::ifstream status("/proc/self/status");
-        for (std::string key; status >> key;) {
-            double kB = 0.0;
-            status >> kB;
-            if (key == "VmSize:") mapped = kB * 1024.0;
-            status.ignore(256, '\n');
-        }
+        const double mapped = procBytes("/proc/self/status", "VmSize:").value_or(0.0);
         const double cap = std::max(0.0, static_cast<double>(limit.rlim_cur) - mapped);
         available = available ? std::min(*available, cap) : cap;
     }
