@@ -1,5 +1,6 @@
 // sphFoam: weakly compressible SPH with ghost-particle walls, run on an OpenFOAM-style case.
-//   sphFoam [-case DIR] [-dry-run] [-help]
+//   sphFoam [-case DIR] [-dry-run | -postProcess [-time RANGE | -latestTime] | -listTimes]
+//           [-noFunctionObjects] [-version] [-help]
 
 #include "case/CaseConfig.hpp"
 #include "core/Error.hpp"
@@ -10,6 +11,7 @@
 #include "simulation/TimeLoop.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <new>
@@ -23,9 +25,17 @@ void printUsage(std::ostream& out) {
            "Reads the case in the current directory (system/, constant/, 0/) and writes a\n"
            "time directory per output time and <case>.pvd for ParaView.\n\n"
            "Options:\n"
-           "  -case <dir>  Case directory (default: the current directory)\n"
-           "  -dry-run     Read and check the case, print what the run would be, write nothing\n"
-           "  -help        Print this usage and exit\n\n"
+           "  -case <dir>          Case directory (default: the current directory)\n"
+           "  -dry-run             Read and check the case, print what the run would be (steps,\n"
+           "                       memory, wall time), write nothing\n"
+           "  -postProcess         Run the function objects over the written time directories,\n"
+           "                       without solving (output in postProcessing/ as during a run)\n"
+           "  -time <range>        With -postProcess: the times to process, t, a:b, a: or :b\n"
+           "  -latestTime          With -postProcess: the latest time only\n"
+           "  -listTimes           Print the complete time directories, one a line, and exit\n"
+           "  -noFunctionObjects   Run without the function objects of controlDict.yaml\n"
+           "  -version             Print the version and exit\n"
+           "  -help                Print this usage and exit\n\n"
            "Threads: set OMP_NUM_THREADS (default: every core).\n"
            "Case format: docs/caseFormat.md\n";
 }
@@ -67,22 +77,61 @@ void printDryRun(const sph::Simulation& sim, std::ostream& out) {
 
 } // namespace
 
+/// -time's range: "t" (that time), "a:b", "a:" (from a), ":b" (up to b); false when it is not.
+bool parseTimeRange(const std::string& text, sph::TimeSelection& out) {
+    auto number = [](const std::string& s, double& v) {
+        char* end = nullptr;
+        v = std::strtod(s.c_str(), &end);
+        return !s.empty() && *end == '\0' && std::isfinite(v);
+    };
+    const std::size_t colon = text.find(':');
+    if (colon == std::string::npos) {
+        double t = 0.0;
+        if (!number(text, t)) return false;
+        out.from = t - 1e-12 * std::max(1.0, std::abs(t));
+        out.to = t + 1e-12 * std::max(1.0, std::abs(t));
+        return true;
+    }
+    const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
+    return (a.empty() || number(a, out.from)) && (b.empty() || number(b, out.to)) &&
+           !(a.empty() && b.empty());
+}
+
 int main(int argc, char** argv) {
     std::filesystem::path caseDir = ".";
-    bool dryRun = false;
+    bool dryRun = false, postProcess = false, listTimes = false, noFunctionObjects = false;
+    sph::TimeSelection selection;
+    bool selected = false;
+    auto fatal = [](const std::string& what) {
+        std::cerr << "--> FOAM FATAL ERROR: " << what << "\n";
+        return 1;
+    };
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "-help" || a == "--help" || a == "-h") {
             printUsage(std::cout);
             return 0;
+        } else if (a == "-version") {
+            std::cout << "sphFoam " << SPH_VERSION << "\n";
+            return 0;
         } else if (a == "-case") {
-            if (i + 1 >= argc) {
-                std::cerr << "--> FOAM FATAL ERROR: -case needs a directory\n";
-                return 1;
-            }
+            if (i + 1 >= argc) return fatal("-case needs a directory");
             caseDir = argv[++i];
         } else if (a == "-dry-run") {
             dryRun = true;
+        } else if (a == "-postProcess") {
+            postProcess = true;
+        } else if (a == "-latestTime") {
+            selection.latestOnly = selected = true;
+        } else if (a == "-time") {
+            if (i + 1 >= argc || !parseTimeRange(argv[i + 1], selection))
+                return fatal("-time needs a time or a range: 0.5, 0.1:0.3, 0.2: or :0.4");
+            ++i;
+            selected = true;
+        } else if (a == "-listTimes") {
+            listTimes = true;
+        } else if (a == "-noFunctionObjects") {
+            noFunctionObjects = true;
         } else {
             std::cerr << "--> FOAM FATAL ERROR: unknown option '" << a << "'\n\n";
             printUsage(std::cerr);
@@ -90,8 +139,30 @@ int main(int argc, char** argv) {
         }
     }
 
+    if (selected && !postProcess) return fatal("-time and -latestTime go with -postProcess");
+    if (int(dryRun) + int(postProcess) + int(listTimes) > 1)
+        return fatal("give one of -dry-run, -postProcess and -listTimes");
+
     try {
-        const sph::CaseConfig config = sph::readCase(caseDir);
+        // A directory without system/controlDict.yaml is not a case: say so (OpenFOAM's
+        // "cannot find file system/controlDict"), not which of its files is missing.
+        std::error_code ec;
+        if (std::filesystem::is_directory(caseDir, ec) &&
+            !std::filesystem::exists(caseDir / "system" / "controlDict.yaml", ec))
+            throw sph::InputError(
+                std::filesystem::absolute(caseDir).lexically_normal().string(), 0, "",
+                "not a case directory: there is no system/controlDict.yaml (run sphFoam in a "
+                "case, or name one with -case; tutorials/ holds some)");
+        sph::CaseConfig config = sph::readCase(caseDir);
+        if (noFunctionObjects) config.control.functions.clear();
+        if (postProcess) config.control.startFrom = sph::StartFrom::startTime; // no restart
+        if (listTimes) {
+            std::vector<std::string> names;
+            for (const auto& s : config.sets) names.push_back(s.name);
+            for (const auto& [t, name] : sph::listTimeDirectories(caseDir, names))
+                std::cout << name << "\n";
+            return 0;
+        }
         std::cout << std::unitbuf; // every line reaches log.sphFoam at once: tail -f follows it
         sph::printBanner(std::cout, argv[0], caseDir);
         for (const std::string& w : config.warnings) std::cout << "--> Warning: " << w << "\n";
@@ -100,7 +171,13 @@ int main(int argc, char** argv) {
             printDryRun(sim, std::cout);
             return 0;
         }
-        const sph::CaseLock lock(caseDir);  // one run per case, and a writable case directory
+        const sph::CaseLock lock(caseDir); // one run per case, and a writable case directory
+        if (postProcess) {
+            sph::TimeLoop loop(sim, std::cout);
+            loop.postProcess(selection);
+            std::cout << "End\n";
+            return 0;
+        }
         const sph::StopSignals stopSignals; // SIGINT, SIGTERM: write and stop cleanly
         sph::TimeLoop loop(sim, std::cout);
         const sph::RunSummary summary = loop.run();

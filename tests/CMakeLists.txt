@@ -38,6 +38,7 @@ add_executable(validationTests
   testRecommendedSetup.cpp
   testCouette.cpp
   testDataSafety.cpp
+  testWorkflow.cpp
 )
 target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE

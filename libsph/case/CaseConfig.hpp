@@ -40,6 +40,9 @@ struct ControlDict {
     WriteFormat writeFormat = WriteFormat::binary;
     bool writeCompression = true; ///< zlib inside binary or appended .vtp files
     int timePrecision = 6;
+    /// Keep only the last purgeWrite time directories this run writes (0: keep all); the start
+    /// time's directory, which holds 0/particles.yaml, is never removed.
+    int purgeWrite = 0;
     /// The run stops (a blow-up) when the fluid's compression max (rho/rho0 - 1) exceeds it.
     double maxDensityError = 0.3;
     std::vector<FunctionObjectConfig> functions; ///< under `functions`, in file order

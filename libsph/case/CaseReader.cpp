@@ -164,6 +164,8 @@ ControlDict readControlDict(const fs::path& file, int dimension,
                                 ": writeCompression has no effect with writeFormat ascii (text "
                                 "is never compressed)");
     }
+    c.purgeWrite = d.getInt("purgeWrite", 0);
+    if (c.purgeWrite < 0) d.fail("purgeWrite", "must be 0 (keep every time) or more");
     c.timePrecision = d.getInt("timePrecision", 6);
     if (c.timePrecision < 1 || c.timePrecision > 17)
         d.fail("timePrecision", "must be between 1 and 17 significant digits");

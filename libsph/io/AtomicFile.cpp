@@ -50,6 +50,13 @@ void writeFileAtomically(const std::filesystem::path& file, std::string_view byt
     if (::close(fd) != 0) fail(file, errno);
     if (::rename(tmp.path.c_str(), file.c_str()) != 0) fail(file, errno);
     tmp.keep = true;
+    // The rename itself reaches the disk with its directory (a power cut may otherwise undo
+    // it); not every file system can sync a directory, which costs nothing but durability.
+    const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : ".";
+    if (const int d = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); d >= 0) {
+        ::fsync(d);
+        ::close(d);
+    }
 }
 
 } // namespace sph

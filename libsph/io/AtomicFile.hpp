@@ -1,9 +1,10 @@
 #pragma once
 // Files written whole or not at all. The bytes go to <file>.tmp, which is written in full,
-// flushed to the disk (fsync) and only then renamed over <file>: a full disk, a file-size limit
-// or a kill at any moment leaves either the old file or the new one, never a part of either.
-// Every system call is checked; a failure removes the temporary file and throws WriteError
-// naming the file and the system's reason ("No space left on device").
+// flushed to the disk (fsync) and only then renamed over <file>, its directory synced after: a
+// full disk, a file-size limit or a kill at any moment leaves either the old file or the new
+// one, never a part of either. Every system call is checked; a failure removes the temporary
+// file and throws WriteError naming the file and the system's reason ("No space left on
+// device").
 
 #include <filesystem>
 #include <string_view>

@@ -52,6 +52,11 @@ void SeriesFile::reset(std::vector<std::pair<double, std::string>> times) {
     rewrite();
 }
 
+void SeriesFile::remove(const std::string& timeName) {
+    std::erase_if(times_, [&](const auto& t) { return t.second == timeName; });
+    rewrite();
+}
+
 void SeriesFile::rewrite() const {
     std::string out = "<?xml version=\"1.0\"?>\n"
                       "<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"

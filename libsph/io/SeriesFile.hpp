@@ -18,6 +18,8 @@ public:
     void add(double time, const std::string& timeName);
     /// List exactly these (time, time name) entries, written once: what a restart found on disk.
     void reset(std::vector<std::pair<double, std::string>> times);
+    /// Drop the entry of this time name (purgeWrite) and rewrite the file.
+    void remove(const std::string& timeName);
 
     const std::filesystem::path& path() const { return file_; }
 

@@ -134,32 +134,15 @@ void TimeLoop::restoreLatestTime() {
     for (const std::string& why : skipped)
         log_ << "--> startFrom latestTime: skipping time directory " << why << "\n";
     for (auto it = times.rbegin(); it != times.rend(); ++it) {
-        const auto& [time, name] = *it;
-        double exactTime = time;
-        double previousDeltaT = control_.deltaT;
-        std::vector<ParticleSet> restored;
+        const std::string& name = it->second;
+        double exactTime = 0.0;
         try {
-            for (const ParticleSet& s : sim_.sets()) {
-                const fs::path file = caseDir_ / name / (s.name() + ".vtp");
-                const VtpParticles in = readVtp(file);
-                if (in.deltaT > 0.0) previousDeltaT = in.deltaT;
-                if (in.hasTime) exactTime = in.time; // the directory's name is rounded
-                if (in.velocity.size() != in.points.size() ||
-                    in.density.size() != in.points.size() || in.mass.size() != in.points.size() ||
-                    in.id.size() != in.points.size())
-                    throw InputError(file.string(), 0, "",
-                                     "the file lacks velocity, density, mass or id");
-                ParticleSet& r = restored.emplace_back(s.name(), s.kind());
-                r.reserve(in.points.size());
-                for (std::size_t i = 0; i < in.points.size(); ++i)
-                    r.add(in.points[i], in.velocity[i], in.mass[i], in.density[i], in.id[i]);
-            }
+            exactTime = restoreTimeDirectory(name, it->first);
         } catch (const InputError& e) {
             log_ << "--> startFrom latestTime: skipping time directory " << name << ": " << e.what()
                  << "\n";
             continue;
         }
-        sim_.restart(std::move(restored), exactTime, previousDeltaT);
         startTime_ = exactTime;
         restarted_ = true;
         restartName_ = name;
@@ -168,6 +151,59 @@ void TimeLoop::restoreLatestTime() {
     }
     log_ << "--> startFrom latestTime: no complete time directory written yet, starting from "
          << startTime_ << "\n";
+}
+
+double TimeLoop::restoreTimeDirectory(const std::string& name, double nameTime) {
+    double exactTime = nameTime;
+    double previousDeltaT = control_.deltaT;
+    std::vector<ParticleSet> restored;
+    for (const ParticleSet& s : sim_.sets()) {
+        const fs::path file = caseDir_ / name / (s.name() + ".vtp");
+        const VtpParticles in = readVtp(file);
+        if (in.deltaT > 0.0) previousDeltaT = in.deltaT;
+        if (in.hasTime) exactTime = in.time; // the directory's name is rounded
+        if (in.velocity.size() != in.points.size() || in.density.size() != in.points.size() ||
+            in.mass.size() != in.points.size() || in.id.size() != in.points.size())
+            throw InputError(file.string(), 0, "", "the file lacks velocity, density, mass or id");
+        ParticleSet& r = restored.emplace_back(s.name(), s.kind());
+        r.reserve(in.points.size());
+        for (std::size_t i = 0; i < in.points.size(); ++i)
+            r.add(in.points[i], in.velocity[i], in.mass[i], in.density[i], in.id[i]);
+    }
+    sim_.restart(std::move(restored), exactTime, previousDeltaT);
+    return exactTime;
+}
+
+std::size_t TimeLoop::postProcess(const TimeSelection& selection) {
+    std::vector<std::string> skipped;
+    auto times = listTimeDirectories(caseDir_, setNames(sim_), &skipped);
+    for (const std::string& why : skipped)
+        log_ << "--> -postProcess: skipping time directory " << why << "\n";
+    const std::string latest = times.empty() ? "" : times.back().second;
+    std::erase_if(times, [&](const auto& t) {
+        return (selection.latestOnly && t.second != latest) || t.first < selection.from ||
+               t.first > selection.to;
+    });
+    if (times.empty()) {
+        log_ << "--> -postProcess: no time directory selected\n";
+        return 0;
+    }
+    // Each function object samples once at every selected time, into
+    // postProcessing/<name>/<first selected time>/ as during a run from that time.
+    functions_.clear();
+    for (const FunctionObjectConfig& c : control_.functions)
+        functions_.push_back(makeFunctionObject(
+            c, caseDir_ / "postProcessing" / c.name / times.front().second, log_));
+    for (const auto& [nameTime, name] : times) {
+        const double time = restoreTimeDirectory(name, nameTime);
+        log_ << "Time = " << name << "\n";
+        for (auto& f : functions_) {
+            f->sample(time, sim_.fieldView());
+            f->flush();
+        }
+    }
+    log_ << "\n" << times.size() << " time directories post-processed\n";
+    return times.size();
 }
 
 void TimeLoop::write(double time) {
@@ -180,6 +216,23 @@ void TimeLoop::write(double time) {
         writeVtp(s, dir / (s.name() + ".vtp"), time,
                  {control_.writeFormat, control_.writeCompression}, sim_.previousDeltaT());
     series_.add(time, name);
+    if (control_.purgeWrite > 0 && time > startTime_) purgeOldWrites(name);
+}
+
+void TimeLoop::purgeOldWrites(const std::string& written) {
+    // First out of the series, then off the disk: the series never lists a removed time. Only
+    // the .vtp files this run wrote go, and the directory when nothing else is left in it.
+    std::erase(purgeQueue_, written);
+    purgeQueue_.push_back(written);
+    while (purgeQueue_.size() > static_cast<std::size_t>(control_.purgeWrite)) {
+        const std::string old = purgeQueue_.front();
+        purgeQueue_.erase(purgeQueue_.begin());
+        series_.remove(old);
+        std::error_code ec;
+        for (const ParticleSet& s : sim_.sets())
+            fs::remove(caseDir_ / old / (s.name() + ".vtp"), ec);
+        if (fs::is_empty(caseDir_ / old, ec)) fs::remove(caseDir_ / old, ec);
+    }
 }
 
 void TimeLoop::createFunctionObjects() {

@@ -7,6 +7,7 @@
 #include "simulation/Simulation.hpp"
 
 #include <filesystem>
+#include <limits>
 #include <ostream>
 #include <vector>
 
@@ -31,6 +32,13 @@ listTimeDirectories(const std::filesystem::path& caseDir, const std::vector<std:
 /// <time>/<set>.vtp.tmp); returns how many.
 std::size_t removeStaleTemporaryFiles(const std::filesystem::path& caseDir);
 
+/// Which written times -postProcess runs over: [from, to], or the latest only.
+struct TimeSelection {
+    double from = -std::numeric_limits<double>::infinity();
+    double to = std::numeric_limits<double>::infinity();
+    bool latestOnly = false;
+};
+
 class TimeLoop {
 public:
     TimeLoop(Simulation& sim, std::ostream& log);
@@ -41,9 +49,18 @@ public:
 
     const std::filesystem::path& seriesPath() const { return series_.path(); }
 
+    /// sphFoam -postProcess: the function objects run over the selected written time
+    /// directories, no step taken; returns how many times were processed.
+    std::size_t postProcess(const TimeSelection& selection);
+
 private:
     void restoreLatestTime();
+    /// Read the time directory `name` back into the simulation; returns its exact time.
+    /// Throws InputError when a file is missing, broken or lacks a field.
+    double restoreTimeDirectory(const std::string& name, double nameTime);
     void write(double time);
+    /// purgeWrite: keep the last purgeWrite time directories this run wrote.
+    void purgeOldWrites(const std::string& written);
 
     /// runTimeModifiable: re-read stopAt and endTime when controlDict.yaml has changed.
     void rereadControlDict();
@@ -58,7 +75,8 @@ private:
     SeriesFile series_;
     double startTime_;
     bool restarted_ = false;
-    std::string restartName_; // the time directory a restart read
+    std::string restartName_;             // the time directory a restart read
+    std::vector<std::string> purgeQueue_; // this run's writes, oldest first (purgeWrite)
     double nextWriteTime_ = 0.0;
     std::size_t stepsSinceWrite_ = 0;
     std::vector<std::unique_ptr<FunctionObject>> functions_;

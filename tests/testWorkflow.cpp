@@ -1,0 +1,127 @@
+// The OpenFOAM workflow around a run, end to end on copies of the damBreak tutorial: purgeWrite,
+// sphFoam -postProcess (the function objects over written times, as during the run),
+// -listTimes, -noFunctionObjects, -version, and a directory that is not a case.
+
+#include "CaseFixture.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <gtest/gtest.h>
+#include <regex>
+#include <set>
+#include <string>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+using sph::test::copyCaseForThisTest;
+using sph::test::readText;
+using sph::test::replaceInFile;
+using sph::test::runSolver;
+
+namespace {
+
+/// The damBreak tutorial to 0.05 s, written every 0.01 s.
+fs::path shortDamBreak(const std::string& tag) {
+    const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/tutorials/damBreak", tag);
+    replaceInFile(dir / "system/controlDict.yaml", "endTime: [0-9.eE+-]+", "endTime: 0.05");
+    replaceInFile(dir / "system/controlDict.yaml", "\nwriteInterval: [0-9.eE+-]+",
+                  "\nwriteInterval: 0.01");
+    return dir;
+}
+
+std::set<std::string> lines(const std::string& text) {
+    std::set<std::string> out;
+    std::istringstream in(text);
+    for (std::string l; std::getline(in, l);) out.insert(l);
+    return out;
+}
+
+/// Every file under `dir`, relative to it.
+std::set<std::string> filesUnder(const fs::path& dir) {
+    std::set<std::string> out;
+    for (const auto& e : fs::recursive_directory_iterator(dir))
+        if (e.is_regular_file()) out.insert(fs::relative(e.path(), dir).string());
+    return out;
+}
+
+} // namespace
+
+TEST(Workflow, PostProcessWritesWhatTheRunWrote) {
+    // Every function object sampling at the writes (writeControl writeTime): the run's
+    // postProcessing/ and that of -postProcess over its time directories hold the same bytes.
+    const fs::path dir = shortDamBreak("post");
+    replaceInFile(dir / "system/controlDict.yaml", "\n    writeControl: [a-zA-Z]+",
+                  "\n    writeControl: writeTime");
+    replaceInFile(dir / "system/controlDict.yaml", "\n    writeInterval: [0-9.eE+-]+", "");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
+    fs::rename(dir / "postProcessing", dir / "duringTheRun");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log.post", " -postProcess"), 0)
+        << readText(dir / "log.post");
+    EXPECT_NE(readText(dir / "log.post").find("6 time directories post-processed"),
+              std::string::npos);
+    const std::set<std::string> files = filesUnder(dir / "duringTheRun");
+    ASSERT_EQ(files, filesUnder(dir / "postProcessing"));
+    ASSERT_EQ(files.size(), 5u); // probes p and U, gauges, surge, integrals
+    for (const std::string& f : files)
+        EXPECT_EQ(readText(dir / "duringTheRun" / f), readText(dir / "postProcessing" / f)) << f;
+
+    // -time and -latestTime select: their rows are the run's rows of those times.
+    fs::remove_all(dir / "postProcessing");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log.time", " -postProcess -time 0.02:0.03"), 0);
+    const std::string run = readText(dir / "duringTheRun/integrals/0/integrals");
+    const std::string some = readText(dir / "postProcessing/integrals/0.02/integrals");
+    int rows = 0;
+    for (const std::string& l : lines(some)) {
+        if (l.empty() || l[0] == '#') continue;
+        EXPECT_NE(run.find(l), std::string::npos) << l;
+        ++rows;
+    }
+    EXPECT_EQ(rows, 2);
+    fs::remove_all(dir / "postProcessing");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log.latest", " -postProcess -latestTime"), 0);
+    EXPECT_TRUE(fs::exists(dir / "postProcessing/integrals/0.05/integrals"));
+    EXPECT_EQ(runSolver(SPH_SOLVER, dir, dir / "log.bad", " -time 0.02"), 256)
+        << "-time without -postProcess";
+    fs::remove_all(dir);
+}
+
+TEST(Workflow, PurgeWriteKeepsTheLastTimesAndTheStart) {
+    const fs::path dir = shortDamBreak("purge");
+    replaceInFile(dir / "system/controlDict.yaml", "timePrecision: 6",
+                  "timePrecision: 6\npurgeWrite: 2");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
+    std::set<std::string> times;
+    for (const auto& e : fs::directory_iterator(dir))
+        if (e.is_directory() &&
+            std::regex_match(e.path().filename().string(), std::regex("[0-9.e+-]+")))
+            times.insert(e.path().filename().string());
+    // The start (which holds 0/particles.yaml) and the last two writes.
+    EXPECT_EQ(times, (std::set<std::string>{"0", "0.04", "0.05"}));
+    EXPECT_TRUE(fs::exists(dir / "0/particles.yaml"));
+    const std::string pvd = readText(dir / (dir.filename().string() + ".pvd"));
+    EXPECT_EQ(pvd.find("\"0.01/"), std::string::npos) << pvd;
+    EXPECT_EQ(pvd.find("\"0.03/"), std::string::npos) << pvd;
+    EXPECT_NE(pvd.find("\"0.05/water.vtp"), std::string::npos) << pvd;
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "list", " -listTimes"), 0);
+    EXPECT_EQ(readText(dir / "list"), "0\n0.04\n0.05\n");
+    fs::remove_all(dir);
+}
+
+TEST(Workflow, NoFunctionObjectsVersionAndNotACase) {
+    const fs::path dir = shortDamBreak("nofo");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log", " -noFunctionObjects"), 0);
+    EXPECT_FALSE(fs::exists(dir / "postProcessing"));
+    EXPECT_TRUE(fs::exists(dir / "0.05/water.vtp"));
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "version", " -version"), 0);
+    EXPECT_TRUE(std::regex_match(readText(dir / "version"),
+                                 std::regex("sphFoam [0-9]+\\.[0-9]+\\.[0-9]+\n")));
+    // A directory that is not a case: one message that says so.
+    const fs::path notACase = dir / "constant";
+    const int status = runSolver(SPH_SOLVER, notACase, dir / "notACase");
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 1);
+    EXPECT_NE(readText(dir / "notACase")
+                  .find("not a case directory: there is no system/controlDict.yaml"),
+              std::string::npos)
+        << readText(dir / "notACase");
+    fs::remove_all(dir);
+}
