@@ -3,6 +3,7 @@ add_library(sph
   core/Dictionary.cpp
   core/TimeName.cpp
   functionObjects/DamBreakFront.cpp
+  functionObjects/Forces.cpp
   functionObjects/FunctionObject.cpp
   functionObjects/Integrals.cpp
   functionObjects/Probes.cpp

@@ -39,6 +39,7 @@ add_executable(validationTests
   testCouette.cpp
   testDataSafety.cpp
   testWorkflow.cpp
+  testForces.cpp
 )
 target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE

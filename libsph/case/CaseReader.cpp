@@ -102,6 +102,12 @@ FunctionObjectConfig readFunctionObject(const std::string& name, Dictionary& d, 
         f.direction = d.getVector("direction", dim, Vec3(1.0, 0.0, 0.0));
         if (!(f.direction.norm() > 0.0)) d.fail("direction", "must not be the zero vector");
         c.settings = f;
+    } else if (type == "forces") {
+        ForcesConfig f;
+        f.patches = d.getWordList("patches");
+        f.CofR = d.getVector("CofR", dim, Vec3::Zero());
+        f.frame = d.getWord("frame", "");
+        c.settings = f;
     } else {
         c.settings = IntegralsConfig{};
     }
@@ -659,24 +665,28 @@ CaseConfig readCase(const fs::path& caseDir, const ReadLimits& limits) {
                              "density: {model: continuity}); density summation makes the density "
                              "from the positions, which start on a uniform lattice");
     addWarnings(c);
-    // A function object's frame must be a wall set.
+    // A function object's frame, and the patches of forces, must be wall sets.
+    std::string walls;
+    for (const ParticleSetSpec& s : c.sets)
+        if (s.kind == ParticleKind::wall) walls += (walls.empty() ? "" : " ") + s.name;
+    const auto requireWall = [&](const FunctionObjectConfig& f, const std::string& key,
+                                 const std::string& name) {
+        for (const ParticleSetSpec& s : c.sets)
+            if (s.kind == ParticleKind::wall && s.name == name) return;
+        throw InputError((caseDir / "system" / "controlDict.yaml").string(), f.line,
+                         "functions." + f.name + "." + key,
+                         "'" + name +
+                             "' is not a wall set of 0/particles.yaml. Wall sets: " + walls);
+    };
     for (const FunctionObjectConfig& f : c.control.functions) {
         std::string frame;
         if (auto* p = std::get_if<ProbesConfig>(&f.settings)) frame = p->frame;
         if (auto* g = std::get_if<SurfaceElevationConfig>(&f.settings)) frame = g->frame;
-        if (frame.empty()) continue;
-        std::string walls;
-        bool found = false;
-        for (const ParticleSetSpec& s : c.sets) {
-            if (s.kind != ParticleKind::wall) continue;
-            walls += (walls.empty() ? "" : " ") + s.name;
-            found = found || s.name == frame;
+        if (auto* F = std::get_if<ForcesConfig>(&f.settings)) {
+            frame = F->frame;
+            for (const std::string& p : F->patches) requireWall(f, "patches", p);
         }
-        if (!found)
-            throw InputError((caseDir / "system" / "controlDict.yaml").string(), f.line,
-                             "functions." + f.name + ".frame",
-                             "'" + frame +
-                                 "' is not a wall set of 0/particles.yaml. Wall sets: " + walls);
+        if (!frame.empty()) requireWall(f, "frame", frame);
     }
     return c;
 }

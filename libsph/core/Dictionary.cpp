@@ -255,6 +255,18 @@ std::vector<std::string> Dictionary::getChoiceList(const std::string& key,
     return out;
 }
 
+std::vector<std::string> Dictionary::getWordList(const std::string& key) {
+    const YAML::Node n = required(key);
+    if (!n.IsSequence() || n.size() == 0) fail(key, "expected a list of words such as [walls]");
+    std::vector<std::string> out;
+    for (const auto& item : n) {
+        if (!item.IsScalar() || item.Scalar().empty())
+            fail(key, "expected a list of words such as [walls]");
+        out.push_back(item.Scalar());
+    }
+    return out;
+}
+
 double Dictionary::requirePositive(const std::string& key, double v) const {
     if (!(v > 0.0)) fail(key, "must be positive, found " + std::to_string(v));
     return v;

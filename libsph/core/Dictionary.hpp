@@ -54,6 +54,9 @@ public:
                                            const std::vector<std::string>& choices,
                                            const std::vector<std::string>& def);
 
+    /// A required, non-empty list of words (such as the names of particle sets).
+    std::vector<std::string> getWordList(const std::string& key);
+
     /// Checks on a value already read (the key is only used for the message).
     double requirePositive(const std::string& key, double value) const;
     double requireNonNegative(const std::string& key, double value) const;

@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 #include "core/Registry.hpp"
 #include "functionObjects/DamBreakFront.hpp"
+#include "functionObjects/Forces.hpp"
 #include "functionObjects/Integrals.hpp"
 #include "functionObjects/Probes.hpp"
 #include "functionObjects/SurfaceElevation.hpp"
@@ -94,13 +95,16 @@ Factory functionObjectRegistry() {
     r.add("integrals", [](const FunctionObjectConfig& c, const fs::path& d, std::ostream& log) {
         return std::unique_ptr<FunctionObject>(std::make_unique<Integrals>(c, d, log));
     });
+    r.add("forces", [](const FunctionObjectConfig& c, const fs::path& d, std::ostream& log) {
+        return std::unique_ptr<FunctionObject>(std::make_unique<Forces>(c, d, log));
+    });
     return r;
 }
 } // namespace
 
 std::string functionObjectType(const FunctionObjectConfig& config) {
     static constexpr const char* names[] = {"probes", "surfaceElevation", "damBreakFront",
-                                            "integrals"};
+                                            "integrals", "forces"};
     return names[config.settings.index()];
 }
 

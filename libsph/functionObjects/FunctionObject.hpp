@@ -4,11 +4,13 @@
 // postProcessing/<name>/<startTime>/<file>: header lines starting with '#', then one row per
 // sample, the time first.
 
+#include "boundary/AdamiWall.hpp"
 #include "functionObjects/FunctionObjectConfig.hpp"
 #include "kernels/Kernels.hpp"
 #include "motion/RigidMotion.hpp"
 #include "neighbors/CellList.hpp"
 #include "particles/ParticleSet.hpp"
+#include "physics/Viscosity.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -32,6 +34,8 @@ struct FieldView {
     std::size_t removedParticles; ///< fluid particles removed so far (left the domain)
     double time;
     const std::vector<const RigidMotion*>& motions; ///< per set; nullptr for a fixed set
+    const ViscosityModel& viscosity;                ///< the momentum equation's viscous term
+    const std::vector<WallCondition>& conditions;   ///< per set (walls only)
 
     /// A point given in the frame of the set named `frame` (moving with its motion), now;
     /// `direction`, when given, is turned with it. An empty or fixed frame changes nothing.

@@ -33,13 +33,22 @@ struct DamBreakFrontConfig {
 /// integrals: total mass, kinetic and potential energy, particle count, particles removed.
 struct IntegralsConfig {};
 
+/// forces: the force and moment the fluid exerts on wall sets (OpenFOAM's `patches`), the
+/// pressure and viscous parts apart, the moment about CofR (in the frame of `frame`, if any).
+struct ForcesConfig {
+    std::vector<std::string> patches;
+    Vec3 CofR = Vec3::Zero();
+    std::string frame;
+};
+
 struct FunctionObjectConfig {
     enum class Control { timeStep, runTime, writeTime };
     std::string name;
     int line = 0; ///< where it is declared in controlDict.yaml, for later checks
     Control writeControl = Control::timeStep;
     double writeInterval = 1.0; ///< steps (timeStep) or seconds (runTime)
-    std::variant<ProbesConfig, SurfaceElevationConfig, DamBreakFrontConfig, IntegralsConfig>
+    std::variant<ProbesConfig, SurfaceElevationConfig, DamBreakFrontConfig, IntegralsConfig,
+                 ForcesConfig>
         settings;
 };
 

@@ -393,9 +393,17 @@ double Simulation::meanNeighbourCount() const {
 }
 
 FieldView Simulation::fieldView() const {
-    return FieldView{
-        sets_,    cells_, kernel_,     h_, config_.particles.spacing, config_.physics.g,
-        removed_, time_,  motionOfSet_};
+    return FieldView{sets_,
+                     cells_,
+                     kernel_,
+                     h_,
+                     config_.particles.spacing,
+                     config_.physics.g,
+                     removed_,
+                     time_,
+                     motionOfSet_,
+                     viscosity_,
+                     conditions_};
 }
 
 FluidStatistics Simulation::statistics() const {

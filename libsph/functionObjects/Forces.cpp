@@ -1,0 +1,96 @@
+#include "functionObjects/Forces.hpp"
+
+#include "physics/SphTerms.hpp"
+
+#include <Eigen/Geometry> // cross
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
+namespace sph {
+
+namespace {
+const char* const columns = "Time  total_x total_y total_z  pressure_x pressure_y pressure_z  "
+                            "viscous_x viscous_y viscous_z";
+
+void writeRow(std::ofstream& out, double time, const Vec3& pressure, const Vec3& viscous) {
+    out << std::setw(16) << time;
+    for (const Vec3& v : {Vec3(pressure + viscous), pressure, viscous})
+        out << "  " << std::setw(14) << v.x() << " " << std::setw(14) << v.y() << " "
+            << std::setw(14) << v.z();
+    out << "\n";
+}
+} // namespace
+
+Forces::Forces(const FunctionObjectConfig& config, const std::filesystem::path& dir,
+               std::ostream& log)
+    : FunctionObject(config, dir, log), forces_(std::get<ForcesConfig>(config.settings)) {
+    std::string patches;
+    for (const std::string& p : forces_.patches) patches += (patches.empty() ? "" : " ") + p;
+    force_ = &open("force.dat",
+                   {"Force [N] (2D: N per m of depth) on the wall sets: " + patches, columns});
+    std::ostringstream c;
+    c << "Moment [N m] about CofR (" << forces_.CofR.x() << " " << forces_.CofR.y() << " "
+      << forces_.CofR.z() << ")"
+      << (forces_.frame.empty() ? "" : " in the frame of " + forces_.frame);
+    moment_ = &open("moment.dat", {c.str(), columns});
+}
+
+Forces::Result Forces::measure(const FieldView& f, const std::vector<std::string>& patches,
+                               const Vec3& CofR) {
+    Result r;
+    const double h = f.supportRadius;
+    for (std::size_t w = 0; w < f.sets.size(); ++w) {
+        const ParticleSet& wall = f.sets[w];
+        if (!wall.isWall() ||
+            std::find(patches.begin(), patches.end(), wall.name()) == patches.end())
+            continue;
+        const bool viscous = f.conditions[w] == WallCondition::noSlip;
+        for (std::size_t s = 0; s < f.sets.size(); ++s) {
+            const ParticleSet& fluid = f.sets[s];
+            if (fluid.isWall() || fluid.empty()) continue;
+            for (std::size_t k = 0; k < wall.size(); ++k) {
+                const Vec3 xw = wall.position(k);
+                const double pOverRho2W = wall.p[k] / (wall.rho[k] * wall.rho[k]);
+                const Vec3 uw(wall.gx[k], wall.gy[k], wall.gz[k]);
+                Vec3 pressure = Vec3::Zero(), friction = Vec3::Zero();
+                // d = x_w - x_f = -x_fw
+                f.cells[s].forEachNear(
+                    fluid, xw, h,
+                    [&](std::uint32_t j, double dx, double dy, double dz, double dist) {
+                        const Vec3 xfw(-dx, -dy, -dz);
+                        const double F =
+                            std::visit([&](const auto& W) { return W.F(dist); }, f.kernel);
+                        const double mf = fluid.mass[j], rhoF = fluid.rho[j];
+                        // the wall's share of a_f, times m_f: the pair force on f
+                        pressure +=
+                            mf *
+                            pressureTerm(wall.gm[k], fluid.p[j] / (rhoF * rhoF), pOverRho2W, F) *
+                            xfw;
+                        if (viscous) {
+                            const Vec3 vfw = fluid.velocity(j) - uw;
+                            const ViscousPair v = f.viscosity.pair(vfw.dot(xfw), xfw.squaredNorm(),
+                                                                   rhoF, wall.rho[k]);
+                            friction += mf * (viscousTerm(wall.gm[k], v.alongX, F) * xfw +
+                                              viscousTerm(wall.gm[k], v.alongV, F) * vfw);
+                        }
+                    });
+                // The wall takes the opposite of what it gives the fluid.
+                r.pressure -= pressure;
+                r.viscous -= friction;
+                r.pressureMoment -= (xw - CofR).cross(pressure);
+                r.viscousMoment -= (xw - CofR).cross(friction);
+            }
+        }
+    }
+    return r;
+}
+
+void Forces::sample(double time, const FieldView& f) {
+    const Result r = measure(f, forces_.patches, f.inFrame(forces_.frame, forces_.CofR));
+    writeRow(*force_, time, r.pressure, r.viscous);
+    writeRow(*moment_, time, r.pressureMoment, r.viscousMoment);
+}
+
+} // namespace sph

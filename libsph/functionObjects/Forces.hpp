@@ -1,0 +1,34 @@
+#pragma once
+// forces: the force and moment the fluid exerts on wall sets, as OpenFOAM's forces function
+// object writes them (postProcessing/<name>/<startTime>/force.dat and moment.dat: the time,
+// then total, pressure and viscous (x y z)). With Adami walls the fluid's momentum equation
+// has, for fluid particle f and wall particle w (ghost mass m_w = rho_w V_w, ghost velocity
+// u_w), the pair force
+//   F_fw = -m_f m_w (p_f/rho_f^2 + p_w/rho_w^2) grad_f W_fw + m_f m_w F_fw (X x_fw + V v_fw)
+// (the viscous part the model's, none on a slip wall); the wall takes -F_fw, and the moment
+// (x_w - CofR) x (-F_fw).
+
+#include "functionObjects/FunctionObject.hpp"
+
+namespace sph {
+
+class Forces : public FunctionObject {
+public:
+    Forces(const FunctionObjectConfig& config, const std::filesystem::path& dir, std::ostream& log);
+    void sample(double time, const FieldView& fields) override;
+
+    struct Result {
+        Vec3 pressure = Vec3::Zero(), viscous = Vec3::Zero();
+        Vec3 pressureMoment = Vec3::Zero(), viscousMoment = Vec3::Zero();
+    };
+    /// The force and moment on the sets named in `patches` about `CofR`.
+    static Result measure(const FieldView& f, const std::vector<std::string>& patches,
+                          const Vec3& CofR);
+
+private:
+    ForcesConfig forces_;
+    std::ofstream* force_ = nullptr;
+    std::ofstream* moment_ = nullptr;
+};
+
+} // namespace sph
