@@ -120,7 +120,8 @@ const std::string longSetName = std::string(65, 'w') + ":\n  type: fluid"; // 64
 INSTANTIATE_TEST_SUITE_P(
     Cases, BadInputs,
     ::testing::Values(
-        BadInput{"missingControlDict", control, "", "", "controlDict.yaml: file not found"},
+        BadInput{"missingControlDict", control, "", "",
+                 "not a case directory: there is no system/controlDict.yaml"},
         BadInput{"missingParticles", sets, "", "", "particles.yaml: file not found"},
         BadInput{"emptyFile", schemes, "[^]*", "", "sphSchemes.yaml: the file is empty"},
         BadInput{"brokenYaml", control, "endTime: 1", "endTime: [1, 2", "YAML syntax error"},
@@ -177,7 +178,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "'functions.wallPressure.probeLocations[0]'"},
         BadInput{"duplicateKey", control, "endTime: 1", "endTime: 1\nendTime: 2", "duplicate key"},
         BadInput{"secondYamlDocument", control, "endTime: 1", "endTime: 1\n---\nendTime: 2",
-                 "controlDict.yaml:7: a second YAML document (after '---')"},
+                 "controlDict.yaml:6: a second YAML document ('---')"},
         BadInput{"yamlMergeKey", physics,
                  "equationOfState:", "base: &b {c0: 25}\nequationOfState:\n  <<: *b\n ",
                  "'equationOfState.<<': YAML merge keys"},

@@ -463,6 +463,27 @@ TEST(CaseReading, WallMotionReadsEveryComponentAndTheRamp) {
     EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD()), "particles.yaml", 9,
                        "tank.motion.rampTime", "must not be negative");
 
+    // OpenFOAM's SDA, with its keys; it rolls about its CofG and stands alone.
+    withMotion("    SDA: {CofG: [0.5, 0.3], lamda: 50, rollAmax: 0.22654, rollAmin: 0.10472,\n"
+               "          heaveA: 3.79, swayA: 2.34, Q: 2, Tp: 13.93, Tpn: 11.93, dTi: 0.059,\n"
+               "          dTp: -0.001}\n"
+               "    rampTime: 1\n");
+    const auto sda = readParticleSets(c.path("0/particles.yaml"), twoD());
+    ASSERT_TRUE(sda[1].motion && sda[1].motion->sda);
+    EXPECT_EQ(sda[1].motion->origin, Vec3(0.5, 0.3, 0.0));
+    EXPECT_EQ(sda[1].motion->axis, Vec3(0.0, 0.0, 1.0));
+    EXPECT_DOUBLE_EQ(sda[1].motion->sda->Tp, 13.93); // scaled by RigidMotion, not here
+    EXPECT_DOUBLE_EQ(sda[1].motion->sda->dTp, -0.001);
+    withMotion("    SDA: {CofG: [0.5, 0.3], rollAmax: 0.2, rollAmin: 0.1, heaveA: 1, swayA: 1,\n"
+               "          Q: 2, Tp: 13, Tpn: 12, dTi: 0.06, dTp: 0}\n"
+               "    rotation: {amplitude: 3, omega: 4.7638}\n");
+    EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD()), "particles.yaml", 8,
+                       "tank.motion.SDA", "an SDA motion stands alone");
+    withMotion("    SDA: {CofG: [0.5, 0.3], rollAmax: 0.2, rollAmin: 0.1, heaveA: 1, swayA: 1,\n"
+               "          Q: 2, Tp: 13, Tpn: 12, dTi: 0.06, dTp: 0, lamda: 0.5}\n");
+    EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD()), "particles.yaml", 9,
+                       "tank.motion.SDA.lamda", "must be at least 1");
+
     // A table read as a cubic spline; interpolation without a table is an error.
     c.write("constant/motion.csv", "t,dx,dy,angle\n0,0,0,0\n1,0.01,0,1\n2,0,0,0\n");
     withMotion("    table: constant/motion.csv\n"

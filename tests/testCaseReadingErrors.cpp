@@ -49,6 +49,18 @@ TEST(CaseReading, EmptyFile) {
                        "the file is empty");
 }
 
+TEST(CaseReading, SecondDocumentAndUnreadableStart) {
+    // Found by bin/fuzzCheck: a line starting with ',' after the comments made yaml-cpp's
+    // LoadAll (then used to find a second document) loop forever; LoadFile reads no mapping.
+    TempCase c("cr");
+    c.write("system/controlDict.yaml", "# a comment\n,#T1 = 2 pi / w1\napplication: sphFoam\n");
+    EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml"), 2), "controlDict.yaml", 0,
+                       "", "holds no 'key: value' lines that YAML reads");
+    c.write("system/controlDict.yaml", "---\nendTime: 1\n--- # two\nendTime: 2\n");
+    EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml"), 2), "controlDict.yaml", 3,
+                       "", "a second YAML document");
+}
+
 TEST(CaseReading, BrokenYamlSyntax) {
     TempCase c("cr");
     c.write("system/controlDict.yaml", "endTime: 1\n"
@@ -575,7 +587,7 @@ TEST(CaseReading, FunctionObjectErrors) {
     c.write("system/controlDict.yaml", head + "    type: probe\n    probeLocations: [[0, 0]]\n");
     EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml"), 2), "controlDict.yaml", 6,
                        "functions.wall.type", "did you mean 'probes'?",
-                       "damBreakFront integrals probes surfaceElevation");
+                       "damBreakFront forces integrals probes surfaceElevation");
 
     c.write("system/controlDict.yaml",
             head + "    type: probes\n    probeLocations: [[0, 0], [1, 2, 3]]\n");

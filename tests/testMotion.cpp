@@ -46,6 +46,74 @@ TEST(RigidMotion, VelocityAndAccelerationAreDerivativesOfPosition) {
     }
 }
 
+namespace {
+/// OpenFOAM's sloshingTank2D motion (constant/dynamicMeshDict: SDA at the ship's scale,
+/// lamda 50), in sphFoam's 2D axes: roll about z, sway along x, heave along y.
+RigidMotionConfig sloshingTank2D() {
+    RigidMotionConfig c;
+    c.origin = Vec3(0.0, 0.0, 0.0);
+    SdaMotion m;
+    m.lamda = 50;
+    m.rollAmax = 0.22654;
+    m.rollAmin = 0.10472;
+    m.heaveA = 3.79;
+    m.swayA = 2.34;
+    m.Q = 2;
+    m.Tp = 13.93;
+    m.Tpn = 11.93;
+    m.dTi = 0.059;
+    m.dTp = -0.001;
+    c.sda = m;
+    return c;
+}
+} // namespace
+
+TEST(RigidMotion, SdaIsOpenFoamsShipMotion) {
+    // OpenFOAM's solidBodyMotionFunctions::SDA written out (lamda scaling, the drifting period,
+    // its phases), against sphFoam's pose of the same coefficients.
+    const RigidMotion motion(sloshingTank2D());
+    const double lamda = 50, s = std::sqrt(lamda), pi = std::numbers::pi;
+    const double Tp = 13.93 / s, Tpn = 11.93 / s, dTi = 0.059 / s, dTp = -0.001 / s;
+    const double heaveA = 3.79 / lamda, swayA = 2.34 / lamda, Q = 2;
+    for (double t : {0.0, 0.013, 0.7, 2.9, 5.5, 11.0, 23.4, 40.0}) {
+        const double Tpi = Tp + dTp * (t / dTi), wr = 2 * pi / Tpi, r = dTp / dTi;
+        const double u = Tp + r * t;
+        const double phr = 2 * pi * ((Tp / u - 1) + std::log(std::abs(u)) - std::log(Tp)) / r;
+        const double phs = phr + pi, phh = phr + pi / 2;
+        const double rollA =
+            std::max(0.22654 * std::exp(-(Tpi - Tpn) * (Tpi - Tpn) / (2 * Q)), 0.10472);
+        const double sway = swayA * (std::sin(wr * t + phs) - std::sin(phs));
+        const double heave = heaveA * (std::sin(wr * t + phh) - std::sin(phh));
+        const double roll = rollA * std::sin(wr * t + phr);
+        const RigidPose p = motion.pose(t);
+        EXPECT_NEAR(p.angle, roll, 1e-9) << "t = " << t;
+        EXPECT_NEAR(p.displacement.x(), sway, 1e-9) << "t = " << t;
+        EXPECT_NEAR(p.displacement.y(), heave, 1e-9) << "t = " << t;
+    }
+    EXPECT_EQ(motion.pose(0.0).angle, 0.0) << "at rest in its t = 0 pose";
+    EXPECT_EQ(motion.pose(0.0).displacement.norm(), 0.0);
+}
+
+TEST(RigidMotion, SdaRatesAreDerivativesOfItsPose) {
+    RigidMotionConfig c = sloshingTank2D();
+    c.origin = Vec3(0.3, -0.1, 0.0);
+    for (double dTp : {-0.001, 0.0}) { // a drifting period, and a fixed one (dTp = 0)
+        c.sda->dTp = dTp;
+        const RigidMotion m(c);
+        const Vec3 x0(0.5, 0.3, 0.0);
+        const double e = 1e-5;
+        for (double t = 0.05; t < 30.0; t += 1.37) {
+            Vec3 x, v, a, xm, vm, am, xp, vp, ap;
+            state(m, t, x0, x, v, a);
+            state(m, t - e, x0, xm, vm, am);
+            state(m, t + e, x0, xp, vp, ap);
+            ASSERT_TRUE(x.allFinite() && v.allFinite() && a.allFinite()) << "t = " << t;
+            EXPECT_LT((v - (xp - xm) / (2 * e)).norm(), 1e-7) << "t = " << t << ", dTp " << dTp;
+            EXPECT_LT((a - (vp - vm) / (2 * e)).norm(), 1e-5) << "t = " << t << ", dTp " << dTp;
+        }
+    }
+}
+
 TEST(RigidMotion, ExactInTimeAndRigid) {
     const RigidMotion m(swayAndRoll());
     const Vec3 p0(0.0, 0.0, 0.0), q0(1.0, 0.6, 0.0);

@@ -498,8 +498,50 @@ RigidMotionConfig readMotion(Dictionary& m, int dim, const fs::path& caseDir) {
     } else if (m.has("interpolation")) {
         m.fail("interpolation", "applies to a motion table: give table too, or leave it out");
     }
-    if (!c.translation && !c.rotation && !c.table)
-        m.fail("translation", "a motion needs at least one of translation, rotation, table");
+    if (auto sda = m.optionalSubDict("SDA")) {
+        if (c.translation || c.rotation || c.table)
+            m.fail("SDA", "an SDA motion stands alone: leave out translation, rotation and table");
+        if (m.has("origin") || m.has("axis"))
+            m.fail(m.has("origin") ? "origin" : "axis",
+                   "an SDA motion rolls about its own CofG (and rollAxis in 3D)");
+        SdaMotion d;
+        const auto positive = [&](const char* key) {
+            return sda->requirePositive(key, sda->getScalar(key));
+        };
+        c.origin = sda->getVector("CofG", dim);
+        d.lamda = sda->getScalar("lamda", 1.0);
+        if (!(d.lamda >= 1.0)) sda->fail("lamda", "must be at least 1 (the ship over the model)");
+        d.rollAmax = sda->requireNonNegative("rollAmax", sda->getScalar("rollAmax"));
+        d.rollAmin = sda->requireNonNegative("rollAmin", sda->getScalar("rollAmin"));
+        d.heaveA = sda->getScalar("heaveA");
+        d.swayA = sda->getScalar("swayA");
+        d.Q = positive("Q");
+        d.Tp = positive("Tp");
+        d.Tpn = positive("Tpn");
+        d.dTi = positive("dTi");
+        d.dTp = sda->getScalar("dTp");
+        // OpenFOAM's axes, roll about x, sway along y, heave along z, in 3D; in 2D (the x-y
+        // plane) OpenFOAM's y-z plane: roll about z, sway along x, heave along y.
+        if (dim == 3) {
+            c.axis = sda->getVector("rollAxis", 3, Vec3(1.0, 0.0, 0.0));
+            d.swayDirection = sda->getVector("swayDirection", 3, Vec3(0.0, 1.0, 0.0));
+            d.heaveDirection = sda->getVector("heaveDirection", 3, Vec3(0.0, 0.0, 1.0));
+            for (const char* key : {"rollAxis", "swayDirection", "heaveDirection"})
+                if (!((std::string(key) == "rollAxis"        ? c.axis
+                       : std::string(key) == "swayDirection" ? d.swayDirection
+                                                             : d.heaveDirection)
+                          .norm() > 0.0))
+                    sda->fail(key, "must not be the zero vector");
+            d.swayDirection.normalize();
+            d.heaveDirection.normalize();
+        } else {
+            c.axis = Vec3(0.0, 0.0, 1.0);
+        }
+        sda->finish();
+        c.sda = d;
+    }
+    if (!c.translation && !c.rotation && !c.table && !c.sda)
+        m.fail("translation", "a motion needs at least one of translation, rotation, table, SDA");
     c.rampTime = m.requireNonNegative("rampTime", m.getScalar("rampTime", 0.0));
     m.finish();
     return c;

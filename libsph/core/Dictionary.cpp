@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 
 namespace sph {
@@ -50,21 +51,39 @@ Dictionary Dictionary::load(const std::filesystem::path& file) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec))
         throw InputError(name, 0, "", "file not found (a required case file)");
+    // One document a file: LoadFile reads the first and would drop the rest silently. (Not
+    // YAML::LoadAllFromFile: yaml-cpp 0.7's loops forever on some broken input, which the
+    // fuzzing found.) A '---' line after the first content starts a second document.
+    bool content = false;
+    {
+        std::ifstream in(file);
+        int lineNo = 0;
+        for (std::string line; std::getline(in, line);) {
+            ++lineNo;
+            const bool marker =
+                line.rfind("---", 0) == 0 && (line.size() == 3 || line[3] == ' ' ||
+                                              line[3] == '\t' || line[3] == '\r' || line[3] == '#');
+            if (marker && content)
+                throw InputError(name, lineNo, "",
+                                 "a second YAML document ('---'): a case file holds one; merge "
+                                 "the two or remove the '---'");
+            const auto first = line.find_first_not_of(" \t\r");
+            if (!marker && first != std::string::npos && line[first] != '#') content = true;
+        }
+    }
     YAML::Node root;
     try {
-        // One document a file: LoadFile would read the first and drop the rest silently.
-        const std::vector<YAML::Node> documents = YAML::LoadAllFromFile(name);
-        if (documents.size() > 1)
-            throw InputError(name, documents[1].Mark().line + 1, "",
-                             "a second YAML document (after '---'): a case file holds one; "
-                             "merge the two or remove the '---'");
-        if (!documents.empty()) root = documents.front();
+        root = YAML::LoadFile(name);
     } catch (const YAML::ParserException& e) {
         throw InputError(name, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
     } catch (const YAML::Exception& e) {
         throw InputError(name, 0, "", std::string("cannot be read: ") + e.what());
     }
-    if (!root || root.IsNull()) throw InputError(name, 0, "", "the file is empty");
+    if (!root || root.IsNull())
+        throw InputError(name, 0, "",
+                         content ? "holds no 'key: value' lines that YAML reads (check the "
+                                   "first lines after the comments)"
+                                 : "the file is empty");
     if (!root.IsMap())
         throw InputError(name, root.Mark().line + 1, "",
                          "expected a mapping of 'key: value' lines at the top level");

@@ -1,9 +1,12 @@
 #include "motion/RigidMotion.hpp"
 
+#include "core/Error.hpp"
+
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 namespace sph {
 
@@ -33,6 +36,16 @@ std::vector<Y> naturalSplineD2(const std::vector<double>& t, const std::vector<Y
 
 RigidMotion::RigidMotion(const RigidMotionConfig& config) : c_(config) {
     c_.axis.normalize();
+    if (c_.sda && c_.sda->lamda > 1.0) { // ship to model, by Froude scaling (OpenFOAM's)
+        SdaMotion& m = *c_.sda;
+        const double sqrtLamda = std::sqrt(m.lamda);
+        m.heaveA /= m.lamda;
+        m.swayA /= m.lamda;
+        m.Tp /= sqrtLamda;
+        m.Tpn /= sqrtLamda;
+        m.dTi /= sqrtLamda;
+        m.dTp /= sqrtLamda;
+    }
     if (c_.table && c_.table->interpolation == MotionTable::Interpolation::cubicSpline &&
         !c_.table->time.empty()) {
         tableD2_ = naturalSplineD2(c_.table->time, c_.table->displacement);
@@ -85,7 +98,51 @@ RigidPose RigidMotion::unrampedPose(double t) const {
         p.angularAcceleration -= s.amplitude * s.omega * s.omega * std::sin(arg);
     }
     if (c_.table && !c_.table->time.empty()) addTable(t, p);
+    if (c_.sda) addSda(t, p);
     return p;
+}
+
+void RigidMotion::addSda(double t, RigidPose& p) const {
+    const SdaMotion& m = *c_.sda;
+    const double twoPi = 2.0 * std::numbers::pi;
+    const double r = m.dTp / m.dTi, u = m.Tp + r * t; // u = Tp_i(t), the current roll period
+    if (!(u > 0.0))
+        throw SimulationError("SDA motion: the roll period Tp + (dTp/dTi) t reaches zero at t = " +
+                              std::to_string(-m.Tp / r) + " s; the motion ends there");
+    // phr = 2 pi (t / Tp) f(q) / q, f(q) = ln(1 + q) - q / (1 + q), q = r t / Tp: the same as
+    // OpenFOAM's form, without its 0/0 at r = 0 (a series for small q)
+    const double q = r * t / m.Tp;
+    const double fOverQ = std::abs(q) < 1e-4 ? q / 2 - 2 * q * q / 3 + 3 * q * q * q / 4
+                                             : (std::log1p(q) - q / (1 + q)) / q;
+    const double phr = twoPi * t / m.Tp * fOverQ;
+    const double dphr = twoPi * r * t / (u * u), ddphr = twoPi * r * (m.Tp - r * t) / (u * u * u);
+    const double phi = twoPi / u * t + phr, dphi = twoPi / u, ddphi = -twoPi * r / (u * u);
+    // A(t): the Gaussian about Tpn while it is above rollAmin (its rates there), else rollAmin
+    const double sTpn = u - m.Tpn, gauss = m.rollAmax * std::exp(-sTpn * sTpn / (2 * m.Q));
+    double A = m.rollAmin, dA = 0.0, ddA = 0.0;
+    if (gauss > m.rollAmin) {
+        A = gauss;
+        dA = -gauss * sTpn * r / m.Q;
+        ddA = gauss * r * r * (sTpn * sTpn / (m.Q * m.Q) - 1.0 / m.Q);
+    }
+    const double sinPhi = std::sin(phi), cosPhi = std::cos(phi);
+    p.angle += A * sinPhi;
+    p.angularVelocity += dA * sinPhi + A * cosPhi * dphi;
+    p.angularAcceleration +=
+        ddA * sinPhi + 2 * dA * cosPhi * dphi + A * (cosPhi * ddphi - sinPhi * dphi * dphi);
+    // sway = swayA (sin phr - sin phi), heave = heaveA (cos phi - cos phr)
+    const double sinPhr = std::sin(phr), cosPhr = std::cos(phr);
+    const double sway = m.swayA * (sinPhr - sinPhi),
+                 dSway = m.swayA * (cosPhr * dphr - cosPhi * dphi),
+                 ddSway = m.swayA * (cosPhr * ddphr - sinPhr * dphr * dphr - cosPhi * ddphi +
+                                     sinPhi * dphi * dphi);
+    const double heave = m.heaveA * (cosPhi - cosPhr),
+                 dHeave = m.heaveA * (-sinPhi * dphi + sinPhr * dphr),
+                 ddHeave = m.heaveA * (-cosPhi * dphi * dphi - sinPhi * ddphi +
+                                       cosPhr * dphr * dphr + sinPhr * ddphr);
+    p.displacement += sway * m.swayDirection + heave * m.heaveDirection;
+    p.velocity += dSway * m.swayDirection + dHeave * m.heaveDirection;
+    p.acceleration += ddSway * m.swayDirection + ddHeave * m.heaveDirection;
 }
 
 void RigidMotion::addTable(double t, RigidPose& p) const {
