@@ -1,5 +1,6 @@
 add_library(sph
   case/CaseReader.cpp
+  case/ParticleSetsReader.cpp
   core/Dictionary.cpp
   core/TimeName.cpp
   functionObjects/DamBreakFront.cpp

@@ -1,0 +1,335 @@
+// 0/particles.yaml: the particle sets, their shapes (box, boxWalls, file) and wall motions,
+// each shape counted against the particles the case may hold before it is made.
+
+#include "case/CaseConfig.hpp"
+#include "case/ReaderSupport.hpp"
+#include "core/Dictionary.hpp"
+#include "core/Error.hpp"
+#include "geometry/Shapes.hpp"
+#include "io/CsvPoints.hpp"
+#include "io/VtkParticleIO.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+namespace sph {
+
+namespace fs = std::filesystem;
+using reader::bareMessage;
+using reader::checkName;
+using reader::countText;
+
+namespace {
+BoxFaces readFaces(Dictionary& d, int dim) {
+    const std::vector<std::string> all = {"xMin", "xMax", "yMin", "yMax", "zMin", "zMax"};
+    const std::vector<std::string> valid(all.begin(), all.begin() + 2 * dim);
+    BoxFaces faces{};
+    for (const std::string& f : d.getChoiceList("faces", valid, valid))
+        faces[std::find(all.begin(), all.end(), f) - all.begin()] = true;
+    return faces;
+}
+
+void readBoxCorners(Dictionary& box, int dim, Vec3& min, Vec3& max) {
+    min = box.getVector("min", dim);
+    max = box.getVector("max", dim);
+    for (int k = 0; k < dim; ++k)
+        if (!(max[k] > min[k])) box.fail("max", "must be above min in every component");
+}
+
+/// One entry of a set's `shapes` list: exactly one of box, boxWalls, file.
+/// How many particles a box fill (`layers` 0) or the walls around it will hold, counted the way
+/// fillBox and boxWalls make them, in floating point so that no count overflows.
+double particlesInBox(const Vec3& min, const Vec3& max, double dp, int dim, int layers,
+                      const BoxFaces& faces) {
+    double all = 1.0, inside = 1.0;
+    for (int k = 0; k < dim; ++k) {
+        const double n = std::round((max[k] - min[k]) / dp);
+        inside *= n;
+        all *= n + layers * (static_cast<double>(faces[2 * k]) + faces[2 * k + 1]);
+    }
+    return layers == 0 ? inside : all - inside;
+}
+
+/// "; the limit: <why>" for a particle budget's message, or nothing without a reason.
+std::string limitText(const std::string& why) {
+    return why.empty() ? std::string() : "; the limit: " + why;
+}
+
+/// What every particle file must hold, whatever its format: finite coordinates, and no two
+/// particles at one place (closer than 1e-6 dp: a file pasted twice, a set exported with its
+/// ghosts), which would give a zero distance in every pair term.
+void checkParticlePoints(const std::vector<Vec3>& points, const fs::path& file, double dp) {
+    auto where = [](const Vec3& x) {
+        std::ostringstream s;
+        s << "(" << x.x() << " " << x.y() << " " << x.z() << ")";
+        return s.str();
+    };
+    for (std::size_t k = 0; k < points.size(); ++k)
+        if (!points[k].allFinite())
+            throw InputError(file.string(), 0, "",
+                             "particle " + std::to_string(k) + " at " + where(points[k]) +
+                                 " has a coordinate that is not a finite number");
+    // Sorted by their coordinates rounded to 1e-6 dp, coincident particles are neighbours.
+    const double q = 1e-6 * dp;
+    auto key = [&](const Vec3& x) {
+        return std::array<double, 3>{std::round(x.x() / q), std::round(x.y() / q),
+                                     std::round(x.z() / q)};
+    };
+    std::vector<std::size_t> order(points.size());
+    for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return key(points[a]) < key(points[b]); });
+    for (std::size_t k = 1; k < order.size(); ++k)
+        if (key(points[order[k]]) == key(points[order[k - 1]]))
+            throw InputError(file.string(), 0, "",
+                             "particles " + std::to_string(std::min(order[k], order[k - 1])) +
+                                 " and " + std::to_string(std::max(order[k], order[k - 1])) +
+                                 " are both at " + where(points[order[k]]) +
+                                 ": duplicate particles");
+}
+
+/// `budget`: how many particles the case may still hold (ReadLimits), lowered by this shape's.
+std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
+                            const fs::path& caseDir, std::vector<std::string>& warnings,
+                            double& budget, const std::string& why) {
+    const int dim = pp.dimension;
+    const double dp = pp.spacing;
+    const std::vector<std::string> keys = entry.keys();
+    const std::vector<std::string> shapes = {"box", "boxWalls", "file"};
+    if (keys.size() > 1 && std::find(shapes.begin(), shapes.end(), keys[0]) != shapes.end())
+        entry.fail(keys[1], "a shapes entry holds one shape, and this one already has '" + keys[0] +
+                                "' (start each shape with its own '- ')");
+    if (keys.size() != 1 || std::find(shapes.begin(), shapes.end(), keys[0]) == shapes.end()) {
+        const std::string key = keys.empty() ? "" : keys[0];
+        const std::string hint = closestMatch(key, shapes);
+        entry.fail(key, "each shape is one of: box, boxWalls, file" +
+                            (hint.empty() || hint == key ? std::string()
+                                                         : " (did you mean '" + hint + "'?)"));
+    }
+    std::vector<Vec3> points;
+    if (keys[0] == "file") {
+        const fs::path name = entry.getWord("file");
+        const fs::path file = name.is_absolute() ? name : caseDir / name;
+        try {
+            if (file.extension() == ".vtp") {
+                points = readVtp(file, budget).points; // its header's count checked first
+                for (auto& p : points)
+                    for (int k = dim; k < 3; ++k) p[k] = 0.0;
+            } else {
+                points = readCsvPoints(file, dim);
+            }
+            checkParticlePoints(points, file, dp);
+        } catch (const InputError& e) {
+            // The particle file's own error (its file and row), and where the case names it.
+            throw InputError(e.file(), e.line(), e.key(),
+                             bareMessage(e) + " (the particle file of '" + entry.prefix() +
+                                 "file' at " + entry.file() + ":" +
+                                 std::to_string(entry.line("file")) + ")");
+        }
+    } else {
+        Dictionary box = entry.subDict(keys[0]);
+        Vec3 min, max;
+        readBoxCorners(box, dim, min, max);
+        const auto checkCount = [&](double n) {
+            if (n > budget)
+                entry.fail(keys[0], "the shape would hold " + countText(n) +
+                                        " particles at the spacing " + std::to_string(dp) +
+                                        " m, more than the case may hold (" + countText(budget) +
+                                        " more" + limitText(why) + "): check spacing and the size");
+        };
+        if (keys[0] == "box") {
+            checkCount(particlesInBox(min, max, dp, dim, 0, BoxFaces{}));
+            points = fillBox(min, max, dp, dim);
+        } else {
+            // Enough layers to cover the kernel's support by default.
+            const int cover = static_cast<int>(std::ceil(pp.supportRadius / dp - 1e-9));
+            const int layers = box.getInt("layers", cover);
+            if (layers < 1) box.fail("layers", "must be at least 1");
+            if (layers < cover)
+                warnings.push_back(entry.file() + ":" + std::to_string(box.line("layers")) + ": " +
+                                   std::to_string(layers) +
+                                   " wall layers are thinner than the kernel's support (" +
+                                   std::to_string(cover) + " layers): fluid may leak");
+            const BoxFaces faces = readFaces(box, dim);
+            // The layers lie on the spacing's lattice from min: along an axis whose extent is
+            // not a whole number of spacings, the last particles before max and the wall at
+            // max are closer or further apart than dp (a gap at a lid, a bump in the wall).
+            for (int k = 0; k < dim; ++k) {
+                const double n = (max[k] - min[k]) / dp;
+                if (std::abs(n - std::round(n)) > 1e-6 * std::max(1.0, n)) {
+                    std::ostringstream w;
+                    w << entry.file() << ":" << entry.line(keys[0]) << ": boxWalls: the box is "
+                      << n << " spacings along "
+                      << "xyz"[k] << " (" << max[k] - min[k]
+                      << " m), not a whole number: the particles beside the walls at "
+                      << "xyz"[k] << " = " << max[k] << " are " << (n - std::round(n) + 1.0) * dp
+                      << " m"
+                      << " from the wall's first layer instead of " << dp
+                      << " m; make max - min a multiple of the spacing";
+                    warnings.push_back(w.str());
+                }
+            }
+            checkCount(particlesInBox(min, max, dp, dim, layers, faces));
+            points = boxWalls(min, max, dp, layers, faces, dim);
+        }
+        box.finish();
+        if (points.empty()) entry.fail(keys[0], "the shape holds no particle at this spacing");
+    }
+    entry.finish();
+    if (static_cast<double>(points.size()) > budget)
+        entry.fail(keys[0], "the file holds " + countText(static_cast<double>(points.size())) +
+                                " particles, more than the case may hold (" + countText(budget) +
+                                " more" + limitText(why) + ")");
+    budget -= static_cast<double>(points.size());
+    return points;
+}
+constexpr double degrees = 3.14159265358979323846 / 180.0;
+
+/// A wall set's `motion`: translation and rotation (sinusoidal) and a table, summed.
+RigidMotionConfig readMotion(Dictionary& m, int dim, const fs::path& caseDir) {
+    RigidMotionConfig c;
+    c.origin = m.getVector("origin", dim, Vec3::Zero());
+    if (dim == 3) {
+        c.axis = m.getVector("axis", dim, Vec3(0.0, 0.0, 1.0));
+        if (!(c.axis.norm() > 0.0)) m.fail("axis", "must not be the zero vector");
+    }
+    if (auto t = m.optionalSubDict("translation")) {
+        SinusoidalTranslation s;
+        s.amplitude = t->getVector("amplitude", dim);
+        s.omega = t->requirePositive("omega", t->getScalar("omega"));
+        s.phase = t->getScalar("phase", 0.0) * degrees;
+        t->finish();
+        c.translation = s;
+    }
+    if (auto r = m.optionalSubDict("rotation")) {
+        SinusoidalRotation s;
+        s.amplitude = r->getScalar("amplitude") * degrees;
+        s.omega = r->requirePositive("omega", r->getScalar("omega"));
+        s.phase = r->getScalar("phase", 0.0) * degrees;
+        r->finish();
+        c.rotation = s;
+    }
+    if (m.has("table")) {
+        const fs::path name = m.getWord("table");
+        const fs::path file = name.is_absolute() ? name : caseDir / name;
+        const std::string columns = dim == 2 ? "t,dx,dy,angle" : "t,dx,dy,dz,angle";
+        MotionTable tab;
+        for (const auto& row : readCsvTable(file, dim + 2, columns)) {
+            if (!tab.time.empty() && !(row[0] > tab.time.back()))
+                throw InputError(file.string(), 0, "",
+                                 "times must increase row by row (" + std::to_string(row[0]) +
+                                     " after " + std::to_string(tab.time.back()) + ")");
+            tab.time.push_back(row[0]);
+            tab.displacement.emplace_back(row[1], row[2], dim == 3 ? row[3] : 0.0);
+            tab.angle.push_back(row[dim + 1] * degrees);
+        }
+        if (m.getChoice("interpolation", {"linear", "cubicSpline"}, "linear") == "cubicSpline")
+            tab.interpolation = MotionTable::Interpolation::cubicSpline;
+        c.table = tab;
+    } else if (m.has("interpolation")) {
+        m.fail("interpolation", "applies to a motion table: give table too, or leave it out");
+    }
+    if (auto sda = m.optionalSubDict("SDA")) {
+        if (c.translation || c.rotation || c.table)
+            m.fail("SDA", "an SDA motion stands alone: leave out translation, rotation and table");
+        if (m.has("origin") || m.has("axis"))
+            m.fail(m.has("origin") ? "origin" : "axis",
+                   "an SDA motion rolls about its own CofG (and rollAxis in 3D)");
+        SdaMotion d;
+        const auto positive = [&](const char* key) {
+            return sda->requirePositive(key, sda->getScalar(key));
+        };
+        c.origin = sda->getVector("CofG", dim);
+        d.lamda = sda->getScalar("lamda", 1.0);
+        if (!(d.lamda >= 1.0)) sda->fail("lamda", "must be at least 1 (the ship over the model)");
+        d.rollAmax = sda->requireNonNegative("rollAmax", sda->getScalar("rollAmax"));
+        d.rollAmin = sda->requireNonNegative("rollAmin", sda->getScalar("rollAmin"));
+        d.heaveA = sda->getScalar("heaveA");
+        d.swayA = sda->getScalar("swayA");
+        d.Q = positive("Q");
+        d.Tp = positive("Tp");
+        d.Tpn = positive("Tpn");
+        d.dTi = positive("dTi");
+        d.dTp = sda->getScalar("dTp");
+        // OpenFOAM's axes, roll about x, sway along y, heave along z, in 3D; in 2D (the x-y
+        // plane) OpenFOAM's y-z plane: roll about z, sway along x, heave along y.
+        if (dim == 3) {
+            c.axis = sda->getVector("rollAxis", 3, Vec3(1.0, 0.0, 0.0));
+            d.swayDirection = sda->getVector("swayDirection", 3, Vec3(0.0, 1.0, 0.0));
+            d.heaveDirection = sda->getVector("heaveDirection", 3, Vec3(0.0, 0.0, 1.0));
+            for (const char* key : {"rollAxis", "swayDirection", "heaveDirection"})
+                if (!((std::string(key) == "rollAxis"        ? c.axis
+                       : std::string(key) == "swayDirection" ? d.swayDirection
+                                                             : d.heaveDirection)
+                          .norm() > 0.0))
+                    sda->fail(key, "must not be the zero vector");
+            d.swayDirection.normalize();
+            d.heaveDirection.normalize();
+        } else {
+            c.axis = Vec3(0.0, 0.0, 1.0);
+        }
+        sda->finish();
+        c.sda = d;
+    }
+    if (!c.translation && !c.rotation && !c.table && !c.sda)
+        m.fail("translation", "a motion needs at least one of translation, rotation, table, SDA");
+    c.rampTime = m.requireNonNegative("rampTime", m.getScalar("rampTime", 0.0));
+    m.finish();
+    return c;
+}
+} // namespace
+
+std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const ParticleProperties& pp,
+                                              std::vector<std::string>& warnings,
+                                              const ReadLimits& limits) {
+    Dictionary d = Dictionary::load(file);
+    double budget = limits.maxParticles;
+    const fs::path caseDir = file.parent_path().parent_path();
+    std::vector<ParticleSetSpec> sets;
+    for (const std::string& name : d.keys()) {
+        checkName(d, name, "particle set");
+        Dictionary s = d.subDict(name);
+        ParticleSetSpec spec;
+        spec.name = name;
+        spec.kind = s.getChoice("type", {"fluid", "wall"}) == "wall" ? ParticleKind::wall
+                                                                     : ParticleKind::fluid;
+        spec.velocity = s.getVector("velocity", pp.dimension, Vec3::Zero());
+        if (spec.kind == ParticleKind::fluid && s.has("initialPressure")) {
+            spec.hydrostatic =
+                s.getChoice("initialPressure", {"zero", "hydrostatic"}) == "hydrostatic";
+            spec.hydrostaticLine = s.line("initialPressure");
+        }
+        if (spec.kind == ParticleKind::wall) {
+            spec.condition = s.getChoice("condition", {"noSlip", "slip"}, "noSlip") == "slip"
+                                 ? WallCondition::slip
+                                 : WallCondition::noSlip;
+            if (auto m = s.optionalSubDict("motion")) {
+                if (s.has("velocity"))
+                    s.fail("velocity", "a moving wall takes its velocity from its motion: give "
+                                       "either velocity or motion");
+                spec.motion = readMotion(*m, pp.dimension, caseDir);
+            }
+        }
+        for (Dictionary& entry : s.subDictList("shapes")) {
+            std::vector<Vec3> pts = readShape(entry, pp, caseDir, warnings, budget, limits.why);
+            spec.positions.insert(spec.positions.end(), pts.begin(), pts.end());
+        }
+        s.finish();
+        sets.push_back(std::move(spec));
+    }
+    const bool anyFluid = std::any_of(sets.begin(), sets.end(), [](const ParticleSetSpec& s) {
+        return s.kind == ParticleKind::fluid && !s.positions.empty();
+    });
+    if (!anyFluid)
+        throw InputError(file.string(), 0, "", "no fluid particles: add a set with type fluid");
+    return sets;
+}
+
+std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const ParticleProperties& pp) {
+    std::vector<std::string> warnings;
+    return readParticleSets(file, pp, warnings);
+}
+
+} // namespace sph

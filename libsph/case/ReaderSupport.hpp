@@ -1,0 +1,45 @@
+#pragma once
+// What the case readers share (case/CaseReader.cpp, case/ParticleSetsReader.cpp): the words of
+// their messages and the checks of names that become file names. Not for other code.
+
+#include "core/Dictionary.hpp"
+#include "core/Error.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <iomanip>
+#include <sstream>
+#include <string>
+
+namespace sph::reader {
+
+/// What an InputError says without its "file:line: 'key': " prefix.
+inline std::string bareMessage(const InputError& e) {
+    const std::string prefix = InputError(e.file(), e.line(), e.key(), "").what();
+    const std::string all = e.what();
+    return all.compare(0, prefix.size(), prefix) == 0 ? all.substr(prefix.size()) : all;
+}
+
+/// A particle count for a message: "3200", "1.2e+12".
+inline std::string countText(double n) {
+    std::ostringstream s;
+    s << std::setprecision(n < 1e15 ? 15 : 3) << n;
+    return s.str();
+}
+
+/// A particle set's or function object's name becomes a file or directory name (<time>/<name>.vtp,
+/// postProcessing/<name>/) and an XML attribute: 1 to 64 letters, digits, '_', '-' or '.', not
+/// starting with '.' or '-' (no hidden files, no "..", no options), so that it names a file in
+/// its own directory on every system.
+inline void checkName(const Dictionary& d, const std::string& name, const char* what) {
+    constexpr std::size_t maxLength = 64;
+    const bool allowed = std::all_of(name.begin(), name.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+    });
+    if (name.empty() || name.size() > maxLength || !allowed || name[0] == '.' || name[0] == '-')
+        d.fail(name, std::string("not a valid ") + what +
+                         " name: it names files, so it must be 1 to 64 letters, digits, '_', "
+                         "'-' or '.', not starting with '.' or '-'");
+}
+
+} // namespace sph::reader
