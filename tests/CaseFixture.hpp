@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 namespace sph::test {
 
@@ -18,6 +19,20 @@ inline std::string readText(const std::filesystem::path& p) {
     std::stringstream ss;
     ss << in.rdbuf();
     return ss.str();
+}
+
+/// The rows of an OpenFOAM-style column file (postProcessing/), comment lines (#) left out.
+inline std::vector<std::vector<double>> readColumns(const std::filesystem::path& file) {
+    std::vector<std::vector<double>> rows;
+    std::istringstream in(readText(file));
+    for (std::string line; std::getline(in, line);) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream ss(line);
+        std::vector<double> row;
+        for (double v; ss >> v;) row.push_back(v);
+        rows.push_back(row);
+    }
+    return rows;
 }
 
 /// Replace every match of a regular expression in a file.

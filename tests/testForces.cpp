@@ -16,25 +16,10 @@
 
 namespace fs = std::filesystem;
 using sph::test::copyCaseForThisTest;
+using sph::test::readColumns;
 using sph::test::readText;
 using sph::test::replaceInFile;
 using sph::test::runSolver;
-
-namespace {
-/// The rows of an OpenFOAM column file, comments left out.
-std::vector<std::vector<double>> rows(const fs::path& file) {
-    std::vector<std::vector<double>> out;
-    std::istringstream in(readText(file));
-    for (std::string line; std::getline(in, line);) {
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream ss(line);
-        std::vector<double> r;
-        for (double v; ss >> v;) r.push_back(v);
-        out.push_back(r);
-    }
-    return out;
-}
-} // namespace
 
 TEST(Forces, HydrostaticTankWeightSideWallForceAndMoment) {
     const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/cases/hydrostaticTank", "forces");
@@ -75,9 +60,9 @@ TEST(Forces, HydrostaticTankWeightSideWallForceAndMoment) {
     const double rho0 = 1000.0, g = 9.81, H = 0.3, L = 0.4;
     const double weight = rho0 * L * H * g, side = rho0 * g * H * H / 2,
                  moment = rho0 * g * H * H * H / 6;
-    const auto all = rows(dir / "postProcessing/allWalls/0/force.dat");
-    const auto left = rows(dir / "postProcessing/leftWall/0/force.dat");
-    const auto leftMoment = rows(dir / "postProcessing/leftWall/0/moment.dat");
+    const auto all = readColumns(dir / "postProcessing/allWalls/0/force.dat");
+    const auto left = readColumns(dir / "postProcessing/leftWall/0/force.dat");
+    const auto leftMoment = readColumns(dir / "postProcessing/leftWall/0/moment.dat");
     ASSERT_EQ(all.size(), 11u); // 0, 0.1, ..., 1
     ASSERT_EQ(left.size(), 11u);
     ASSERT_EQ(leftMoment.size(), 11u);

@@ -24,26 +24,12 @@
 
 namespace fs = std::filesystem;
 using sph::test::copyCaseForThisTest;
+using sph::test::readColumns;
 using sph::test::readText;
 using sph::test::replaceInFile;
 using sph::test::runSolver;
 
 namespace {
-
-/// The rows of an OpenFOAM-style column file (comment lines start with #).
-std::vector<std::vector<double>> readColumns(const fs::path& file) {
-    std::vector<std::vector<double>> rows;
-    std::ifstream in(file);
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream ss(line);
-        std::vector<double> row;
-        for (double v; ss >> v;) row.push_back(v);
-        rows.push_back(row);
-    }
-    return rows;
-}
 
 /// The share of the particles whose nearest neighbour is closer than `distance`: particles
 /// that pair up (the pairing instability) halve the resolution they seem to have.
