@@ -29,21 +29,27 @@ void state(const RigidMotion& m, double t, const Vec3& x0, Vec3& x, Vec3& v, Vec
     m.move(m.pose(t), x0, x, v, a);
 }
 
-} // namespace
-
-TEST(RigidMotion, VelocityAndAccelerationAreDerivativesOfPosition) {
-    const RigidMotion m(swayAndRoll());
-    const Vec3 x0(0.9, 0.05, 0.0);
+/// The velocity and acceleration of the body point that was at x0, at t = t0, t0 + dt, ...
+/// below t1, against central differences of the position and velocity. Central differences
+/// are accurate to O(e^2) ~ 1e-10 here; round-off ~1e-16 / e.
+void expectRatesAreDerivatives(const RigidMotion& m, const Vec3& x0, double t0, double t1,
+                               double dt) {
     const double e = 1e-5;
-    for (double t = 0.0; t < 3.0; t += 0.173) {
+    for (double t = t0; t < t1; t += dt) {
         Vec3 x, v, a, xm, vm, am, xp, vp, ap;
         state(m, t, x0, x, v, a);
         state(m, t - e, x0, xm, vm, am);
         state(m, t + e, x0, xp, vp, ap);
-        // Central differences are accurate to O(e^2) ~ 1e-10 here; round-off ~1e-16 / e.
+        ASSERT_TRUE(x.allFinite() && v.allFinite() && a.allFinite()) << "t = " << t;
         EXPECT_LT((v - (xp - xm) / (2 * e)).norm(), 1e-7) << "t = " << t;
         EXPECT_LT((a - (vp - vm) / (2 * e)).norm(), 1e-5) << "t = " << t;
     }
+}
+
+} // namespace
+
+TEST(RigidMotion, VelocityAndAccelerationAreDerivativesOfPosition) {
+    expectRatesAreDerivatives(RigidMotion(swayAndRoll()), Vec3(0.9, 0.05, 0.0), 0.0, 3.0, 0.173);
 }
 
 namespace {
@@ -99,18 +105,8 @@ TEST(RigidMotion, SdaRatesAreDerivativesOfItsPose) {
     c.origin = Vec3(0.3, -0.1, 0.0);
     for (double dTp : {-0.001, 0.0}) { // a drifting period, and a fixed one (dTp = 0)
         c.sda->dTp = dTp;
-        const RigidMotion m(c);
-        const Vec3 x0(0.5, 0.3, 0.0);
-        const double e = 1e-5;
-        for (double t = 0.05; t < 30.0; t += 1.37) {
-            Vec3 x, v, a, xm, vm, am, xp, vp, ap;
-            state(m, t, x0, x, v, a);
-            state(m, t - e, x0, xm, vm, am);
-            state(m, t + e, x0, xp, vp, ap);
-            ASSERT_TRUE(x.allFinite() && v.allFinite() && a.allFinite()) << "t = " << t;
-            EXPECT_LT((v - (xp - xm) / (2 * e)).norm(), 1e-7) << "t = " << t << ", dTp " << dTp;
-            EXPECT_LT((a - (vp - vm) / (2 * e)).norm(), 1e-5) << "t = " << t << ", dTp " << dTp;
-        }
+        SCOPED_TRACE("dTp = " + std::to_string(dTp));
+        expectRatesAreDerivatives(RigidMotion(c), Vec3(0.5, 0.3, 0.0), 0.05, 30.0, 1.37);
     }
 }
 
