@@ -49,3 +49,35 @@ target_compile_definitions(validationTests PRIVATE
 add_dependencies(validationTests sphFoam)
 gtest_discover_tests(validationTests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS validation TIMEOUT 600 ENVIRONMENT OMP_NUM_THREADS=1)
+
+# bin/sphPlot (tests/testPlotting.py): tests/cases/plotting run by sphFoam, then a PNG from
+# every function object's file. Needs a Python 3 with matplotlib and numpy: Debian's
+# /usr/bin/python3 first (python3 on PATH may be a pyenv or venv one without them).
+find_package(Python3 COMPONENTS Interpreter)
+set(SPH_PLOT_PYTHON "")
+set(_sphPlotPythons "")
+if(EXISTS /usr/bin/python3)
+  list(APPEND _sphPlotPythons /usr/bin/python3)
+endif()
+if(Python3_Interpreter_FOUND)
+  list(APPEND _sphPlotPythons "${Python3_EXECUTABLE}")
+endif()
+foreach(_python IN LISTS _sphPlotPythons)
+  execute_process(COMMAND "${_python}" -c "import matplotlib, numpy"
+    RESULT_VARIABLE _hasMatplotlib OUTPUT_QUIET ERROR_QUIET)
+  if(_hasMatplotlib EQUAL 0)
+    set(SPH_PLOT_PYTHON "${_python}")
+    break()
+  endif()
+endforeach()
+if(SPH_PLOT_PYTHON)
+  add_test(NAME sphPlot
+    COMMAND "${SPH_PLOT_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/testPlotting.py"
+      --solver "$<TARGET_FILE:sphFoam>" --source "${PROJECT_SOURCE_DIR}"
+      --work "${CMAKE_CURRENT_BINARY_DIR}/plotting")
+  set_tests_properties(sphPlot PROPERTIES
+    LABELS validation TIMEOUT 300 ENVIRONMENT OMP_NUM_THREADS=1)
+else()
+  message(WARNING "No Python 3 with matplotlib and numpy (tried: ${_sphPlotPythons}): the "
+    "sphPlot test is not registered; apt-get install python3-matplotlib python3-numpy")
+endif()
