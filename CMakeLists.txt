@@ -24,7 +24,8 @@ option(SPH_FUZZ "Build the libFuzzer target on the case reader (clang only)" OFF
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonTransforms FiltersCore
+  FiltersGeneral FiltersModeling FiltersSources IOGeometry IOLegacy IOXML)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # sqrt without errno (sphFoam never reads errno): otherwise every sqrt carries a branch to the

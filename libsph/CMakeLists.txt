@@ -9,13 +9,16 @@ add_library(sph
   functionObjects/Integrals.cpp
   functionObjects/Probes.cpp
   functionObjects/SurfaceElevation.cpp
+  geometry/Region.cpp
   geometry/Shapes.cpp
+  geometry/Surface.cpp
   io/AtomicFile.cpp
   io/CaseLock.cpp
   io/CsvPoints.cpp
   io/Log.cpp
   io/SeriesFile.cpp
   io/StopSignals.cpp
+  io/VtkMessages.cpp
   io/VtkParticleIO.cpp
   kernels/Kernels.cpp
   motion/RigidMotion.cpp

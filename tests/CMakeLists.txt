@@ -14,6 +14,7 @@ add_executable(unitTests
   testCaseReadingErrors.cpp
   testMotion.cpp
   testVtkFormats.cpp
+  testSurfaces.cpp
 )
 target_link_libraries(unitTests PRIVATE sph GTest::gtest_main EXPAT::EXPAT)
 target_compile_definitions(unitTests PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

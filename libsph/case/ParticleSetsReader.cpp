@@ -1,11 +1,13 @@
-// 0/particles.yaml: the particle sets, their shapes (box, boxWalls, file) and wall motions,
-// each shape counted against the particles the case may hold before it is made.
+// 0/particles.yaml: the particle sets, their shapes (box, boxWalls, surface, fill, file) and
+// wall motions, each shape counted against the particles the case may hold before it is made.
 
 #include "case/CaseConfig.hpp"
 #include "case/ReaderSupport.hpp"
 #include "core/Dictionary.hpp"
 #include "core/Error.hpp"
+#include "geometry/Region.hpp"
 #include "geometry/Shapes.hpp"
+#include "geometry/Surface.hpp"
 #include "io/CsvPoints.hpp"
 #include "io/VtkParticleIO.hpp"
 
@@ -22,6 +24,8 @@ using reader::checkName;
 using reader::countText;
 
 namespace {
+constexpr double degrees = 3.14159265358979323846 / 180.0;
+
 BoxFaces readFaces(Dictionary& d, int dim) {
     const std::vector<std::string> all = {"xMin", "xMax", "yMin", "yMax", "zMin", "zMax"};
     const std::vector<std::string> valid(all.begin(), all.begin() + 2 * dim);
@@ -90,24 +94,157 @@ void checkParticlePoints(const std::vector<Vec3>& points, const fs::path& file, 
                                  ": duplicate particles");
 }
 
+/// Wall layers: enough to cover the kernel's support by default, a warning when fewer.
+int readLayers(Dictionary& d, const ParticleProperties& pp, std::vector<std::string>& warnings) {
+    const int cover = static_cast<int>(std::ceil(pp.supportRadius / pp.spacing - 1e-9));
+    const int layers = d.getInt("layers", cover);
+    if (layers < 1) d.fail("layers", "must be at least 1");
+    if (layers < cover)
+        warnings.push_back(d.file() + ":" + std::to_string(d.line("layers")) + ": " +
+                           std::to_string(layers) +
+                           " wall layers are thinner than the kernel's support (" +
+                           std::to_string(cover) + " layers): fluid may leak");
+    return layers;
+}
+
+/// The most lattice points a surface shape may test: about a minute of ray casting.
+constexpr double maxTestedPoints = 1e8;
+
+/// A `surface` entry: the file and where it goes (surfaceTransformPoints' scale, rollPitchYaw,
+/// translate), read with its errors tied to the case file's line.
+std::shared_ptr<const Surface> readSurface(Dictionary& d, const ParticleProperties& pp,
+                                           const fs::path& caseDir) {
+    const fs::path name = d.getWord("file");
+    const fs::path file = name.is_absolute() ? name : caseDir / name;
+    SurfacePlacement placement;
+    placement.scale = d.requirePositive("scale", d.getScalar("scale", 1.0));
+    placement.rollPitchYaw = d.getVector("rollPitchYaw", 3, Vec3::Zero()) * degrees;
+    placement.translate = d.getVector("translate", 3, Vec3::Zero());
+    std::shared_ptr<const Surface> surface;
+    try {
+        surface = std::make_shared<const Surface>(Surface::read(file, placement, pp.dimension));
+    } catch (const InputError& e) {
+        throw InputError(e.file(), e.line(), e.key(),
+                         bareMessage(e) + " (the surface of '" + d.prefix() + "file' at " +
+                             d.file() + ":" + std::to_string(d.line("file")) + ")");
+    }
+    if (pp.domainMin && pp.domainMax)
+        for (int k = 0; k < pp.dimension; ++k)
+            if (surface->upper()[k] < (*pp.domainMin)[k] ||
+                surface->lower()[k] > (*pp.domainMax)[k])
+                d.fail("file", "the surface lies outside the domain (particleProperties' "
+                               "domainMin/domainMax) along " +
+                                   std::string(1, "xyz"[k]) + ": check its scale and translate");
+    d.finish();
+    return surface;
+}
+
+void requireClosed(const Surface& s, const Dictionary& d, const std::string& key,
+                   const std::string& why) {
+    if (s.closed()) return;
+    d.fail(key, s.file().string() + " is not closed (" + std::to_string(s.openEdges()) +
+                    " open edges): " + why);
+}
+
+/// One part of a fill's `inside` or `subtract`: a box or a closed surface.
+Solid readSolid(Dictionary& entry, const ParticleProperties& pp, const fs::path& caseDir) {
+    const std::vector<std::string> keys = entry.keys();
+    if (keys.size() != 1 || (keys[0] != "box" && keys[0] != "surface")) {
+        const std::string key = keys.empty() ? "" : keys[0];
+        entry.fail(key, "each part of a region is one box or one surface");
+    }
+    Dictionary d = entry.subDict(keys[0]);
+    if (keys[0] == "box") {
+        LatticeBox b;
+        readBoxCorners(d, pp.dimension, b.min, b.max);
+        d.finish();
+        entry.finish();
+        return b;
+    }
+    auto surface = readSurface(d, pp, caseDir);
+    requireClosed(*surface, entry, "surface", "a region is the inside of a closed surface");
+    entry.finish();
+    return surface;
+}
+
+/// A `fill` shape: the union of `inside`, minus `subtract`, up to `level` (along y in 2D, z in
+/// 3D) and below the plane `below`.
+Region readRegion(Dictionary& d, const ParticleProperties& pp, const fs::path& caseDir) {
+    Region r;
+    for (Dictionary& part : d.subDictList("inside"))
+        r.inside.push_back(readSolid(part, pp, caseDir));
+    if (r.inside.empty()) d.fail("inside", "give at least one box or surface to fill");
+    if (d.has("subtract"))
+        for (Dictionary& part : d.subDictList("subtract"))
+            r.subtract.push_back(readSolid(part, pp, caseDir));
+    if (d.has("level")) {
+        const Vec3 up = pp.dimension == 2 ? Vec3::UnitY() : Vec3::UnitZ();
+        r.below.push_back({d.getScalar("level") * up, up});
+    }
+    if (auto plane = d.optionalSubDict("below")) {
+        HalfSpace h{plane->getVector("point", pp.dimension),
+                    plane->getVector("normal", pp.dimension)};
+        if (!(h.normal.norm() > 0.0)) plane->fail("normal", "must not be the zero vector");
+        plane->finish();
+        r.below.push_back(h);
+    }
+    return r;
+}
+
+/// The lattice points a surface shape would test, checked before any is made.
+void checkTested(const Dictionary& d, const std::string& key, const Lattice& lattice,
+                 const Vec3& lo, const Vec3& hi) {
+    const double n = lattice.count(lo, hi);
+    if (n > maxTestedPoints)
+        d.fail(key, "its bounding box holds " + countText(n) + " lattice points at the spacing " +
+                        std::to_string(lattice.dp) + " m, more than the " +
+                        countText(maxTestedPoints) +
+                        " the generator tests: check the surface's scale (a CAD model in mm "
+                        "needs scale: 0.001) and the spacing");
+}
+
+/// A `surface` shape (wall sets): layers along the surface on `side`.
+std::vector<Vec3> readSurfaceWalls(Dictionary& d, const ParticleProperties& pp,
+                                   const fs::path& caseDir, std::vector<std::string>& warnings) {
+    const std::string sideName = d.getChoice("side", {"outside", "inside", "both"});
+    const WallSide side = sideName == "outside"  ? WallSide::outside
+                          : sideName == "inside" ? WallSide::inside
+                                                 : WallSide::both;
+    const int layers = readLayers(d, pp, warnings);
+    auto surface = readSurface(d, pp, caseDir);
+    if (side != WallSide::both)
+        requireClosed(*surface, d, "side",
+                      "walls " + sideName +
+                          " a surface need it closed; close it, or lay them on both sides "
+                          "(side: both) for a baffle");
+    const Lattice lattice{pp.spacing, pp.dimension};
+    Vec3 lo, hi;
+    wallBounds(*surface, side, layers * pp.spacing, lo, hi);
+    checkTested(d, "file", lattice, lo, hi);
+    return surfaceWalls(*surface, side, layers, lattice);
+}
+
 /// `budget`: how many particles the case may still hold (ReadLimits), lowered by this shape's.
-std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
+std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const ParticleProperties& pp,
                             const fs::path& caseDir, std::vector<std::string>& warnings,
                             double& budget, const std::string& why) {
     const int dim = pp.dimension;
     const double dp = pp.spacing;
     const std::vector<std::string> keys = entry.keys();
-    const std::vector<std::string> shapes = {"box", "boxWalls", "file"};
+    const std::vector<std::string> shapes = {"box", "boxWalls", "surface", "fill", "file"};
     if (keys.size() > 1 && std::find(shapes.begin(), shapes.end(), keys[0]) != shapes.end())
         entry.fail(keys[1], "a shapes entry holds one shape, and this one already has '" + keys[0] +
                                 "' (start each shape with its own '- ')");
     if (keys.size() != 1 || std::find(shapes.begin(), shapes.end(), keys[0]) == shapes.end()) {
         const std::string key = keys.empty() ? "" : keys[0];
         const std::string hint = closestMatch(key, shapes);
-        entry.fail(key, "each shape is one of: box, boxWalls, file" +
+        entry.fail(key, "each shape is one of: box, boxWalls, surface, fill, file" +
                             (hint.empty() || hint == key ? std::string()
                                                          : " (did you mean '" + hint + "'?)"));
     }
+    if (keys[0] == "surface" && kind == ParticleKind::fluid)
+        entry.fail("surface", "a surface shape lays wall layers; fill a surface with fluid "
+                              "with fill: {inside: [surface: {file: ...}]}");
     std::vector<Vec3> points;
     if (keys[0] == "file") {
         const fs::path name = entry.getWord("file");
@@ -128,6 +265,23 @@ std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
                                  "file' at " + entry.file() + ":" +
                                  std::to_string(entry.line("file")) + ")");
         }
+    } else if (keys[0] == "surface" || keys[0] == "fill") {
+        Dictionary d = entry.subDict(keys[0]);
+        if (keys[0] == "surface") {
+            points = readSurfaceWalls(d, pp, caseDir, warnings);
+        } else {
+            const Region region = readRegion(d, pp, caseDir);
+            const Lattice lattice{dp, dim};
+            Vec3 lo, hi;
+            regionBounds(region, dim, lo, hi);
+            checkTested(d, "inside", lattice, lo, hi);
+            points = fillRegion(region, lattice);
+        }
+        d.finish();
+        if (points.empty())
+            entry.fail(keys[0], "the shape holds no particle at this spacing (" +
+                                    std::to_string(dp) +
+                                    " m): check the surface's scale and place, and level");
     } else {
         Dictionary box = entry.subDict(keys[0]);
         Vec3 min, max;
@@ -143,15 +297,7 @@ std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
             checkCount(particlesInBox(min, max, dp, dim, 0, BoxFaces{}));
             points = fillBox(min, max, dp, dim);
         } else {
-            // Enough layers to cover the kernel's support by default.
-            const int cover = static_cast<int>(std::ceil(pp.supportRadius / dp - 1e-9));
-            const int layers = box.getInt("layers", cover);
-            if (layers < 1) box.fail("layers", "must be at least 1");
-            if (layers < cover)
-                warnings.push_back(entry.file() + ":" + std::to_string(box.line("layers")) + ": " +
-                                   std::to_string(layers) +
-                                   " wall layers are thinner than the kernel's support (" +
-                                   std::to_string(cover) + " layers): fluid may leak");
+            const int layers = readLayers(box, pp, warnings);
             const BoxFaces faces = readFaces(box, dim);
             // The layers lie on the spacing's lattice from min: along an axis whose extent is
             // not a whole number of spacings, the last particles before max and the wall at
@@ -179,14 +325,12 @@ std::vector<Vec3> readShape(Dictionary& entry, const ParticleProperties& pp,
     }
     entry.finish();
     if (static_cast<double>(points.size()) > budget)
-        entry.fail(keys[0], "the file holds " + countText(static_cast<double>(points.size())) +
+        entry.fail(keys[0], "the shape holds " + countText(static_cast<double>(points.size())) +
                                 " particles, more than the case may hold (" + countText(budget) +
                                 " more" + limitText(why) + ")");
     budget -= static_cast<double>(points.size());
     return points;
 }
-constexpr double degrees = 3.14159265358979323846 / 180.0;
-
 /// A wall set's `motion`: translation and rotation (sinusoidal) and a table, summed.
 RigidMotionConfig readMotion(Dictionary& m, int dim, const fs::path& caseDir) {
     RigidMotionConfig c;
@@ -313,7 +457,8 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
             }
         }
         for (Dictionary& entry : s.subDictList("shapes")) {
-            std::vector<Vec3> pts = readShape(entry, pp, caseDir, warnings, budget, limits.why);
+            std::vector<Vec3> pts =
+                readShape(entry, spec.kind, pp, caseDir, warnings, budget, limits.why);
             spec.positions.insert(spec.positions.end(), pts.begin(), pts.end());
         }
         s.finish();

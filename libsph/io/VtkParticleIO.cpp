@@ -2,18 +2,17 @@
 
 #include "core/Error.hpp"
 #include "io/AtomicFile.hpp"
+#include "io/VtkMessages.hpp"
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
-#include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
-#include <vtkStringOutputWindow.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
@@ -43,43 +42,6 @@ vtkNew<vtkDoubleArray> vectorArray(const char* name, const std::vector<double>& 
     }
     return a;
 }
-
-/// The first error VTK reported, without the object's address: "Error parsing XML in stream at
-/// line 3, column 10, byte index 72: unclosed token".
-std::string firstVtkError(const std::string& text) {
-    const std::size_t at = text.find("ERROR");
-    if (at == std::string::npos) return "";
-    const std::size_t next = text.find('\n', at);
-    if (next == std::string::npos) return text.substr(at);
-    std::string line = text.substr(next + 1, text.find('\n', next + 1) - next - 1);
-    if (const std::size_t colon = line.find("): "); colon != std::string::npos)
-        line = line.substr(colon + 3);
-    return line;
-}
-
-/// While it lives, VTK's messages go to a string instead of the terminal (its error output
-/// is a dozen lines of pipeline log): sphFoam reports the first error in its own message.
-class VtkMessages {
-public:
-    VtkMessages()
-        : previous_(vtkOutputWindow::GetInstance()),
-          verbosity_(vtkLogger::GetCurrentVerbosityCutoff()) {
-        vtkOutputWindow::SetInstance(messages_);
-        vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
-    }
-    ~VtkMessages() {
-        vtkLogger::SetStderrVerbosity(verbosity_);
-        vtkOutputWindow::SetInstance(previous_);
-    }
-    VtkMessages(const VtkMessages&) = delete;
-    VtkMessages& operator=(const VtkMessages&) = delete;
-    std::string firstError() const { return firstVtkError(messages_->GetOutput()); }
-
-private:
-    vtkNew<vtkStringOutputWindow> messages_;
-    vtkSmartPointer<vtkOutputWindow> previous_;
-    vtkLogger::Verbosity verbosity_;
-};
 
 std::vector<double> readScalars(vtkPointData* pd, const char* name, vtkIdType n) {
     std::vector<double> v;

@@ -1,0 +1,185 @@
+#include "geometry/Region.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+
+namespace {
+/// The lattice's indices i with (i + 1/2) dp in [lo, hi].
+std::pair<long, long> indexRange(double lo, double hi, double dp) {
+    return {static_cast<long>(std::ceil(lo / dp - 0.5 - 1e-9)),
+            static_cast<long>(std::floor(hi / dp - 0.5 + 1e-9))};
+}
+
+/// Calls visit(points, rowLength) with the lattice points of [lo, hi], a slab of the last
+/// axis at a time (so that a large box is never held whole), in rows along x.
+template <class Visit>
+void forEachSlab(const Vec3& lo, const Vec3& hi, const Lattice& l, Visit&& visit) {
+    std::array<std::pair<long, long>, 3> range{};
+    for (int k = 0; k < 3; ++k)
+        range[k] = k < l.dim ? indexRange(lo[k], hi[k], l.dp) : std::pair<long, long>{0, -1};
+    const int last = l.dim - 1;
+    std::vector<Vec3> slab;
+    for (long s = range[last].first; s <= range[last].second; ++s) {
+        slab.clear();
+        auto at = [&](long i) { return (static_cast<double>(i) + 0.5) * l.dp; };
+        if (l.dim == 2) {
+            for (long i = range[0].first; i <= range[0].second; ++i)
+                slab.emplace_back(at(i), at(s), 0.0);
+        } else {
+            for (long j = range[1].first; j <= range[1].second; ++j)
+                for (long i = range[0].first; i <= range[0].second; ++i)
+                    slab.emplace_back(at(i), at(j), at(s));
+        }
+        visit(slab, static_cast<std::size_t>(range[0].second - range[0].first + 1));
+    }
+}
+
+/// Whether each point of a slab (rows along x, dp apart) lies inside the surface, casting rays
+/// from one point of each run of points that cannot lie on two sides: two neighbours are on
+/// one side when either is further than dp from the surface (the ball that reaches the other
+/// holds no part of it). Only the points near the surface, and one a run, cast rays.
+std::vector<char> insideSurface(const Surface& s, const std::vector<Vec3>& slab,
+                                std::size_t rowLength, double dp) {
+    const double far = dp * (1.0 + 1e-6);
+    const std::vector<double> d = s.distance(slab, 2.0 * dp);
+    std::vector<std::size_t> runStart(slab.size()); // the first point of each point's run
+    std::vector<Vec3> asked;
+    std::vector<std::size_t> askedIndex(slab.size());
+    for (std::size_t i = 0; i < slab.size(); ++i) {
+        const bool rowStart = i % rowLength == 0;
+        if (rowStart || (d[i - 1] <= far && d[i] <= far)) {
+            runStart[i] = i;
+            askedIndex[i] = asked.size();
+            asked.push_back(slab[i]);
+        } else {
+            runStart[i] = runStart[i - 1];
+        }
+    }
+    const std::vector<char> answer = s.contains(asked);
+    std::vector<char> in(slab.size());
+    for (std::size_t i = 0; i < slab.size(); ++i) in[i] = answer[askedIndex[runStart[i]]];
+    return in;
+}
+
+/// Whether each point lies in the solid (a box with its faces, or inside a surface).
+std::vector<char> solidContains(const Solid& solid, const std::vector<Vec3>& points, int dim) {
+    std::vector<char> in(points.size(), 0);
+    auto within = [dim](const Vec3& x, const Vec3& lo, const Vec3& hi) {
+        for (int k = 0; k < dim; ++k)
+            if (x[k] < lo[k] || x[k] > hi[k]) return false;
+        return true;
+    };
+    if (const auto* box = std::get_if<LatticeBox>(&solid)) {
+        for (std::size_t i = 0; i < points.size(); ++i)
+            in[i] = within(points[i], box->min, box->max);
+        return in;
+    }
+    const Surface& s = *std::get<std::shared_ptr<const Surface>>(solid);
+    std::vector<std::size_t> near; // only the points in its box need casting rays
+    std::vector<Vec3> asked;
+    for (std::size_t i = 0; i < points.size(); ++i)
+        if (within(points[i], s.lower(), s.upper())) {
+            near.push_back(i);
+            asked.push_back(points[i]);
+        }
+    const std::vector<char> answer = s.contains(asked);
+    for (std::size_t k = 0; k < near.size(); ++k) in[near[k]] = answer[k];
+    return in;
+}
+
+void solidBounds(const Solid& solid, Vec3& lo, Vec3& hi) {
+    if (const auto* box = std::get_if<LatticeBox>(&solid)) {
+        lo = box->min;
+        hi = box->max;
+    } else {
+        const Surface& s = *std::get<std::shared_ptr<const Surface>>(solid);
+        lo = s.lower();
+        hi = s.upper();
+    }
+}
+} // namespace
+
+double Lattice::count(const Vec3& lo, const Vec3& hi) const {
+    double n = 1.0;
+    for (int k = 0; k < dim; ++k) {
+        const auto [first, last] = indexRange(lo[k], hi[k], dp);
+        n *= std::max(0.0, static_cast<double>(last) - static_cast<double>(first) + 1.0);
+    }
+    return n;
+}
+
+void regionBounds(const Region& region, int dim, Vec3& lo, Vec3& hi) {
+    lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+    hi = -lo;
+    for (const Solid& s : region.inside) {
+        Vec3 a, b;
+        solidBounds(s, a, b);
+        lo = lo.cwiseMin(a);
+        hi = hi.cwiseMax(b);
+    }
+    for (int k = dim; k < 3; ++k) lo[k] = hi[k] = 0.0;
+}
+
+void wallBounds(const Surface& surface, WallSide side, double thickness, Vec3& lo, Vec3& hi) {
+    const double grow = side == WallSide::inside ? 0.0 : thickness;
+    lo = surface.lower() - Vec3::Constant(grow);
+    hi = surface.upper() + Vec3::Constant(grow);
+}
+
+std::vector<Vec3> fillRegion(const Region& region, const Lattice& lattice) {
+    Vec3 lo, hi;
+    regionBounds(region, lattice.dim, lo, hi);
+    std::vector<Vec3> filled;
+    forEachSlab(lo, hi, lattice, [&](const std::vector<Vec3>& slab, std::size_t rowLength) {
+        std::vector<char> keep(slab.size(), 0);
+        for (const Solid& s : region.inside) {
+            const auto* surface = std::get_if<std::shared_ptr<const Surface>>(&s);
+            const std::vector<char> in = surface
+                                             ? insideSurface(**surface, slab, rowLength, lattice.dp)
+                                             : solidContains(s, slab, lattice.dim);
+            for (std::size_t i = 0; i < slab.size(); ++i) keep[i] = keep[i] || in[i];
+        }
+        for (const HalfSpace& h : region.below)
+            for (std::size_t i = 0; i < slab.size(); ++i)
+                keep[i] = keep[i] && (slab[i] - h.point).dot(h.normal) <= 0.0;
+        std::vector<Vec3> kept;
+        for (std::size_t i = 0; i < slab.size(); ++i)
+            if (keep[i]) kept.push_back(slab[i]);
+        for (const Solid& s : region.subtract) {
+            const std::vector<char> out = solidContains(s, kept, lattice.dim);
+            std::size_t n = 0;
+            for (std::size_t i = 0; i < kept.size(); ++i)
+                if (!out[i]) kept[n++] = kept[i];
+            kept.resize(n);
+        }
+        filled.insert(filled.end(), kept.begin(), kept.end());
+    });
+    return filled;
+}
+
+std::vector<Vec3> surfaceWalls(const Surface& surface, WallSide side, int layers,
+                               const Lattice& lattice) {
+    const double thickness = layers * lattice.dp;
+    Vec3 lo, hi;
+    wallBounds(surface, side, thickness, lo, hi);
+    std::vector<Vec3> walls;
+    forEachSlab(lo, hi, lattice, [&](const std::vector<Vec3>& slab, std::size_t) {
+        const std::vector<double> d = surface.distance(slab, thickness);
+        std::vector<Vec3> near;
+        for (std::size_t i = 0; i < slab.size(); ++i)
+            if (d[i] < thickness) near.push_back(slab[i]);
+        if (side != WallSide::both) {
+            const std::vector<char> in = surface.contains(near);
+            std::size_t n = 0;
+            for (std::size_t i = 0; i < near.size(); ++i)
+                if ((in[i] != 0) == (side == WallSide::inside)) near[n++] = near[i];
+            near.resize(n);
+        }
+        walls.insert(walls.end(), near.begin(), near.end());
+    });
+    return walls;
+}
+
+} // namespace sph

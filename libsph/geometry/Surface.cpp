@@ -1,0 +1,290 @@
+#include "geometry/Surface.hpp"
+
+#include "core/Error.hpp"
+#include "io/VtkMessages.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vtkAlgorithm.h>
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkCellLocator.h>
+#include <vtkCleanPolyData.h>
+#include <vtkCutter.h>
+#include <vtkDataArray.h>
+#include <vtkFeatureEdges.h>
+#include <vtkGenericCell.h>
+#include <vtkMassProperties.h>
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
+#include <vtkPlane.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataReader.h>
+#include <vtkSTLReader.h>
+#include <vtkSelectEnclosedPoints.h>
+#include <vtkStripper.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
+#include <vtkTriangleFilter.h>
+#include <vtkXMLPolyDataReader.h>
+
+namespace sph {
+
+namespace fs = std::filesystem;
+
+namespace {
+constexpr double degreesPerRadian = 180.0 / 3.14159265358979323846;
+
+/// The file's polygons as VTK reads them, or InputError with the reason.
+vtkSmartPointer<vtkPolyData> readPolygons(const fs::path& file) {
+    const std::string name = file.string();
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) throw InputError(name, 0, "", "surface file not found");
+    std::string extension = file.extension().string();
+    std::transform(extension.begin(), extension.end(), extension.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    vtkSmartPointer<vtkAlgorithm> reader;
+    if (extension == ".stl") {
+        auto stl = vtkSmartPointer<vtkSTLReader>::New();
+        stl->SetFileName(name.c_str());
+        reader = stl;
+    } else if (extension == ".obj") {
+        auto obj = vtkSmartPointer<vtkOBJReader>::New();
+        obj->SetFileName(name.c_str());
+        reader = obj;
+    } else if (extension == ".vtp") {
+        auto vtp = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+        if (!vtp->CanReadFile(name.c_str()))
+            throw InputError(name, 0, "", "not a VTK XML PolyData (.vtp) file");
+        vtp->SetFileName(name.c_str());
+        reader = vtp;
+    } else if (extension == ".vtk") {
+        auto legacy = vtkSmartPointer<vtkPolyDataReader>::New();
+        legacy->SetFileName(name.c_str());
+        if (!legacy->IsFilePolyData())
+            throw InputError(name, 0, "", "not a legacy VTK file of POLYDATA");
+        reader = legacy;
+    } else {
+        throw InputError(name, 0, "",
+                         "unknown surface format '" + extension +
+                             "': give an .stl (ASCII or binary), .obj, .vtp or .vtk file");
+    }
+    std::string vtkError;
+    {
+        const VtkMessages messages;
+        reader->Update();
+        vtkError = messages.firstError();
+    }
+    auto* poly = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+    if (!vtkError.empty() || reader->GetErrorCode() != 0 || !poly)
+        throw InputError(name, 0, "",
+                         "not a valid " + extension.substr(1) + " surface file" +
+                             (vtkError.empty() ? std::string() : " (VTK: " + vtkError + ")"));
+    if (poly->GetNumberOfPolys() == 0 && poly->GetNumberOfStrips() == 0)
+        throw InputError(name, 0, "", "the file holds no triangles or polygons");
+    for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i) {
+        double x[3];
+        poly->GetPoint(i, x);
+        if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+            throw InputError(name, 0, "",
+                             "vertex " + std::to_string(i) +
+                                 " has a coordinate that is not a finite number");
+    }
+    return poly;
+}
+
+/// The even-odd rule: whether (x, y) is inside the loops the segments make.
+bool insideSection(const std::vector<std::array<double, 4>>& segments, double x, double y) {
+    bool inside = false;
+    for (const auto& [x0, y0, x1, y1] : segments)
+        if ((y0 > y) != (y1 > y) && x < x0 + (y - y0) * (x1 - x0) / (y1 - y0)) inside = !inside;
+    return inside;
+}
+
+/// The area the section's loops enclose: each loop's area, added or taken away by how many
+/// other loops hold it (a ring is its outer loop minus its inner one).
+double sectionArea(vtkPolyData* section) {
+    vtkNew<vtkStripper> joined;
+    joined->SetInputData(section);
+    joined->JoinContiguousSegmentsOn();
+    joined->Update();
+    vtkPolyData* lines = joined->GetOutput();
+    std::vector<std::vector<std::array<double, 4>>> loops;
+    vtkIdType n = 0;
+    const vtkIdType* ids = nullptr;
+    auto it = vtk::TakeSmartPointer(lines->GetLines()->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell()) {
+        it->GetCurrentCell(n, ids);
+        auto& loop = loops.emplace_back();
+        for (vtkIdType k = 0; k + 1 < n; ++k) {
+            double a[3], b[3];
+            lines->GetPoint(ids[k], a);
+            lines->GetPoint(ids[k + 1], b);
+            loop.push_back({a[0], a[1], b[0], b[1]});
+        }
+    }
+    double area = 0.0;
+    for (std::size_t i = 0; i < loops.size(); ++i) {
+        if (loops[i].empty()) continue;
+        double twice = 0.0; // the shoelace formula
+        for (const auto& [x0, y0, x1, y1] : loops[i]) twice += x0 * y1 - x1 * y0;
+        int holders = 0;
+        for (std::size_t j = 0; j < loops.size(); ++j)
+            holders += j != i && insideSection(loops[j], loops[i][0][0], loops[i][0][1]);
+        area += (holders % 2 == 0 ? 0.5 : -0.5) * std::abs(twice);
+    }
+    return area;
+}
+} // namespace
+
+Surface Surface::read(const fs::path& file, const SurfacePlacement& placement, int dim) {
+    vtkSmartPointer<vtkPolyData> polygons = readPolygons(file);
+
+    vtkNew<vtkTransform> place; // applied in the order given: scale, roll, pitch, yaw, move
+    place->PostMultiply();
+    place->Scale(placement.scale, placement.scale, placement.scale);
+    place->RotateX(placement.rollPitchYaw.x() * degreesPerRadian);
+    place->RotateY(placement.rollPitchYaw.y() * degreesPerRadian);
+    place->RotateZ(placement.rollPitchYaw.z() * degreesPerRadian);
+    place->Translate(placement.translate.data());
+    vtkNew<vtkTransformPolyDataFilter> moved;
+    moved->SetInputData(polygons);
+    moved->SetTransform(place);
+    // STL stores each triangle's corners apart: merge coincident points so that neighbouring
+    // triangles share their edges, then split polygons and strips into triangles.
+    vtkNew<vtkCleanPolyData> merged;
+    merged->SetInputConnection(moved->GetOutputPort());
+    merged->PointMergingOn();
+    merged->SetTolerance(0.0);
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputConnection(merged->GetOutputPort());
+    triangles->PassLinesOff();
+    triangles->PassVertsOff();
+    triangles->Update();
+
+    Surface s;
+    s.file_ = file;
+    s.mesh_ = triangles->GetOutput();
+    if (s.mesh_->GetNumberOfPolys() == 0)
+        throw InputError(file.string(), 0, "", "the file holds no triangle of non-zero area");
+
+    vtkNew<vtkFeatureEdges> open;
+    open->SetInputData(s.mesh_);
+    open->BoundaryEdgesOn();
+    open->NonManifoldEdgesOn();
+    open->FeatureEdgesOff();
+    open->ManifoldEdgesOff();
+    open->Update();
+    s.openEdges_ = static_cast<std::size_t>(open->GetOutput()->GetNumberOfCells());
+
+    double b[6];
+    s.mesh_->GetBounds(b);
+    s.dim_ = dim;
+    s.lower_ = Vec3(b[0], b[2], b[4]);
+    s.upper_ = Vec3(b[1], b[3], b[5]);
+    vtkPolyData* searched = s.mesh_;
+    if (dim == 2) {
+        // The section at mid-depth, moved into the plane z = 0 where the particles are.
+        vtkNew<vtkPlane> plane;
+        plane->SetOrigin(0.0, 0.0, 0.5 * (b[4] + b[5]));
+        plane->SetNormal(0.0, 0.0, 1.0);
+        vtkNew<vtkCutter> cut;
+        cut->SetInputData(s.mesh_);
+        cut->SetCutFunction(plane);
+        vtkNew<vtkCleanPolyData> joined;
+        joined->SetInputConnection(cut->GetOutputPort());
+        joined->PointMergingOn();
+        joined->Update();
+        s.section_ = joined->GetOutput();
+        vtkPoints* p = s.section_->GetPoints();
+        if (s.section_->GetNumberOfLines() == 0 || !p)
+            throw InputError(file.string(), 0, "",
+                             "the surface has no section in the plane of a 2D case");
+        for (vtkIdType i = 0; i < p->GetNumberOfPoints(); ++i) {
+            double x[3];
+            p->GetPoint(i, x);
+            p->SetPoint(i, x[0], x[1], 0.0);
+        }
+        std::vector<int> ends(static_cast<std::size_t>(p->GetNumberOfPoints()), 0);
+        vtkIdType n = 0;
+        const vtkIdType* ids = nullptr;
+        auto it = vtk::TakeSmartPointer(s.section_->GetLines()->NewIterator());
+        for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell()) {
+            it->GetCurrentCell(n, ids);
+            for (vtkIdType k = 0; k + 1 < n; ++k) {
+                double a[3], c[3];
+                p->GetPoint(ids[k], a);
+                p->GetPoint(ids[k + 1], c);
+                s.segments_.push_back({a[0], a[1], c[0], c[1]});
+                ++ends[static_cast<std::size_t>(ids[k])];
+                ++ends[static_cast<std::size_t>(ids[k + 1])];
+            }
+        }
+        s.openEdges_ = static_cast<std::size_t>(
+            std::count_if(ends.begin(), ends.end(), [](int e) { return e != 0 && e != 2; }));
+        s.section_->GetBounds(b);
+        s.lower_ = Vec3(b[0], b[2], 0.0);
+        s.upper_ = Vec3(b[1], b[3], 0.0);
+        searched = s.section_;
+    }
+    s.locator_ = vtkSmartPointer<vtkCellLocator>::New();
+    s.locator_->SetDataSet(searched);
+    s.locator_->BuildLocator();
+    return s;
+}
+
+std::size_t Surface::triangles() const {
+    return static_cast<std::size_t>(mesh_->GetNumberOfPolys());
+}
+
+double Surface::volume() const {
+    if (dim_ == 2) return sectionArea(section_);
+    vtkNew<vtkMassProperties> mass;
+    mass->SetInputData(mesh_);
+    mass->Update();
+    return mass->GetVolume();
+}
+
+std::vector<char> Surface::contains(const std::vector<Vec3>& points) const {
+    std::vector<char> inside(points.size(), 0);
+    if (points.empty()) return inside;
+    if (dim_ == 2) {
+        for (std::size_t i = 0; i < points.size(); ++i)
+            inside[i] = insideSection(segments_, points[i].x(), points[i].y());
+        return inside;
+    }
+    vtkNew<vtkPoints> xyz;
+    xyz->SetDataTypeToDouble();
+    xyz->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+    for (std::size_t i = 0; i < points.size(); ++i)
+        xyz->SetPoint(static_cast<vtkIdType>(i), points[i].data());
+    vtkNew<vtkPolyData> cloud;
+    cloud->SetPoints(xyz);
+    vtkNew<vtkSelectEnclosedPoints> select;
+    select->SetInputData(cloud);
+    select->SetSurfaceData(mesh_);
+    select->Update();
+    vtkDataArray* selected = select->GetOutput()->GetPointData()->GetArray("SelectedPoints");
+    for (std::size_t i = 0; i < points.size(); ++i)
+        inside[i] = selected->GetTuple1(static_cast<vtkIdType>(i)) != 0.0;
+    return inside;
+}
+
+std::vector<double> Surface::distance(const std::vector<Vec3>& points, double beyond) const {
+    std::vector<double> d(points.size(), beyond);
+    vtkNew<vtkGenericCell> cell;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        double closest[3], dist2 = 0.0;
+        vtkIdType cellId = -1;
+        int subId = 0;
+        double x[3] = {points[i].x(), points[i].y(), dim_ == 2 ? 0.0 : points[i].z()};
+        if (locator_->FindClosestPointWithinRadius(x, beyond, closest, cell, cellId, subId,
+                                                   dist2) != 0)
+            d[i] = std::min(beyond, std::sqrt(dist2));
+    }
+    return d;
+}
+
+} // namespace sph

@@ -1,0 +1,68 @@
+#pragma once
+// A triangulated surface read from a file (STL, ASCII or binary; OBJ; VTK polydata, .vtp or
+// legacy .vtk) through VTK's readers, placed in the case's frame as OpenFOAM's
+// surfaceTransformPoints places it, and the two questions particle generation asks of it:
+// is a point inside (a closed surface), and how far is it from the surface. A 2D case (the
+// x-y plane) uses the surface's section by the plane z = middle of its z extent: a surface
+// extruded along z, as OpenFOAM's 2D meshes are, gives its outline, and only that outline
+// needs to be closed.
+
+#include "core/Vector.hpp"
+
+#include <array>
+#include <filesystem>
+#include <vector>
+#include <vtkSmartPointer.h>
+
+class vtkPolyData;
+class vtkCellLocator;
+
+namespace sph {
+
+/// Where a surface file's geometry goes: x_case = translate + R(rollPitchYaw) (scale x_file),
+/// scaled first (a CAD model in mm: 0.001), then rotated about the origin, then moved.
+struct SurfacePlacement {
+    double scale = 1.0;
+    /// Roll about x, then pitch about y, then yaw about z [rad]: R = Rz(yaw) Ry(pitch) Rx(roll).
+    Vec3 rollPitchYaw = Vec3::Zero();
+    Vec3 translate = Vec3::Zero();
+};
+
+class Surface {
+public:
+    /// Read, triangulate and place a surface. A missing or unreadable file, an unknown format,
+    /// a file with no triangles or with coordinates that are not finite numbers throws
+    /// InputError naming the file and the reason.
+    static Surface read(const std::filesystem::path& file, const SurfacePlacement& placement,
+                        int dim);
+
+    const std::filesystem::path& file() const { return file_; }
+    std::size_t triangles() const;
+    /// Edges with one triangle (a hole's rim) or more than two (a non-manifold seam), in 2D
+    /// the section's loose ends: 0 when the surface is closed, so that it has an inside.
+    std::size_t openEdges() const { return openEdges_; }
+    bool closed() const { return openEdges_ == 0; }
+    /// The volume a closed surface encloses [m^3], in 2D the area of its section [m^2].
+    double volume() const;
+    Vec3 lower() const { return lower_; }
+    Vec3 upper() const { return upper_; }
+
+    /// Whether each point lies inside the (closed) surface, by casting rays (in 3D VTK's
+    /// vtkSelectEnclosedPoints; in 2D the even-odd rule on the section): independent of how
+    /// the triangles are oriented. In 2D only x and y of the points are used.
+    std::vector<char> contains(const std::vector<Vec3>& points) const;
+    /// The distance from each point to the surface, or `beyond` where it is further than that.
+    std::vector<double> distance(const std::vector<Vec3>& points, double beyond) const;
+
+private:
+    std::filesystem::path file_;
+    int dim_ = 3;
+    vtkSmartPointer<vtkPolyData> mesh_;           ///< the triangles
+    vtkSmartPointer<vtkPolyData> section_;        ///< 2D: the section's segments
+    vtkSmartPointer<vtkCellLocator> locator_;     ///< of the triangles, in 2D of the section
+    std::vector<std::array<double, 4>> segments_; ///< 2D: x0 y0 x1 y1 of the section
+    std::size_t openEdges_ = 0;
+    Vec3 lower_ = Vec3::Zero(), upper_ = Vec3::Zero();
+};
+
+} // namespace sph
