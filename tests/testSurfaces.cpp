@@ -418,12 +418,12 @@ TEST(Surfaces, BadSurfaceFilesAreClearErrors) {
 
     c.write("constant/geometry/empty.stl", "");
     wallsWith("file: constant/geometry/empty.stl, side: inside");
-    EXPECT_INPUT_ERROR(read(), "empty.stl", 0, "", "stl");
+    EXPECT_INPUT_ERROR(read(), "empty.stl", 0, "", "not an STL file: 0 bytes");
 
     c.write("constant/geometry/text.stl", "solid broken\n  facet normal 0 0 1\n    outer loop\n"
                                           "      vertex 0 0 0\n      vertex 1 x 0\n");
     wallsWith("file: constant/geometry/text.stl, side: inside");
-    EXPECT_INPUT_ERROR(read(), "text.stl", 0, "", "stl");
+    EXPECT_INPUT_ERROR(read(), "text.stl", 0, "", "not a valid STL file", "line 5");
 
     // A binary STL cut short: the header says 1000 triangles, the file holds 10.
     {
@@ -434,7 +434,7 @@ TEST(Surfaces, BadSurfaceFilesAreClearErrors) {
         c.write("constant/geometry/short.stl", bin);
     }
     wallsWith("file: constant/geometry/short.stl, side: inside");
-    EXPECT_INPUT_ERROR(read(), "short.stl", 0, "", "stl");
+    EXPECT_INPUT_ERROR(read(), "short.stl", 0, "", "header says 1000 triangles", "cut short");
 
     c.write("constant/geometry/nan.stl", "solid nan\n facet normal 0 0 1\n  outer loop\n"
                                          "   vertex 0 0 0\n   vertex 1 0 0\n   vertex nan 1 0\n"

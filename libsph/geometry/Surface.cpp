@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -37,6 +39,32 @@ namespace fs = std::filesystem;
 namespace {
 constexpr double degreesPerRadian = 180.0 / 3.14159265358979323846;
 
+/// A binary STL is an 80-byte header, a 4-byte triangle count n and 50 bytes a triangle: a
+/// file that is not an ASCII STL (starting with "solid") and not 84 + 50 n bytes long is cut
+/// short or not an STL at all (VTK would read what is there without a word).
+void checkStlSize(const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    char head[84] = {};
+    in.read(head, sizeof head);
+    const std::streamsize got = in.gcount();
+    const std::uintmax_t size = fs::file_size(file);
+    const bool ascii = got >= 5 && std::string(head, 5) == "solid"; // or a CAD header's word
+    if (got < 84) {
+        if (ascii) return;
+        throw InputError(file.string(), 0, "",
+                         "not an STL file: " + std::to_string(size) +
+                             " bytes, neither ASCII ('solid ...') nor binary (84 bytes at least)");
+    }
+    std::uint32_t n = 0; // little-endian, as every STL writer
+    for (int k = 3; k >= 0; --k) n = (n << 8) | static_cast<unsigned char>(head[80 + k]);
+    const std::uintmax_t binarySize = 84 + 50 * static_cast<std::uintmax_t>(n);
+    if (binarySize == size || ascii) return;
+    throw InputError(file.string(), 0, "",
+                     "not a whole binary STL file: its header says " + std::to_string(n) +
+                         " triangles, " + std::to_string(binarySize) + " bytes, and the file has " +
+                         std::to_string(size) + " (cut short, or not an STL)");
+}
+
 /// The file's polygons as VTK reads them, or InputError with the reason.
 vtkSmartPointer<vtkPolyData> readPolygons(const fs::path& file) {
     const std::string name = file.string();
@@ -47,6 +75,7 @@ vtkSmartPointer<vtkPolyData> readPolygons(const fs::path& file) {
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     vtkSmartPointer<vtkAlgorithm> reader;
     if (extension == ".stl") {
+        checkStlSize(file);
         auto stl = vtkSmartPointer<vtkSTLReader>::New();
         stl->SetFileName(name.c_str());
         reader = stl;
@@ -71,6 +100,9 @@ vtkSmartPointer<vtkPolyData> readPolygons(const fs::path& file) {
                          "unknown surface format '" + extension +
                              "': give an .stl (ASCII or binary), .obj, .vtp or .vtk file");
     }
+    std::string format = extension.substr(1); // "STL", "OBJ", "VTK"
+    std::transform(format.begin(), format.end(), format.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
     std::string vtkError;
     {
         const VtkMessages messages;
@@ -80,7 +112,7 @@ vtkSmartPointer<vtkPolyData> readPolygons(const fs::path& file) {
     auto* poly = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
     if (!vtkError.empty() || reader->GetErrorCode() != 0 || !poly)
         throw InputError(name, 0, "",
-                         "not a valid " + extension.substr(1) + " surface file" +
+                         "not a valid " + format + " file" +
                              (vtkError.empty() ? std::string() : " (VTK: " + vtkError + ")"));
     if (poly->GetNumberOfPolys() == 0 && poly->GetNumberOfStrips() == 0)
         throw InputError(name, 0, "", "the file holds no triangles or polygons");
