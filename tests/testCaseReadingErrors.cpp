@@ -251,7 +251,7 @@ TEST(CaseReading, UnknownShapeAndFace) {
                                 "  shapes:\n"
                                 "    - boxWall: {min: [0, 0], max: [0.05, 0.1]}\n");
     EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD()), "particles.yaml", 4,
-                       "water.shapes[0].boxWall", "box, boxWalls, file",
+                       "water.shapes[0].boxWall", "box, boxWalls, surface, fill, file",
                        "did you mean 'boxWalls'?");
 
     // Two shapes in one entry: the second needs its own '- '.
