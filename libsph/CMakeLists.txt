@@ -8,6 +8,7 @@ add_library(sph
   functionObjects/FunctionObject.cpp
   functionObjects/Integrals.cpp
   functionObjects/Probes.cpp
+  functionObjects/Sets.cpp
   functionObjects/SurfaceElevation.cpp
   geometry/Region.cpp
   geometry/Shapes.cpp

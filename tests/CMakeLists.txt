@@ -41,6 +41,7 @@ add_executable(validationTests
   testDataSafety.cpp
   testWorkflow.cpp
   testForces.cpp
+  testSets.cpp
 )
 target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE

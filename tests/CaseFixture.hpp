@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <random>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -21,7 +22,9 @@ inline std::string readText(const std::filesystem::path& p) {
     return ss.str();
 }
 
-/// The rows of an OpenFOAM-style column file (postProcessing/), comment lines (#) left out.
+/// The rows of an OpenFOAM-style column file (postProcessing/), comment lines (#) left out;
+/// "nan" is read as NaN (std::istream does not read it), a row ends at a word that is not a
+/// number.
 inline std::vector<std::vector<double>> readColumns(const std::filesystem::path& file) {
     std::vector<std::vector<double>> rows;
     std::istringstream in(readText(file));
@@ -29,10 +32,23 @@ inline std::vector<std::vector<double>> readColumns(const std::filesystem::path&
         if (line.empty() || line[0] == '#') continue;
         std::istringstream ss(line);
         std::vector<double> row;
-        for (double v; ss >> v;) row.push_back(v);
+        for (std::string word; ss >> word;) {
+            char* end = nullptr;
+            const double v = std::strtod(word.c_str(), &end);
+            if (end != word.c_str() + word.size()) break;
+            row.push_back(v);
+        }
         rows.push_back(row);
     }
     return rows;
+}
+
+/// Every file under `dir`, relative to it.
+inline std::set<std::string> filesUnder(const std::filesystem::path& dir) {
+    std::set<std::string> out;
+    for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+        if (e.is_regular_file()) out.insert(std::filesystem::relative(e.path(), dir).string());
+    return out;
 }
 
 /// Replace every match of a regular expression in a file.

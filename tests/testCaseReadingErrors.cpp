@@ -587,7 +587,7 @@ TEST(CaseReading, FunctionObjectErrors) {
     c.write("system/controlDict.yaml", head + "    type: probe\n    probeLocations: [[0, 0]]\n");
     EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml"), 2), "controlDict.yaml", 6,
                        "functions.wall.type", "did you mean 'probes'?",
-                       "damBreakFront forces integrals probes surfaceElevation");
+                       "damBreakFront forces integrals probes sets surfaceElevation");
 
     c.write("system/controlDict.yaml",
             head + "    type: probes\n    probeLocations: [[0, 0], [1, 2, 3]]\n");

@@ -14,6 +14,7 @@
 
 namespace fs = std::filesystem;
 using sph::test::copyCaseForThisTest;
+using sph::test::filesUnder;
 using sph::test::readText;
 using sph::test::replaceInFile;
 using sph::test::runSolver;
@@ -33,14 +34,6 @@ std::set<std::string> lines(const std::string& text) {
     std::set<std::string> out;
     std::istringstream in(text);
     for (std::string l; std::getline(in, l);) out.insert(l);
-    return out;
-}
-
-/// Every file under `dir`, relative to it.
-std::set<std::string> filesUnder(const fs::path& dir) {
-    std::set<std::string> out;
-    for (const auto& e : fs::recursive_directory_iterator(dir))
-        if (e.is_regular_file()) out.insert(fs::relative(e.path(), dir).string());
     return out;
 }
 

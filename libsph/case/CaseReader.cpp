@@ -42,7 +42,54 @@ std::vector<std::string> words(const std::string& s) {
 } // namespace
 
 namespace {
-FunctionObjectConfig readFunctionObject(const std::string& name, Dictionary& d, int dim) {
+/// The most points a line of `sets` may have: 1e5 resolve a hundred-thousandth of its length,
+/// finer than any particle spacing a run can afford; more is a typo.
+constexpr int maxLinePoints = 100000;
+
+/// sets: the lines under `sets` (each a name: lineUniform mapping), the fields and the frame.
+SetsConfig readSets(Dictionary& d, int dim, int timePrecision) {
+    SetsConfig c;
+    c.timePrecision = timePrecision;
+    c.fields = d.getChoiceList("fields", {"p", "U", "rho"}, {"p", "U"});
+    for (std::size_t k = 0; k < c.fields.size(); ++k)
+        if (std::find(c.fields.begin(), c.fields.begin() + k, c.fields[k]) != c.fields.begin() + k)
+            d.fail("fields", "'" + c.fields[k] + "' is listed twice");
+    c.frame = d.getWord("frame", "");
+    Dictionary sets = d.subDict("sets");
+    if (sets.keys().empty())
+        d.fail("sets", "expected at least one line, such as {vertical: {type: lineUniform, "
+                       "start: [0.5, 0], end: [0.5, 0.3], nPoints: 31}}");
+    for (const std::string& name : sets.keys()) {
+        checkName(sets, name, "line");
+        Dictionary l = sets.subDict(name);
+        SetsConfig::Line line;
+        line.name = name;
+        l.getChoice("type", {"lineUniform", "uniform"}); // OpenFOAM's newer name, and its older
+        line.start = l.getVector("start", dim);
+        line.end = l.getVector("end", dim);
+        if (line.end == line.start) l.fail("end", "must differ from start: a line has a length");
+        line.nPoints = l.getInt("nPoints");
+        if (line.nPoints < 2 || line.nPoints > maxLinePoints)
+            l.fail("nPoints", "must be 2 (start and end) to " + std::to_string(maxLinePoints));
+        const std::string axis =
+            l.getChoice("axis", {"distance", "x", "y", "z", "xyz"}, "distance");
+        line.axis = axis == "x"     ? SetsConfig::Axis::x
+                    : axis == "y"   ? SetsConfig::Axis::y
+                    : axis == "z"   ? SetsConfig::Axis::z
+                    : axis == "xyz" ? SetsConfig::Axis::xyz
+                                    : SetsConfig::Axis::distance;
+        const int k = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+        if (k >= 0 && line.start[k] == line.end[k])
+            l.fail("axis", "the line does not change " + axis + " (every row would have the same " +
+                               axis + "): use distance, or an axis along the line");
+        l.finish();
+        c.lines.push_back(line);
+    }
+    return c;
+}
+
+FunctionObjectConfig readFunctionObject(const std::string& name, Dictionary& d, int dim,
+                                        int timePrecision) {
     FunctionObjectConfig c;
     c.name = name;
     c.line = d.line("type");
@@ -80,6 +127,8 @@ FunctionObjectConfig readFunctionObject(const std::string& name, Dictionary& d, 
         f.CofR = d.getVector("CofR", dim, Vec3::Zero());
         f.frame = d.getWord("frame", "");
         c.settings = f;
+    } else if (type == "sets") {
+        c.settings = readSets(d, dim, timePrecision);
     } else {
         c.settings = IntegralsConfig{};
     }
@@ -188,7 +237,7 @@ ControlDict readControlDict(const fs::path& file, int dimension,
         for (const std::string& name : functions->keys()) {
             checkName(*functions, name, "function object");
             Dictionary f = functions->subDict(name);
-            c.functions.push_back(readFunctionObject(name, f, dimension));
+            c.functions.push_back(readFunctionObject(name, f, dimension, c.timePrecision));
         }
     }
     d.finish();
@@ -385,6 +434,7 @@ CaseConfig readCase(const fs::path& caseDir, const ReadLimits& limits) {
         std::string frame;
         if (auto* p = std::get_if<ProbesConfig>(&f.settings)) frame = p->frame;
         if (auto* g = std::get_if<SurfaceElevationConfig>(&f.settings)) frame = g->frame;
+        if (auto* S = std::get_if<SetsConfig>(&f.settings)) frame = S->frame;
         if (auto* F = std::get_if<ForcesConfig>(&f.settings)) {
             frame = F->frame;
             for (const std::string& p : F->patches) requireWall(f, "patches", p);

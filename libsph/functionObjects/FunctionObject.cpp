@@ -6,6 +6,7 @@
 #include "functionObjects/Forces.hpp"
 #include "functionObjects/Integrals.hpp"
 #include "functionObjects/Probes.hpp"
+#include "functionObjects/Sets.hpp"
 #include "functionObjects/SurfaceElevation.hpp"
 
 #include <cerrno>
@@ -98,13 +99,16 @@ Factory functionObjectRegistry() {
     r.add("forces", [](const FunctionObjectConfig& c, const fs::path& d, std::ostream& log) {
         return std::unique_ptr<FunctionObject>(std::make_unique<Forces>(c, d, log));
     });
+    r.add("sets", [](const FunctionObjectConfig& c, const fs::path& d, std::ostream& log) {
+        return std::unique_ptr<FunctionObject>(std::make_unique<Sets>(c, d, log));
+    });
     return r;
 }
 } // namespace
 
 std::string functionObjectType(const FunctionObjectConfig& config) {
-    static constexpr const char* names[] = {"probes", "surfaceElevation", "damBreakFront",
-                                            "integrals", "forces"};
+    static constexpr const char* names[] = {"probes",    "surfaceElevation", "damBreakFront",
+                                            "integrals", "forces",           "sets"};
     return names[config.settings.index()];
 }
 

@@ -75,7 +75,8 @@ private:
 std::unique_ptr<FunctionObject> makeFunctionObject(const FunctionObjectConfig& config,
                                                    const std::filesystem::path& dir,
                                                    std::ostream& log);
-/// The registered type names, sorted: damBreakFront integrals probes surfaceElevation.
+/// The registered type names, sorted: damBreakFront forces integrals probes sets
+/// surfaceElevation.
 std::string functionObjectTypes();
 /// The type name of a configuration.
 std::string functionObjectType(const FunctionObjectConfig& config);

@@ -41,6 +41,23 @@ struct ForcesConfig {
     std::string frame;
 };
 
+/// sets: p, U and rho along lines of evenly spaced points (OpenFOAM's `sets`, type
+/// lineUniform), Shepard-interpolated as probes are; every sample is a whole file per line and
+/// field kind under postProcessing/<name>/<time>/.
+struct SetsConfig {
+    enum class Axis { distance, x, y, z, xyz }; ///< the coordinate columns of each row
+    struct Line {
+        std::string name; ///< the file names' stem: <name>_p_rho.xy, <name>_U.xy
+        Vec3 start = Vec3::Zero(), end = Vec3::Zero();
+        int nPoints = 2; ///< start and end included
+        Axis axis = Axis::distance;
+    };
+    std::vector<Line> lines;
+    std::vector<std::string> fields; ///< p | U | rho
+    std::string frame;               ///< a moving wall set the lines move with; "" = fixed
+    int timePrecision = 6;           ///< controlDict's: the time directories' names
+};
+
 struct FunctionObjectConfig {
     enum class Control { timeStep, runTime, writeTime };
     std::string name;
@@ -48,7 +65,7 @@ struct FunctionObjectConfig {
     Control writeControl = Control::timeStep;
     double writeInterval = 1.0; ///< steps (timeStep) or seconds (runTime)
     std::variant<ProbesConfig, SurfaceElevationConfig, DamBreakFrontConfig, IntegralsConfig,
-                 ForcesConfig>
+                 ForcesConfig, SetsConfig>
         settings;
 };
 

@@ -29,24 +29,25 @@ Probes::Probes(const FunctionObjectConfig& config, const std::filesystem::path& 
     for (const std::string& field : probes_.fields) files_.push_back(&open(field, header));
 }
 
-void Probes::sample(double time, const FieldView& f) {
+PointValues sampleAt(const FieldView& f, const Vec3& x) {
+    double weight = 0.0;
+    const Eigen::Vector2d state = interpolate(
+        f, x, weight, Eigen::Vector2d::Zero().eval(),
+        [](const ParticleSet& s, std::uint32_t j) { return Eigen::Vector2d(s.p[j], s.rho[j]); },
+        Support::fluidAndWalls);
+    const Vec3 U = interpolate(f, x, weight, Vec3::Zero().eval(),
+                               [](const ParticleSet& s, std::uint32_t j) { return s.velocity(j); });
+    if (weight > 0.0) return {state[0], state[1], U, false};
     const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan, Vec3::Constant(nan), true};
+}
+
+void Probes::sample(double time, const FieldView& f) {
     for (std::ofstream* out : files_) *out << std::setw(16) << time;
     for (std::size_t i = 0; i < probes_.locations.size(); ++i) {
         const Vec3 x = f.inFrame(probes_.frame, probes_.locations[i]);
-        // p and rho with the walls' extrapolated state (a probe on or near a wall reads the
-        // wall's pressure, not a one-sided mean of the fluid above it); U from the fluid.
-        double weight = 0.0;
-        const Eigen::Vector2d state = interpolate(
-            f, x, weight, Eigen::Vector2d::Zero().eval(),
-            [](const ParticleSet& s, std::uint32_t j) { return Eigen::Vector2d(s.p[j], s.rho[j]); },
-            Support::fluidAndWalls);
-        const Vec3 U =
-            interpolate(f, x, weight, Vec3::Zero().eval(),
-                        [](const ParticleSet& s, std::uint32_t j) { return s.velocity(j); });
-        const double p = state[0], rho = state[1];
-        const bool dry = weight <= 0.0;
-        if (dry && !warned_[i]) {
+        const PointValues v = sampleAt(f, x);
+        if (v.dry && !warned_[i]) {
             warned_[i] = 1;
             log() << "--> Warning: " << name() << ": probe " << i << " at " << point(x)
                   << " has no fluid within the support radius at time " << time
@@ -55,12 +56,10 @@ void Probes::sample(double time, const FieldView& f) {
         for (std::size_t k = 0; k < probes_.fields.size(); ++k) {
             std::ofstream& out = *files_[k];
             const std::string& field = probes_.fields[k];
-            if (field == "U") {
-                const Vec3 u = dry ? Vec3::Constant(nan) : U;
-                out << "    (" << u.x() << " " << u.y() << " " << u.z() << ")";
-            } else {
-                out << std::setw(16) << (dry ? nan : field == "p" ? p : rho);
-            }
+            if (field == "U")
+                out << "    (" << v.U.x() << " " << v.U.y() << " " << v.U.z() << ")";
+            else
+                out << std::setw(16) << v.scalar(field);
         }
     }
     for (std::ofstream* out : files_) {

@@ -8,6 +8,19 @@
 
 namespace sph {
 
+/// The fields at a point as a probe reads them (shared with sets): p and rho over the fluid
+/// and the walls' extrapolated state (a point on or near a wall reads the wall's pressure, not
+/// a one-sided mean of the fluid above it), U over the fluid. Every value is nan when no fluid
+/// lies within the support radius (`dry`).
+struct PointValues {
+    double p, rho;
+    Vec3 U;
+    bool dry;
+    /// A scalar field by name: p or rho.
+    double scalar(const std::string& field) const { return field == "p" ? p : rho; }
+};
+PointValues sampleAt(const FieldView& f, const Vec3& x);
+
 class Probes : public FunctionObject {
 public:
     Probes(const FunctionObjectConfig& config, const std::filesystem::path& dir, std::ostream& log);
