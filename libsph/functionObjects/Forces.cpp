@@ -3,7 +3,6 @@
 #include "physics/SphTerms.hpp"
 
 #include <Eigen/Geometry> // cross
-
 #include <algorithm>
 #include <iomanip>
 #include <sstream>

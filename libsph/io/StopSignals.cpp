@@ -9,7 +9,9 @@ volatile std::sig_atomic_t requested = 0;
 void (*previousInt)(int) = SIG_DFL;
 void (*previousTerm)(int) = SIG_DFL;
 
-extern "C" void onStopSignal(int signal) { requested = signal; }
+extern "C" void onStopSignal(int signal) {
+    requested = signal;
+}
 } // namespace
 
 StopSignals::StopSignals() {
@@ -23,7 +25,9 @@ StopSignals::~StopSignals() {
     std::signal(SIGTERM, previousTerm);
 }
 
-int StopSignals::received() { return requested; }
+int StopSignals::received() {
+    return requested;
+}
 
 const char* StopSignals::name(int signal) {
     return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "a signal";

@@ -3,8 +3,8 @@
 namespace sph {
 
 template <class F> void ParticleSet::forEachRealField(F&& f) {
-    for (auto* field : {&x, &y, &z, &vx, &vy, &vz, &ax, &ay, &az, &rho, &drho, &p, &mass, &gx, &gy,
-                        &gz, &gm, &sx, &sy, &sz})
+    for (auto* field : {&x,    &y, &z,    &vx, &vy, &vz, &ax, &ay, &az, &rho,
+                        &drho, &p, &mass, &gx, &gy, &gz, &gm, &sx, &sy, &sz})
         f(*field);
 }
 
