@@ -417,6 +417,9 @@ TEST(Surfaces, BadSurfaceFilesAreClearErrors) {
                        "particles.yaml:8)");
 
     c.write("constant/geometry/empty.stl", "");
+    wallsWith("file: constant/geometry, side: inside");
+    EXPECT_INPUT_ERROR(read(), "geometry", 0, "", "not a regular file");
+
     wallsWith("file: constant/geometry/empty.stl, side: inside");
     EXPECT_INPUT_ERROR(read(), "empty.stl", 0, "", "not an STL file: 0 bytes");
 

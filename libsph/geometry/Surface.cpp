@@ -69,7 +69,9 @@ void checkStlSize(const fs::path& file) {
 vtkSmartPointer<vtkPolyData> readPolygons(const fs::path& file) {
     const std::string name = file.string();
     std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) throw InputError(name, 0, "", "surface file not found");
+    if (!fs::exists(file, ec)) throw InputError(name, 0, "", "surface file not found");
+    if (!fs::is_regular_file(file, ec))
+        throw InputError(name, 0, "", "not a regular file (a directory, a device or a pipe)");
     std::string extension = file.extension().string();
     std::transform(extension.begin(), extension.end(), extension.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
