@@ -98,9 +98,10 @@ double minDistance(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
 
 // ---------------------------------------------------------------------------------------------
 // Filled bodies: the particles' volume, N dp^3, against the exact volume. A lattice count
-// misses or gains part of a spacing along the boundary at random, so its error shrinks with
-// dp; the tolerances are the measured error at the coarser spacing with a factor of about two,
-// and the finer spacing must do better.
+// gains or misses points along the boundary with either sign, so its net error is small (below
+// 0.3 % measured here). A systematic error, a surface taken dp/10 too far in or out (a wrong
+// inside test, a lattice shifted), changes a body's volume by 3 (dp/10) / R: 3 % at 10 spacings
+// a radius, 1.5 % at 20. The bounds, 2 % and 0.6 %, fail such an error and pass the lattice's.
 
 /// (N dp^3 - V) / V for the body filled at spacing dp.
 /// The body is moved off the lattice's symmetry (a body centred on it gives exact counts).
