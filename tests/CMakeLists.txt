@@ -15,6 +15,7 @@ add_executable(unitTests
   testMotion.cpp
   testVtkFormats.cpp
   testSurfaces.cpp
+  testTutorialGeometry.cpp
 )
 target_link_libraries(unitTests PRIVATE sph GTest::gtest_main EXPAT::EXPAT)
 target_compile_definitions(unitTests PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -337,6 +337,14 @@ TEST(Surfaces, TwoDimensionalCaseUsesTheSectionOfAnExtrusion) {
     std::cout << "area error of the water in the 2D tank: " << error << "\n";
     EXPECT_LT(std::abs(error), 0.005);
     for (const Vec3& x : water) EXPECT_EQ(x.z(), 0.0);
+    // The lattice passes through points of the chamfers (x - y = 25): on the surface is
+    // outside, on both sides alike, so the water is the tank's mirror image.
+    std::set<std::pair<long, long>> cells, mirrored;
+    for (const Vec3& x : water) {
+        cells.insert({std::lround(x.x() / dp - 0.5), std::lround(x.y() / dp - 0.5)});
+        mirrored.insert({std::lround(-x.x() / dp - 0.5), std::lround(x.y() / dp - 0.5)});
+    }
+    EXPECT_EQ(cells, mirrored);
     const auto walls = surfaceWalls(*tank, WallSide::outside, 3, Lattice{dp, 2});
     EXPECT_GT(minDistance(water, walls), dp * (1.0 - 1e-9));
     // The walls wrap the whole outline: along the floor, 3 layers of 30 / dp.

@@ -284,9 +284,14 @@ double Surface::volume() const {
 std::vector<char> Surface::contains(const std::vector<Vec3>& points) const {
     std::vector<char> inside(points.size(), 0);
     if (points.empty()) return inside;
+    // A point on the surface (a lattice point on a 45-degree chamfer) would go either way by
+    // the rounding of its ray: on the surface, to within 1e-6 of its size (an STL's single
+    // precision is 6e-8), counts as outside, the same way on every face.
+    const std::vector<double> d = distance(points, onSurface());
     if (dim_ == 2) {
         for (std::size_t i = 0; i < points.size(); ++i)
-            inside[i] = insideSection(segments_, points[i].x(), points[i].y());
+            inside[i] =
+                d[i] >= onSurface() && insideSection(segments_, points[i].x(), points[i].y());
         return inside;
     }
     vtkNew<vtkPoints> xyz;
@@ -302,7 +307,7 @@ std::vector<char> Surface::contains(const std::vector<Vec3>& points) const {
     select->Update();
     vtkDataArray* selected = select->GetOutput()->GetPointData()->GetArray("SelectedPoints");
     for (std::size_t i = 0; i < points.size(); ++i)
-        inside[i] = selected->GetTuple1(static_cast<vtkIdType>(i)) != 0.0;
+        inside[i] = d[i] >= onSurface() && selected->GetTuple1(static_cast<vtkIdType>(i)) != 0.0;
     return inside;
 }
 

@@ -49,8 +49,11 @@ public:
 
     /// Whether each point lies inside the (closed) surface, by casting rays (in 3D VTK's
     /// vtkSelectEnclosedPoints; in 2D the even-odd rule on the section): independent of how
-    /// the triangles are oriented. In 2D only x and y of the points are used.
+    /// the triangles are oriented. A point on the surface (within onSurface()) is outside. In
+    /// 2D only x and y of the points are used.
     std::vector<char> contains(const std::vector<Vec3>& points) const;
+    /// How close to the surface a point is on it: 1e-6 of the surface's size.
+    double onSurface() const { return 1e-6 * (upper_ - lower_).norm(); }
     /// The distance from each point to the surface, or `beyond` where it is further than that.
     std::vector<double> distance(const std::vector<Vec3>& points, double beyond) const;
 

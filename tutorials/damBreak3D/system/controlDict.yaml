@@ -1,0 +1,43 @@
+# SPHERIC benchmark test 2 (Kleefsman et al. 2005): a 3D dam break onto a box. Times in s.
+application: sphFoam
+startFrom: startTime
+startTime: 0
+endTime: 2                  # as cases/damBreak3D: the surge reaches the box at 0.41 s (P1),
+                            # runs up the far wall (H1's peak 0.83 m at 0.73 s) and flows back
+deltaT: 1.0e-5              # first time step; adjusted from then on
+adjustTimeStep: yes
+maxCo: 0.25
+maxDeltaT: 1.0e-3
+writeControl: adjustableRunTime
+writeInterval: 0.05
+writeFormat: binary
+timePrecision: 6
+
+# Kleefsman's measurements: the pressure on the box's front face (P1-P4) and the water depth
+# at four gauges (H1-H4). Kleefsman's x is measured from the wall behind the box, x = 3.22 m
+# here, where the water is at x = 0: x here = 3.22 - x there.
+functions:
+  boxPressure:              # P1-P4 on the front face x = 2.42 m, the middle of the box (y = 0.5)
+    type: probes
+    writeControl: runTime
+    writeInterval: 0.001
+    fields: [p]
+    # on the face, as the wall probes of the 2D tutorials: the probe reads the wall
+    # particles' (Adami) pressure together with the water's in front of them
+    probeLocations: [[2.42, 0.5, 0.021], [2.42, 0.5, 0.061], [2.42, 0.5, 0.101],
+                     [2.42, 0.5, 0.141]]
+  gauges:                   # H1-H4: Kleefsman's x = 0.496, 0.992, 1.488, 2.638 m
+    type: surfaceElevation
+    writeControl: runTime
+    writeInterval: 0.005
+    locations: [[2.724, 0.5, 0], [2.228, 0.5, 0], [1.732, 0.5, 0], [0.582, 0.5, 0]]
+  boxForces:                # the water's force on the box and its moment about the box's foot
+    type: forces
+    patches: [obstacle]
+    CofR: [2.5, 0.5, 0]
+    writeControl: runTime
+    writeInterval: 0.001
+  integrals:                # mass, energies, particle count, particles lost
+    type: integrals
+    writeControl: runTime
+    writeInterval: 0.01
