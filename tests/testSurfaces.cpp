@@ -200,9 +200,19 @@ TEST(Surfaces, AsciiAndBinaryStlObjAndVtpReadAlike) {
         x->SetFileName((dir / "body.vtp").string().c_str());
         ASSERT_EQ(x->Write(), 1);
     }
+    { // a binary STL whose header starts with "solid", as some CAD exporters write it
+        std::ifstream in(dir / "binary.stl", std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        bytes.replace(0, 16, "solid CAD export");
+        std::ofstream(dir / "cad.stl", std::ios::binary) << bytes;
+        // ... and the same cut short: VTK alone would read the first triangles without a word
+        std::ofstream(dir / "cadShort.stl", std::ios::binary) << bytes.substr(0, 2000);
+    }
+    EXPECT_INPUT_ERROR(Surface::read(dir / "cadShort.stl", {}, 3), "cadShort.stl", 0, "",
+                       "not a whole binary STL file", "cut short");
     Region r;
     std::vector<std::size_t> counts;
-    for (const char* f : {"ascii.stl", "binary.stl", "body.obj", "body.vtp"}) {
+    for (const char* f : {"ascii.stl", "binary.stl", "cad.stl", "body.obj", "body.vtp"}) {
         const auto s = std::make_shared<const Surface>(Surface::read(dir / f, {}, 3));
         EXPECT_TRUE(s->closed()) << f;
         EXPECT_EQ(s->triangles(), static_cast<std::size_t>(body->GetNumberOfPolys())) << f;

@@ -39,30 +39,38 @@ namespace fs = std::filesystem;
 namespace {
 constexpr double degreesPerRadian = 180.0 / 3.14159265358979323846;
 
-/// A binary STL is an 80-byte header, a 4-byte triangle count n and 50 bytes a triangle: a
-/// file that is not an ASCII STL (starting with "solid") and not 84 + 50 n bytes long is cut
-/// short or not an STL at all (VTK would read what is there without a word).
+/// A binary STL is an 80-byte header, a 4-byte triangle count n and 50 bytes a triangle; an
+/// ASCII one is text starting with "solid". Some CAD exporters start a binary file's header
+/// with "solid" too, so a file is ASCII when its first 512 bytes are text as well. A binary
+/// file that is not 84 + 50 n bytes long is cut short or not an STL at all (VTK would read
+/// what is there without a word).
 void checkStlSize(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
-    char head[84] = {};
+    char head[512] = {};
     in.read(head, sizeof head);
-    const std::streamsize got = in.gcount();
+    const std::size_t got = static_cast<std::size_t>(in.gcount());
     const std::uintmax_t size = fs::file_size(file);
-    const bool ascii = got >= 5 && std::string(head, 5) == "solid"; // or a CAD header's word
-    if (got < 84) {
-        if (ascii) return;
+    const bool text = std::all_of(head, head + got, [](char c) {
+        const auto u = static_cast<unsigned char>(c);
+        return (u >= 32 && u < 127) || u == '\n' || u == '\r' || u == '\t' || u == '\f';
+    });
+    const std::string start(head, got);
+    const std::size_t first = start.find_first_not_of(" \t\r\n");
+    if (text && first != std::string::npos && start.compare(first, 5, "solid") == 0)
+        return; // ASCII: VTK parses it
+    if (got < 84)
         throw InputError(file.string(), 0, "",
                          "not an STL file: " + std::to_string(size) +
                              " bytes, neither ASCII ('solid ...') nor binary (84 bytes at least)");
-    }
     std::uint32_t n = 0; // little-endian, as every STL writer
     for (int k = 3; k >= 0; --k) n = (n << 8) | static_cast<unsigned char>(head[80 + k]);
     const std::uintmax_t binarySize = 84 + 50 * static_cast<std::uintmax_t>(n);
-    if (binarySize == size || ascii) return;
-    throw InputError(file.string(), 0, "",
-                     "not a whole binary STL file: its header says " + std::to_string(n) +
-                         " triangles, " + std::to_string(binarySize) + " bytes, and the file has " +
-                         std::to_string(size) + " (cut short, or not an STL)");
+    if (binarySize != size)
+        throw InputError(file.string(), 0, "",
+                         "not a whole binary STL file: its header says " + std::to_string(n) +
+                             " triangles, " + std::to_string(binarySize) +
+                             " bytes, and the file has " + std::to_string(size) +
+                             " (cut short, or not an STL)");
 }
 
 /// The file's polygons as VTK reads them, or InputError with the reason.
