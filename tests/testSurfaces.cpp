@@ -413,6 +413,23 @@ TEST(Surfaces, ParticlesYamlFillsATankToALevelAroundAnObstacle) {
     EXPECT_GT(minDistance(sets[0].positions, sets[2].positions), 0.01 * (1 - 1e-9));
     EXPECT_GT(minDistance(sets[0].positions, sets[1].positions), 0.01 * (1 - 1e-9));
     EXPECT_EQ(warnings.size(), 1u); // the ball's 2 layers are thinner than the support
+
+    // The ball placed 100 times too far (a translate in cm): legal, but no water is near it.
+    std::string text;
+    {
+        std::ifstream in(c.path("0/particles.yaml"));
+        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const std::string placed = "translate: [0.2, 0.1, 0.1], side: inside";
+    text.replace(text.find(placed), placed.size(), "translate: [20, 10, 10], side: inside");
+    c.write("0/particles.yaml", text);
+    warnings.clear();
+    readParticleSets(c.path("0/particles.yaml"), threeD(0.01), warnings);
+    ASSERT_EQ(warnings.size(), 2u);
+    EXPECT_NE(warnings[1].find("particles.yaml:17: 'ball.shapes[0].surface': no fluid particle "
+                               "comes within the kernel's support"),
+              std::string::npos)
+        << warnings[1];
 }
 
 TEST(Surfaces, BadSurfaceFilesAreClearErrors) {

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace sph {
@@ -331,6 +332,41 @@ std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const Particle
     budget -= static_cast<double>(points.size());
     return points;
 }
+/// The wall particles of one `surface` shape, and where the case file asks for them.
+struct PlacedWalls {
+    std::vector<Vec3> points;
+    std::string where;
+};
+
+/// A surface's walls that no fluid particle comes near (further than the kernel's support
+/// from the fluid's bounding box) are legal but likely misplaced: a scale, a rotation or a
+/// translate off, a model in other units.
+void warnFarSurfaces(const std::vector<ParticleSetSpec>& sets,
+                     const std::vector<PlacedWalls>& surfaces, const ParticleProperties& pp,
+                     std::vector<std::string>& warnings) {
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (const ParticleSetSpec& s : sets)
+        if (s.kind == ParticleKind::fluid)
+            for (const Vec3& x : s.positions) {
+                lo = lo.cwiseMin(x);
+                hi = hi.cwiseMax(x);
+            }
+    const Vec3 reach = Vec3::Constant(pp.supportRadius);
+    lo -= reach;
+    hi += reach;
+    for (const PlacedWalls& w : surfaces) {
+        const bool near = std::any_of(w.points.begin(), w.points.end(), [&](const Vec3& x) {
+            for (int k = 0; k < pp.dimension; ++k)
+                if (x[k] < lo[k] || x[k] > hi[k]) return false;
+            return true;
+        });
+        if (!near)
+            warnings.push_back(w.where +
+                               ": no fluid particle comes within the kernel's support of these "
+                               "walls: check the surface's scale, rollPitchYaw and translate");
+    }
+}
+
 /// A wall set's `motion`: translation and rotation (sinusoidal) and a table, summed.
 RigidMotionConfig readMotion(Dictionary& m, int dim, const fs::path& caseDir) {
     RigidMotionConfig c;
@@ -432,6 +468,7 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
     double budget = limits.maxParticles;
     const fs::path caseDir = file.parent_path().parent_path();
     std::vector<ParticleSetSpec> sets;
+    std::vector<PlacedWalls> surfaceWalls;
     for (const std::string& name : d.keys()) {
         checkName(d, name, "particle set");
         Dictionary s = d.subDict(name);
@@ -459,6 +496,10 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
         for (Dictionary& entry : s.subDictList("shapes")) {
             std::vector<Vec3> pts =
                 readShape(entry, spec.kind, pp, caseDir, warnings, budget, limits.why);
+            if (entry.has("surface"))
+                surfaceWalls.push_back({pts, entry.file() + ":" +
+                                                 std::to_string(entry.line("surface")) + ": '" +
+                                                 entry.prefix() + "surface'"});
             spec.positions.insert(spec.positions.end(), pts.begin(), pts.end());
         }
         s.finish();
@@ -469,6 +510,7 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
     });
     if (!anyFluid)
         throw InputError(file.string(), 0, "", "no fluid particles: add a set with type fluid");
+    warnFarSurfaces(sets, surfaceWalls, pp, warnings);
     return sets;
 }
 
