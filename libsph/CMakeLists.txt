@@ -26,6 +26,7 @@ add_library(sph
   neighbors/CellGrid.cpp
   neighbors/CellList.cpp
   neighbors/NeighbourList.cpp
+  parallel/Decomposition.cpp
   particles/MemoryEstimate.cpp
   particles/ParticleSet.cpp
   physics/DensityModel.cpp

@@ -7,14 +7,19 @@
 #include "io/CaseLock.hpp"
 #include "io/Log.hpp"
 #include "io/StopSignals.hpp"
+#include "parallel/Decomposition.hpp"
 #include "particles/MemoryEstimate.hpp"
 #include "simulation/TimeLoop.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <new>
+#include <numeric>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -38,6 +43,37 @@ void printUsage(std::ostream& out) {
            "  -help                Print this usage and exit\n\n"
            "Threads: set OMP_NUM_THREADS (default: every core).\n"
            "Case format: docs/caseFormat.md\n";
+}
+
+/// system/decomposeParDict.yaml's split of the initial particles, as decomposePar reports it:
+/// the particles of each subdomain, and the largest over the mean (the parallel run's pace).
+void printDecomposition(const sph::CaseConfig& c, std::ostream& out) {
+    const sph::DecompositionConfig& d = *c.decomposition;
+    std::vector<sph::Vec3> all;
+    std::vector<char> fluid;
+    for (const auto& s : c.sets) {
+        all.insert(all.end(), s.positions.begin(), s.positions.end());
+        fluid.insert(fluid.end(), s.positions.size(), s.kind == sph::ParticleKind::fluid);
+    }
+    const std::vector<int> id = sph::decompose(all, d);
+    std::vector<std::size_t> fluidIn(d.numberOfSubdomains, 0), allIn(d.numberOfSubdomains, 0);
+    for (std::size_t i = 0; i < id.size(); ++i) {
+        ++allIn[id[i]];
+        if (fluid[i]) ++fluidIn[id[i]];
+    }
+    const auto range = [&](const std::vector<std::size_t>& n) {
+        const auto [lo, hi] = std::minmax_element(n.begin(), n.end());
+        const double mean =
+            std::accumulate(n.begin(), n.end(), 0.0) / static_cast<double>(n.size());
+        std::ostringstream s;
+        s << *lo << " to " << *hi << " (largest/mean " << std::setprecision(3)
+          << (mean > 0 ? static_cast<double>(*hi) / mean : 1.0) << ")";
+        return s.str();
+    };
+    out << "  decomposition (system/decomposeParDict.yaml): " << d.numberOfSubdomains
+        << " subdomains, " << sph::decompositionMethodNames()[static_cast<int>(d.method)] << " n ["
+        << d.n[0] << " " << d.n[1] << " " << d.n[2] << "]\n"
+        << "    particles a subdomain: " << range(allIn) << "; fluid " << range(fluidIn) << "\n";
 }
 
 void printDryRun(const sph::Simulation& sim, std::ostream& out) {
@@ -73,6 +109,7 @@ void printDryRun(const sph::Simulation& sim, std::ostream& out) {
     out << "\n  estimated wall time: "
         << steps * static_cast<double>(sim.count(sph::ParticleKind::fluid)) / rate << " s on "
         << sph::threadCount() << " thread(s)\n";
+    if (c.decomposition) printDecomposition(c, out);
 }
 
 } // namespace

@@ -16,6 +16,7 @@ add_executable(unitTests
   testVtkFormats.cpp
   testSurfaces.cpp
   testTutorialGeometry.cpp
+  testDecomposition.cpp
 )
 target_link_libraries(unitTests PRIVATE sph GTest::gtest_main EXPAT::EXPAT)
 target_compile_definitions(unitTests PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

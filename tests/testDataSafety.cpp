@@ -236,6 +236,18 @@ TEST(DataSafety, DryRunEstimatesMemoryAndWallTime) {
     EXPECT_TRUE(std::regex_search(log, std::regex(R"(estimated wall time: [0-9.e+]+ s on)")))
         << log;
     EXPECT_FALSE(fs::exists(dir / "0" / "water.vtp")) << "-dry-run writes nothing";
+    EXPECT_EQ(log.find("decomposition"), std::string::npos) << "no decomposeParDict, no report";
+
+    // With system/decomposeParDict.yaml, the split a parallel run would make: 4 subdomains of
+    // the 5243 particles, 1310 or 1311 each by the hierarchical cuts.
+    std::ofstream(dir / "system" / "decomposeParDict.yaml")
+        << "numberOfSubdomains: 4\nmethod: hierarchical\nhierarchicalCoeffs: {n: [2, 2, 1]}\n";
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log", " -dry-run"), 0);
+    const std::string split = readText(dir / "log");
+    EXPECT_NE(split.find("decomposition (system/decomposeParDict.yaml): 4 subdomains, "
+                         "hierarchical n [2 2 1]\n    particles a subdomain: 1310 to 1311"),
+              std::string::npos)
+        << split;
     fs::remove_all(dir);
 }
 

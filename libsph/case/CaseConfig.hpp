@@ -7,6 +7,7 @@
 #include "functionObjects/FunctionObjectConfig.hpp"
 #include "io/VtkParticleIO.hpp"
 #include "motion/RigidMotion.hpp"
+#include "parallel/Decomposition.hpp"
 #include "particles/ParticleSet.hpp"
 #include "physics/DensityModel.hpp"
 #include "physics/EquationOfState.hpp"
@@ -97,6 +98,8 @@ struct CaseConfig {
     PhysicalProperties physics;
     ParticleProperties particles;
     std::vector<ParticleSetSpec> sets;
+    /// system/decomposeParDict.yaml, when the case has one: how a parallel run splits it
+    std::optional<DecompositionConfig> decomposition;
     /// What is legal but likely wrong, "file[:line]: what", for the log.
     std::vector<std::string> warnings;
 };
@@ -118,6 +121,8 @@ CaseConfig readCase(const std::filesystem::path& caseDir, const ReadLimits& limi
 ControlDict readControlDict(const std::filesystem::path& file, int dimension = 2,
                             std::vector<std::string>* warnings = nullptr);
 SphSchemes readSphSchemes(const std::filesystem::path& file);
+/// `dim`: a 2D case cannot be cut along z.
+DecompositionConfig readDecomposeParDict(const std::filesystem::path& file, int dim);
 /// `density` is sphSchemes.yaml's density model: it sets the clamp's default (see
 /// readEquationOfState).
 PhysicalProperties readPhysicalProperties(const std::filesystem::path& file,

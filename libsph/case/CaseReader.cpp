@@ -244,6 +244,47 @@ ControlDict readControlDict(const fs::path& file, int dimension,
     return c;
 }
 
+DecompositionConfig readDecomposeParDict(const fs::path& file, int dim) {
+    Dictionary d = Dictionary::load(file);
+    DecompositionConfig c;
+    c.numberOfSubdomains = d.getInt("numberOfSubdomains");
+    if (c.numberOfSubdomains < 1) d.fail("numberOfSubdomains", "must be at least 1");
+    const std::vector<std::string>& methods = decompositionMethodNames();
+    const std::string method = d.getChoice("method", methods);
+    c.method = static_cast<DecompositionConfig::Method>(
+        std::find(methods.begin(), methods.end(), method) - methods.begin());
+    // The method's coefficients: OpenFOAM's <method>Coeffs, or the newer plain coeffs.
+    const std::string named = method + "Coeffs";
+    if (d.has(named) && d.has("coeffs"))
+        d.fail("coeffs", "give the coefficients once: " + named + " or coeffs");
+    Dictionary k = d.has("coeffs") ? d.subDict("coeffs") : d.subDict(named);
+    const Vec3 n = k.getVector("n", 3);
+    for (int a = 0; a < 3; ++a) {
+        if (n[a] < 1 || n[a] != std::round(n[a]))
+            k.fail("n", "must be 3 whole numbers, each at least 1 (the cuts along x, y, z)");
+        c.n[a] = static_cast<int>(n[a]);
+    }
+    if (dim == 2 && c.n[2] != 1)
+        k.fail("n", "a 2D case (the x-y plane) has no cut along z: give n: [nx, ny, 1]");
+    if (static_cast<long>(c.n[0]) * c.n[1] * c.n[2] != c.numberOfSubdomains)
+        k.fail("n", "n makes " + std::to_string(static_cast<long>(c.n[0]) * c.n[1] * c.n[2]) +
+                        " subdomains (" + std::to_string(c.n[0]) + " x " + std::to_string(c.n[1]) +
+                        " x " + std::to_string(c.n[2]) + "), but numberOfSubdomains is " +
+                        std::to_string(c.numberOfSubdomains));
+    if (c.method == DecompositionConfig::Method::hierarchical) {
+        const std::string order = k.getWord("order", "xyz");
+        std::string sorted = order;
+        std::sort(sorted.begin(), sorted.end());
+        if (sorted != "xyz")
+            k.fail("order", "must be the axes x, y and z, each once, in the order they are cut "
+                            "(xyz, xzy, yxz, yzx, zxy or zyx)");
+        for (int a = 0; a < 3; ++a) c.order[a] = order[a] - 'x';
+    }
+    k.finish();
+    d.finish();
+    return c;
+}
+
 SphSchemes readSphSchemes(const fs::path& file) {
     Dictionary d = Dictionary::load(file);
     SphSchemes s;
@@ -407,6 +448,8 @@ CaseConfig readCase(const fs::path& caseDir, const ReadLimits& limits) {
     c.physics = readPhysicalProperties(caseDir / "constant" / "physicalProperties.yaml",
                                        caseDir / "constant" / "g.yaml", c.particles.dimension,
                                        c.schemes.density.model);
+    if (const fs::path dict = caseDir / "system" / "decomposeParDict.yaml"; fs::exists(dict))
+        c.decomposition = readDecomposeParDict(dict, c.particles.dimension);
     c.sets = readParticleSets(caseDir / "0" / "particles.yaml", c.particles, c.warnings, fit);
     checkSets(c, caseDir / "0" / "particles.yaml");
     for (const ParticleSetSpec& s : c.sets)
