@@ -8,6 +8,7 @@
 
 #include "RunHelpers.hpp"
 #include "case/CaseConfig.hpp"
+#include "functionObjects/Forces.hpp"
 #include "geometry/Shapes.hpp"
 
 #include <algorithm>
@@ -165,3 +166,55 @@ TEST_P(StartUpCouette, ProfileAgainstAnalyticAtTwoResolutions) {
 INSTANTIATE_TEST_SUITE_P(Models, StartUpCouette,
                          ::testing::Values(Model{"laplacian", 0.911}, Model{"morris", 0.959}),
                          [](const auto& info) { return info.param.name; });
+
+namespace {
+
+/// The analytic shear stress on the floor, mu du/dy at y = 0, over mu U / H:
+///   1 + 2 sum_n (-1)^n exp(-n^2 pi^2 nu t / H^2).
+double floorShear(double t, double viscosity = nu) {
+    double s = 1.0;
+    for (int n = 1; n <= 200; ++n)
+        s += 2.0 * (n % 2 ? -1.0 : 1.0) *
+             std::exp(-n * n * std::numbers::pi * std::numbers::pi * viscosity * t / (H * H));
+    return s;
+}
+
+} // namespace
+
+// The viscous part of `forces` (Forces::measure, what the forces function object writes) on
+// the floor's middle 4 H, away from the block's free ends as the profile test samples it,
+// against the analytic shear stress mu du/dy times that length, while the profile develops and
+// near the steady state.
+TEST(StartUpCouetteForces, ViscousForceOnTheFloorIsTheShearStress) {
+    const int n = 20;
+    CaseConfig config = couetteCase("morris", n);
+    // The floor in three sets: the middle 4 H (whole columns of particles) and the rest.
+    ParticleSetSpec floor = config.sets[1], middle = floor;
+    middle.name = "floorMiddle";
+    floor.positions.clear();
+    middle.positions.clear();
+    for (const Vec3& x : config.sets[1].positions)
+        (std::abs(x.x() - 0.5 * L) < 2 * H ? middle : floor).positions.push_back(x);
+    config.sets[1] = floor;
+    config.sets.push_back(middle);
+    const double mu = config.physics.eos.rho0 * nu, length = 4 * H;
+    Simulation sim(config);
+    test::Stepper stepper(sim);
+    for (const double tau : {0.1, 0.5}) {
+        const double t = stepper.advanceTo(tau * H * H / nu);
+        const Forces::Result r = Forces::measure(sim.fieldView(), {"floorMiddle"}, Vec3::Zero());
+        const double exact = mu * U / H * floorShear(t) * length;
+        // With the lattice's viscosity (0.959 nu for morris at h = 3 dp, the profile test's
+        // nu_eff), the stress at a time is the exact one at that nu at the same profile: the
+        // shear near steady state scales with nu_eff, while the profile develops it follows
+        // nu_eff's slower start. Allowed: that, and 3 % for the no-slip plane's dp/2 offset
+        // (the gap's H/dp = 20: the stress of a gap dp/2 wider or narrower is 2.5 % off).
+        const double lattice = mu * 0.959 * U / H * floorShear(t, 0.959 * nu) * length;
+        std::cout << std::setprecision(4) << "start-up Couette, morris, H/dp = " << n
+                  << ": floor viscous force at nu t/H^2 = " << tau << ": " << r.viscous.x()
+                  << " N/m, exact " << exact << ", with nu_eff " << lattice << "\n";
+        SCOPED_TRACE("nu t/H^2 = " + std::to_string(tau));
+        EXPECT_NEAR(r.viscous.x(), lattice, 0.03 * lattice);
+        EXPECT_NEAR(r.viscous.y(), 0.0, 0.01 * exact); // no normal viscous force in shear
+    }
+}
