@@ -45,35 +45,41 @@ void printUsage(std::ostream& out) {
            "Case format: docs/caseFormat.md\n";
 }
 
-/// system/decomposeParDict.yaml's split of the initial particles, as decomposePar reports it:
-/// the particles of each subdomain, and the largest over the mean (the parallel run's pace).
+/// system/decomposeParDict.yaml's split of the initial particles, as decomposePar reports it,
+/// the cuts balancing the work (a wall particle a twelfth of a fluid one): each subdomain's
+/// particles and work, and the largest over the mean (the parallel run's pace).
 void printDecomposition(const sph::CaseConfig& c, std::ostream& out) {
     const sph::DecompositionConfig& d = *c.decomposition;
     std::vector<sph::Vec3> all;
+    std::vector<double> work;
     std::vector<char> fluid;
     for (const auto& s : c.sets) {
+        const bool isFluid = s.kind == sph::ParticleKind::fluid;
         all.insert(all.end(), s.positions.begin(), s.positions.end());
-        fluid.insert(fluid.end(), s.positions.size(), s.kind == sph::ParticleKind::fluid);
+        work.insert(work.end(), s.positions.size(), isFluid ? 1.0 : sph::wallParticleWork);
+        fluid.insert(fluid.end(), s.positions.size(), isFluid);
     }
-    const std::vector<int> id = sph::decompose(all, d);
-    std::vector<std::size_t> fluidIn(d.numberOfSubdomains, 0), allIn(d.numberOfSubdomains, 0);
+    const std::vector<int> id = sph::decompose(all, work, d);
+    std::vector<double> fluidIn(d.numberOfSubdomains, 0.0), allIn(fluidIn), workIn(fluidIn);
     for (std::size_t i = 0; i < id.size(); ++i) {
-        ++allIn[id[i]];
-        if (fluid[i]) ++fluidIn[id[i]];
+        allIn[id[i]] += 1.0;
+        fluidIn[id[i]] += fluid[i];
+        workIn[id[i]] += work[i];
     }
-    const auto range = [&](const std::vector<std::size_t>& n) {
+    const auto range = [&](const std::vector<double>& n) {
         const auto [lo, hi] = std::minmax_element(n.begin(), n.end());
         const double mean =
             std::accumulate(n.begin(), n.end(), 0.0) / static_cast<double>(n.size());
         std::ostringstream s;
-        s << *lo << " to " << *hi << " (largest/mean " << std::setprecision(3)
-          << (mean > 0 ? static_cast<double>(*hi) / mean : 1.0) << ")";
+        s << std::setprecision(7) << *lo << " to " << *hi << " (largest/mean "
+          << std::setprecision(3) << (mean > 0 ? *hi / mean : 1.0) << ")";
         return s.str();
     };
     out << "  decomposition (system/decomposeParDict.yaml): " << d.numberOfSubdomains
         << " subdomains, " << sph::decompositionMethodNames()[static_cast<int>(d.method)] << " n ["
-        << d.n[0] << " " << d.n[1] << " " << d.n[2] << "]\n"
-        << "    particles a subdomain: " << range(allIn) << "; fluid " << range(fluidIn) << "\n";
+        << d.n[0] << " " << d.n[1] << " " << d.n[2] << "], balancing the work (fluid + walls/12)\n"
+        << "    a subdomain: fluid particles " << range(fluidIn) << "; work " << range(workIn)
+        << "; all particles " << range(allIn) << "\n";
 }
 
 void printDryRun(const sph::Simulation& sim, std::ostream& out) {

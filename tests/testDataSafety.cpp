@@ -239,15 +239,21 @@ TEST(DataSafety, DryRunEstimatesMemoryAndWallTime) {
     EXPECT_EQ(log.find("decomposition"), std::string::npos) << "no decomposeParDict, no report";
 
     // With system/decomposeParDict.yaml, the split a parallel run would make: 4 subdomains of
-    // the 5243 particles, 1310 or 1311 each by the hierarchical cuts.
+    // the 3200 fluid and 2043 wall particles, each with the same work, 842.3 to 843 (fluid + a
+    // twelfth of the walls: 3370.25 / 4 = 842.6, to within a particle's weight a cut).
     std::ofstream(dir / "system" / "decomposeParDict.yaml")
         << "numberOfSubdomains: 4\nmethod: hierarchical\nhierarchicalCoeffs: {n: [2, 2, 1]}\n";
     ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log", " -dry-run"), 0);
     const std::string split = readText(dir / "log");
     EXPECT_NE(split.find("decomposition (system/decomposeParDict.yaml): 4 subdomains, "
-                         "hierarchical n [2 2 1]\n    particles a subdomain: 1310 to 1311"),
+                         "hierarchical n [2 2 1], balancing the work (fluid + walls/12)\n"),
               std::string::npos)
         << split;
+    std::smatch w;
+    ASSERT_TRUE(std::regex_search(split, w, std::regex(R"(work ([0-9.]+) to ([0-9.]+) )")))
+        << split;
+    EXPECT_NEAR(std::stod(w[1]), 3370.25 / 4, 1.0);
+    EXPECT_NEAR(std::stod(w[2]), 3370.25 / 4, 1.0);
     fs::remove_all(dir);
 }
 

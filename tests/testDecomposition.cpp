@@ -50,6 +50,37 @@ TEST(Decomposition, HierarchicalGivesEverySubdomainTheSameCount) {
     }
 }
 
+TEST(Decomposition, WeightedCutsBalanceTheWork) {
+    // Fluid (weight 1) heaped to one side, walls (a twelfth) spread evenly: each subdomain's
+    // work is the mean to within one fluid particle a cut, while its counts are far apart.
+    auto points = unevenCloud(6000);
+    std::vector<double> weight(points.size(), 1.0);
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < 12000; ++i) {
+        points.emplace_back(u(random), u(random) * 0.3, u(random) * 0.2);
+        weight.push_back(wallParticleWork);
+    }
+    for (const auto method :
+         {DecompositionConfig::Method::simple, DecompositionConfig::Method::hierarchical}) {
+        DecompositionConfig c;
+        c.method = method;
+        c.numberOfSubdomains = 4;
+        c.n = {4, 1, 1};
+        const auto id = decompose(points, weight, c);
+        std::vector<double> work(4, 0.0);
+        std::vector<std::size_t> count(4, 0);
+        for (std::size_t i = 0; i < id.size(); ++i) {
+            work[id[i]] += weight[i];
+            ++count[id[i]];
+        }
+        const double mean = (6000 + 12000 * wallParticleWork) / 4;
+        for (int s = 0; s < 4; ++s) EXPECT_NEAR(work[s], mean, 1.0) << "subdomain " << s;
+        EXPECT_GT(*std::max_element(count.begin(), count.end()),
+                  2 * *std::min_element(count.begin(), count.end()));
+    }
+}
+
 TEST(Decomposition, SimpleCutsEachAxisIntoEqualSlabs) {
     const auto points = unevenCloud(9000);
     DecompositionConfig c;
