@@ -24,6 +24,17 @@ option(SPH_FUZZ "Build the libFuzzer target on the case reader (clang only)" OFF
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# MPI for parallel runs (libopenmpi-dev); OFF, or not found, builds the one-process sphFoam.
+option(SPH_USE_MPI "Build with MPI for parallel runs (mpirun -np N sphFoam -parallel)" ON)
+set(SPH_MPI OFF)
+if(SPH_USE_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(SPH_MPI ON)
+  else()
+    message(WARNING "MPI not found: sphFoam is built without parallel runs (install libopenmpi-dev)")
+  endif()
+endif()
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonTransforms FiltersCore
   FiltersGeneral FiltersModeling FiltersSources IOGeometry IOLegacy IOXML)
 

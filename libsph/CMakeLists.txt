@@ -17,6 +17,7 @@ add_library(sph
   io/CaseLock.cpp
   io/CsvPoints.cpp
   io/Log.cpp
+  io/PvtpFile.cpp
   io/SeriesFile.cpp
   io/StopSignals.cpp
   io/VtkMessages.cpp
@@ -26,7 +27,9 @@ add_library(sph
   neighbors/CellGrid.cpp
   neighbors/CellList.cpp
   neighbors/NeighbourList.cpp
+  parallel/Communicator.cpp
   parallel/Decomposition.cpp
+  parallel/Halo.cpp
   particles/MemoryEstimate.cpp
   particles/ParticleSet.cpp
   physics/DensityModel.cpp
@@ -42,3 +45,9 @@ add_library(sph
 target_include_directories(sph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS sph MODULES ${VTK_LIBRARIES})
+# MPI (OpenMPI from Debian: libopenmpi-dev, openmpi-bin) for parallel runs, `mpirun -np N sphFoam
+# -parallel`; without it sphFoam builds and runs on one process (parallel/Communicator.hpp).
+if(SPH_MPI)
+  target_link_libraries(sph PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(sph PRIVATE SPH_HAVE_MPI)
+endif()

@@ -1,12 +1,14 @@
 // sphFoam: weakly compressible SPH with ghost-particle walls, run on an OpenFOAM-style case.
-//   sphFoam [-case DIR] [-dry-run | -postProcess [-time RANGE | -latestTime] | -listTimes]
-//           [-noFunctionObjects] [-version] [-help]
+//   sphFoam [-case DIR] [-parallel] [-dry-run | -postProcess [-time RANGE | -latestTime] |
+//           -listTimes] [-noFunctionObjects] [-version] [-help]
+//   mpirun -np N sphFoam -parallel: N processes, system/decomposeParDict.yaml's N subdomains
 
 #include "case/CaseConfig.hpp"
 #include "core/Error.hpp"
 #include "io/CaseLock.hpp"
 #include "io/Log.hpp"
 #include "io/StopSignals.hpp"
+#include "parallel/Communicator.hpp"
 #include "parallel/Decomposition.hpp"
 #include "particles/MemoryEstimate.hpp"
 #include "simulation/TimeLoop.hpp"
@@ -31,6 +33,9 @@ void printUsage(std::ostream& out) {
            "time directory per output time and <case>.pvd for ParaView.\n\n"
            "Options:\n"
            "  -case <dir>          Case directory (default: the current directory)\n"
+           "  -parallel            Run in parallel, under mpirun -np N (N = numberOfSubdomains\n"
+           "                       of system/decomposeParDict.yaml); each process writes\n"
+           "                       processor<N>/<time>/, and <time>/<set>.pvtp joins them\n"
            "  -dry-run             Read and check the case, print what the run would be (steps,\n"
            "                       memory, wall time), write nothing\n"
            "  -postProcess         Run the function objects over the written time directories,\n"
@@ -140,9 +145,19 @@ bool parseTimeRange(const std::string& text, sph::TimeSelection& out) {
            !(a.empty() && b.empty());
 }
 
+/// A stream buffer that takes everything and keeps nothing: the log of every process but the
+/// master in a parallel run.
+class DiscardBuffer : public std::streambuf {
+protected:
+    int overflow(int c) override { return traits_type::not_eof(c); }
+    std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
+};
+
 int main(int argc, char** argv) {
+    const sph::MpiSession mpi(argc, argv);
     std::filesystem::path caseDir = ".";
     bool dryRun = false, postProcess = false, listTimes = false, noFunctionObjects = false;
+    bool parallel = false;
     sph::TimeSelection selection;
     bool selected = false;
     auto fatal = [](const std::string& what) {
@@ -160,6 +175,8 @@ int main(int argc, char** argv) {
         } else if (a == "-case") {
             if (i + 1 >= argc) return fatal("-case needs a directory");
             caseDir = argv[++i];
+        } else if (a == "-parallel") {
+            parallel = true;
         } else if (a == "-dry-run") {
             dryRun = true;
         } else if (a == "-postProcess") {
@@ -185,6 +202,16 @@ int main(int argc, char** argv) {
     if (selected && !postProcess) return fatal("-time and -latestTime go with -postProcess");
     if (int(dryRun) + int(postProcess) + int(listTimes) > 1)
         return fatal("give one of -dry-run, -postProcess and -listTimes");
+    if (parallel && !sph::MpiSession::available())
+        return fatal("-parallel: this sphFoam was built without MPI (install libopenmpi-dev "
+                     "and build again)");
+    const sph::Communicator comm = parallel ? sph::Communicator::world() : sph::Communicator();
+    // Every process runs the same code; only the master's log is shown, and errors that every
+    // process raises together (input, blow-up, write) are printed by the master alone.
+    DiscardBuffer discard;
+    std::ostream quiet(&discard);
+    std::ostream& log = comm.master() ? std::cout : quiet;
+    std::ostream& err = comm.master() ? std::cerr : quiet;
 
     try {
         // A directory without system/controlDict.yaml is not a case: say so (OpenFOAM's
@@ -197,59 +224,85 @@ int main(int argc, char** argv) {
                 "not a case directory: there is no system/controlDict.yaml (run sphFoam in a "
                 "case, or name one with -case; tutorials/ holds some)");
         sph::CaseConfig config = sph::readCase(caseDir);
+        if (parallel) {
+            const int n = config.decomposition ? config.decomposition->numberOfSubdomains : 0;
+            const auto dict = (caseDir / "system" / "decomposeParDict.yaml").string();
+            if (!config.decomposition)
+                throw sph::InputError(dict, 0, "",
+                                      "-parallel needs this file: numberOfSubdomains and method "
+                                      "(docs/caseFormat.md)");
+            if (n != comm.size())
+                throw sph::InputError(dict, 0, "numberOfSubdomains",
+                                      std::to_string(n) + " subdomains for " +
+                                          std::to_string(comm.size()) +
+                                          " processes: run mpirun -np " + std::to_string(n) +
+                                          " sphFoam -parallel");
+        }
         if (noFunctionObjects) config.control.functions.clear();
         if (postProcess) config.control.startFrom = sph::StartFrom::startTime; // no restart
         if (listTimes) {
             std::vector<std::string> names;
             for (const auto& s : config.sets) names.push_back(s.name);
             for (const auto& [t, name] : sph::listTimeDirectories(caseDir, names))
-                std::cout << name << "\n";
+                log << name << "\n";
             return 0;
         }
         std::cout << std::unitbuf; // every line reaches log.sphFoam at once: tail -f follows it
-        sph::printBanner(std::cout, argv[0], caseDir);
-        for (const std::string& w : config.warnings) std::cout << "--> Warning: " << w << "\n";
-        sph::Simulation sim(config);
+        sph::printBanner(log, argv[0], caseDir);
+        for (const std::string& w : config.warnings) log << "--> Warning: " << w << "\n";
+        sph::Simulation sim(config, comm);
         if (dryRun) {
-            printDryRun(sim, std::cout);
+            printDryRun(sim, log);
             return 0;
         }
-        const sph::CaseLock lock(caseDir); // one run per case, and a writable case directory
+        // One run per case, and a writable case directory: the master holds the lock, and
+        // every process stops when it cannot.
+        std::optional<sph::CaseLock> lock;
+        std::optional<std::string> locked;
+        if (comm.master()) try {
+                lock.emplace(caseDir);
+            } catch (const sph::CaseLockedError& e) {
+                locked = e.what();
+            }
+        if (const auto e = comm.firstError(locked)) throw sph::CaseLockedError(*e);
         if (postProcess) {
-            sph::TimeLoop loop(sim, std::cout);
+            sph::TimeLoop loop(sim, log);
             loop.postProcess(selection);
-            std::cout << "End\n";
+            log << "End\n";
             return 0;
         }
         const sph::StopSignals stopSignals; // SIGINT, SIGTERM: write and stop cleanly
-        sph::TimeLoop loop(sim, std::cout);
+        sph::TimeLoop loop(sim, log);
         const sph::RunSummary summary = loop.run();
-        std::cout << "Series file: " << loop.seriesPath().string() << "\n"
-                  << summary.steps << " steps, " << summary.writes << " writes, " << summary.removed
-                  << " particles left the domain\nEnd\n";
+        log << "Series file: " << loop.seriesPath().string() << "\n"
+            << summary.steps << " steps, " << summary.writes << " writes, " << summary.removed
+            << " particles left the domain\nEnd\n";
         return 0;
     } catch (const sph::InputError& e) {
-        std::cerr << "\n--> FOAM FATAL IO ERROR:\n" << e.what() << "\n";
+        err << "\n--> FOAM FATAL IO ERROR:\n" << e.what() << "\n";
         return 1;
     } catch (const sph::SimulationError& e) {
-        std::cerr << "\n--> FOAM FATAL ERROR:\n" << e.what() << "\n";
+        err << "\n--> FOAM FATAL ERROR:\n" << e.what() << "\n";
         return 2;
     } catch (const sph::WriteError& e) {
-        std::cerr
-            << "\n--> FOAM FATAL ERROR:\n"
+        err << "\n--> FOAM FATAL ERROR:\n"
             << e.what()
             << "\nThe time directories written before are intact and listed in the series "
                "file; free space (or lift the limit) and restart with startFrom latestTime.\n";
         return 4;
     } catch (const sph::CaseLockedError& e) {
-        std::cerr << "\n--> FOAM FATAL ERROR:\n" << e.what() << "\n";
+        err << "\n--> FOAM FATAL ERROR:\n" << e.what() << "\n";
         return 5;
     } catch (const std::bad_alloc&) {
-        std::cerr << "\n--> FOAM FATAL ERROR:\nout of memory: the case needs more memory than "
+        // On one process only, perhaps: it says so itself, and ends the others.
+        std::cerr << "\n--> FOAM FATAL ERROR" << (comm.parallel() ? " on process " + std::to_string(comm.rank()) : std::string())
+                  << ":\nout of memory: the case needs more memory than "
                      "this machine has (sphFoam -dry-run prints its estimate)\n";
+        if (comm.parallel()) sph::MpiSession::abort(3);
         return 3;
     } catch (const std::exception& e) {
-        std::cerr << "\n--> FOAM FATAL ERROR:\n" << e.what() << "\n";
+        std::cerr << "\n--> FOAM FATAL ERROR" << (comm.parallel() ? " on process " + std::to_string(comm.rank()) : std::string()) << ":\n" << e.what() << "\n";
+        if (comm.parallel()) sph::MpiSession::abort(3);
         return 3;
     }
 }

@@ -239,8 +239,10 @@ TEST(DataSafety, DryRunEstimatesMemoryAndWallTime) {
     EXPECT_EQ(log.find("decomposition"), std::string::npos) << "no decomposeParDict, no report";
 
     // With system/decomposeParDict.yaml, the split a parallel run would make: 4 subdomains of
-    // the 3200 fluid and 2043 wall particles, each with the same work, 842.3 to 843 (fluid + a
-    // twelfth of the walls: 3370.25 / 4 = 842.6, to within a particle's weight a cut).
+    // the 3200 fluid and 2043 wall particles, each with the same work (fluid + a twelfth of the
+    // walls: 3370.25 / 4 = 842.6) to within what a plane cut through a lattice allows: the x cut
+    // puts a whole column of 80 fluid particles on one side (+-40 a half, +-20 a subdomain),
+    // each y cut a whole row of about 20 (+-10): +-30 at most.
     std::ofstream(dir / "system" / "decomposeParDict.yaml")
         << "numberOfSubdomains: 4\nmethod: hierarchical\nhierarchicalCoeffs: {n: [2, 2, 1]}\n";
     ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log", " -dry-run"), 0);
@@ -252,8 +254,8 @@ TEST(DataSafety, DryRunEstimatesMemoryAndWallTime) {
     std::smatch w;
     ASSERT_TRUE(std::regex_search(split, w, std::regex(R"(work ([0-9.]+) to ([0-9.]+) )")))
         << split;
-    EXPECT_NEAR(std::stod(w[1]), 3370.25 / 4, 1.0);
-    EXPECT_NEAR(std::stod(w[2]), 3370.25 / 4, 1.0);
+    EXPECT_NEAR(std::stod(w[1]), 3370.25 / 4, 30.0);
+    EXPECT_NEAR(std::stod(w[2]), 3370.25 / 4, 30.0);
     fs::remove_all(dir);
 }
 

@@ -9,7 +9,7 @@ void extrapolateWallState(ParticleSet& wall, const std::vector<Interaction>& flu
                           const Kernel& kernel, const EquationOfState& eos, const Vec3& g) {
     std::visit(
         [&](const auto& W) {
-            const std::size_t n = wall.size();
+            const std::size_t n = wall.owned();
 #pragma omp parallel for schedule(dynamic, 256)
             for (std::size_t w = 0; w < n; ++w) {
                 double sumW = 0.0, sumPW = 0.0;

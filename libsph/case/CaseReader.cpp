@@ -281,6 +281,16 @@ DecompositionConfig readDecomposeParDict(const fs::path& file, int dim) {
         for (int a = 0; a < 3; ++a) c.order[a] = order[a] - 'x';
     }
     k.finish();
+    // Dynamic load balancing (OpenFOAM's loadBalancer keys): repartition when the largest
+    // subdomain's work is more than maxImbalance above the mean, checked every
+    // redistributionInterval steps.
+    c.maxImbalance = d.getScalar("maxImbalance", c.maxImbalance);
+    if (!(c.maxImbalance >= 0.0))
+        d.fail("maxImbalance", "must be at least 0 (0: no load balancing; 0.1: repartition when "
+                               "a subdomain has 10 % more work than the mean)");
+    c.redistributionInterval = d.getInt("redistributionInterval", c.redistributionInterval);
+    if (c.redistributionInterval < 1)
+        d.fail("redistributionInterval", "must be at least 1 (steps between two checks)");
     d.finish();
     return c;
 }

@@ -43,6 +43,8 @@ class WriteError : public std::runtime_error {
 public:
     WriteError(const std::string& file, const std::string& reason)
         : std::runtime_error("cannot write " + file + ": " + reason) {}
+    /// A message made before (another process's WriteError, passed on).
+    explicit WriteError(const std::string& message) : std::runtime_error(message) {}
 };
 
 /// The case is in use: another sphFoam holds its lock.

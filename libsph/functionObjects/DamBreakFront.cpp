@@ -1,14 +1,16 @@
 #include "functionObjects/DamBreakFront.hpp"
 
 #include <algorithm>
+#include <array>
 #include <iomanip>
 #include <sstream>
 
 namespace sph {
 
 DamBreakFront::DamBreakFront(const FunctionObjectConfig& config, const std::filesystem::path& dir,
-                             std::ostream& log)
-    : FunctionObject(config, dir, log), settings_(std::get<DamBreakFrontConfig>(config.settings)) {
+                             std::ostream& log, const Communicator& comm)
+    : FunctionObject(config, dir, log, comm),
+      settings_(std::get<DamBreakFrontConfig>(config.settings)) {
     const Vec3 &o = settings_.origin, &d = settings_.direction;
     std::ostringstream s;
     s << "origin (" << o.x() << " " << o.y() << " " << o.z() << ") direction (" << d.x() << " "
@@ -25,14 +27,17 @@ DamBreakFront::Result DamBreakFront::measure(const FieldView& f, const DamBreakF
     Result r{0.0, 0.0};
     for (const ParticleSet& s : f.sets) {
         if (s.isWall()) continue;
-        for (std::size_t j = 0; j < s.size(); ++j) {
+        for (std::size_t j = 0; j < s.owned(); ++j) {
             const Vec3 x = s.position(j) - c.origin;
             const double along = x.dot(dir), elevation = x.dot(up);
             if (elevation < 2.0 * dp) r.front = std::max(r.front, along + 0.5 * dp);
             if (along < 2.0 * dp) r.height = std::max(r.height, elevation + 0.5 * dp);
         }
     }
-    return r;
+    // The largest over the processes: exactly the serial one.
+    std::array<double, 2> extent{r.front, r.height};
+    f.comm.max(extent);
+    return {extent[0], extent[1]};
 }
 
 void DamBreakFront::sample(double time, const FieldView& f) {

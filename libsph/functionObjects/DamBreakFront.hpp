@@ -13,17 +13,18 @@ namespace sph {
 class DamBreakFront : public FunctionObject {
 public:
     DamBreakFront(const FunctionObjectConfig& config, const std::filesystem::path& dir,
-                  std::ostream& log);
+                  std::ostream& log, const Communicator& comm = Communicator{});
     void sample(double time, const FieldView& fields) override;
 
     struct Result {
         double front, height;
     };
+    /// Over every process's owned particles, on every process (collective).
     static Result measure(const FieldView& fields, const DamBreakFrontConfig& config);
 
 private:
     DamBreakFrontConfig settings_;
-    std::ofstream* file_;
+    std::ostream* file_;
 };
 
 } // namespace sph

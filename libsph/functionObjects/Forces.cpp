@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry> // cross
 #include <algorithm>
+#include <array>
 #include <iomanip>
 #include <sstream>
 
@@ -13,7 +14,7 @@ namespace {
 const char* const columns = "Time  total_x total_y total_z  pressure_x pressure_y pressure_z  "
                             "viscous_x viscous_y viscous_z";
 
-void writeRow(std::ofstream& out, double time, const Vec3& pressure, const Vec3& viscous) {
+void writeRow(std::ostream& out, double time, const Vec3& pressure, const Vec3& viscous) {
     out << std::setw(16) << time;
     for (const Vec3& v : {Vec3(pressure + viscous), pressure, viscous})
         out << "  " << std::setw(14) << v.x() << " " << std::setw(14) << v.y() << " "
@@ -23,8 +24,8 @@ void writeRow(std::ofstream& out, double time, const Vec3& pressure, const Vec3&
 } // namespace
 
 Forces::Forces(const FunctionObjectConfig& config, const std::filesystem::path& dir,
-               std::ostream& log)
-    : FunctionObject(config, dir, log), forces_(std::get<ForcesConfig>(config.settings)) {
+               std::ostream& log, const Communicator& comm)
+    : FunctionObject(config, dir, log, comm), forces_(std::get<ForcesConfig>(config.settings)) {
     std::string patches;
     for (const std::string& p : forces_.patches) patches += (patches.empty() ? "" : " ") + p;
     force_ = &open("force.dat",
@@ -49,7 +50,9 @@ Forces::Result Forces::measure(const FieldView& f, const std::vector<std::string
         for (std::size_t s = 0; s < f.sets.size(); ++s) {
             const ParticleSet& fluid = f.sets[s];
             if (fluid.isWall() || fluid.empty()) continue;
-            for (std::size_t k = 0; k < wall.size(); ++k) {
+            // This process's own wall particles, each with all its fluid neighbours (ghosts
+            // among them): every pair once over the processes.
+            for (std::size_t k = 0; k < wall.owned(); ++k) {
                 const Vec3 xw = wall.position(k);
                 const double pOverRho2W = wall.p[k] / (wall.rho[k] * wall.rho[k]);
                 const Vec3 uw(wall.gx[k], wall.gy[k], wall.gz[k]);
@@ -83,6 +86,12 @@ Forces::Result Forces::measure(const FieldView& f, const std::vector<std::string
             }
         }
     }
+    // The sum over the processes: the serial one but for round-off.
+    Vec3* const parts[] = {&r.pressure, &r.viscous, &r.pressureMoment, &r.viscousMoment};
+    std::array<double, 12> sums;
+    for (std::size_t k = 0; k < 4; ++k) std::copy_n(parts[k]->data(), 3, sums.data() + 3 * k);
+    f.comm.sum(sums);
+    for (std::size_t k = 0; k < 4; ++k) std::copy_n(sums.data() + 3 * k, 3, parts[k]->data());
     return r;
 }
 

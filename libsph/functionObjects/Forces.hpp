@@ -14,21 +14,23 @@ namespace sph {
 
 class Forces : public FunctionObject {
 public:
-    Forces(const FunctionObjectConfig& config, const std::filesystem::path& dir, std::ostream& log);
+    Forces(const FunctionObjectConfig& config, const std::filesystem::path& dir, std::ostream& log,
+           const Communicator& comm = Communicator{});
     void sample(double time, const FieldView& fields) override;
 
     struct Result {
         Vec3 pressure = Vec3::Zero(), viscous = Vec3::Zero();
         Vec3 pressureMoment = Vec3::Zero(), viscousMoment = Vec3::Zero();
     };
-    /// The force and moment on the sets named in `patches` about `CofR`.
+    /// The force and moment on the sets named in `patches` about `CofR`: over every process's
+    /// owned wall particles, on every process (collective).
     static Result measure(const FieldView& f, const std::vector<std::string>& patches,
                           const Vec3& CofR);
 
 private:
     ForcesConfig forces_;
-    std::ofstream* force_ = nullptr;
-    std::ofstream* moment_ = nullptr;
+    std::ostream* force_ = nullptr;
+    std::ostream* moment_ = nullptr;
 };
 
 } // namespace sph

@@ -30,8 +30,9 @@ Vec3 FieldView::inFrame(const std::string& frame, const Vec3& point, Vec3* direc
     return point;
 }
 
-FunctionObject::FunctionObject(const FunctionObjectConfig& config, fs::path dir, std::ostream& log)
-    : config_(config), dir_(std::move(dir)), log_(log) {}
+FunctionObject::FunctionObject(const FunctionObjectConfig& config, fs::path dir, std::ostream& log,
+                               const Communicator& comm)
+    : config_(config), dir_(std::move(dir)), log_(log), comm_(comm) {}
 
 bool FunctionObject::due(std::size_t step, double time, bool fieldsWritten, double eps) {
     switch (config_.writeControl) {
@@ -54,54 +55,54 @@ bool FunctionObject::due(std::size_t step, double time, bool fieldsWritten, doub
     return false;
 }
 
-std::ofstream& FunctionObject::open(const std::string& file,
-                                    const std::vector<std::string>& header) {
-    std::error_code ec;
-    fs::create_directories(dir_, ec);
-    if (ec) throw WriteError(dir_.string(), ec.message());
-    errno = 0;
-    auto& [path, out] =
-        files_.emplace_back(dir_ / file, std::make_unique<std::ofstream>(dir_ / file));
-    if (!*out) throw WriteError(path.string(), errno ? std::strerror(errno) : "cannot open it");
-    for (const std::string& line : header) *out << "# " << line << "\n";
-    out->precision(8);
-    return *out;
+std::ostream& FunctionObject::open(const std::string& file,
+                                   const std::vector<std::string>& header) {
+    std::ostream* stream = &discard_;
+    onMaster([&] {
+        std::error_code ec;
+        fs::create_directories(dir_, ec);
+        if (ec) throw WriteError(dir_.string(), ec.message());
+        errno = 0;
+        auto& [path, out] =
+            files_.emplace_back(dir_ / file, std::make_unique<std::ofstream>(dir_ / file));
+        if (!*out) throw WriteError(path.string(), errno ? std::strerror(errno) : "cannot open it");
+        for (const std::string& line : header) *out << "# " << line << "\n";
+        out->precision(8);
+        stream = out.get();
+    });
+    return *stream;
 }
 
 void FunctionObject::flush() {
-    for (auto& [path, out] : files_) {
-        errno = 0;
-        out->flush();
-        if (!*out)
-            throw WriteError(path.string(), errno ? std::strerror(errno) : "the stream failed");
-    }
+    onMaster([&] { // the other processes have no files
+        for (auto& [path, out] : files_) {
+            errno = 0;
+            out->flush();
+            if (!*out)
+                throw WriteError(path.string(), errno ? std::strerror(errno) : "the stream failed");
+        }
+    });
 }
 
 namespace {
 using Factory = Registry<std::unique_ptr<FunctionObject>, const FunctionObjectConfig&,
-                         const fs::path&, std::ostream&>;
+                         const fs::path&, std::ostream&, const Communicator&>;
+
+template <class Type> void add(Factory& r, const std::string& name) {
+    r.add(name, [](const FunctionObjectConfig& c, const fs::path& d, std::ostream& log,
+                   const Communicator& comm) {
+        return std::unique_ptr<FunctionObject>(std::make_unique<Type>(c, d, log, comm));
+    });
+}
 
 Factory functionObjectRegistry() {
     Factory r("function object");
-    r.add("probes", [](const FunctionObjectConfig& c, const fs::path& d, std::ostream& log) {
-        return std::unique_ptr<FunctionObject>(std::make_unique<Probes>(c, d, log));
-    });
-    r.add("surfaceElevation",
-          [](const FunctionObjectConfig& c, const fs::path& d, std::ostream& log) {
-              return std::unique_ptr<FunctionObject>(std::make_unique<SurfaceElevation>(c, d, log));
-          });
-    r.add("damBreakFront", [](const FunctionObjectConfig& c, const fs::path& d, std::ostream& log) {
-        return std::unique_ptr<FunctionObject>(std::make_unique<DamBreakFront>(c, d, log));
-    });
-    r.add("integrals", [](const FunctionObjectConfig& c, const fs::path& d, std::ostream& log) {
-        return std::unique_ptr<FunctionObject>(std::make_unique<Integrals>(c, d, log));
-    });
-    r.add("forces", [](const FunctionObjectConfig& c, const fs::path& d, std::ostream& log) {
-        return std::unique_ptr<FunctionObject>(std::make_unique<Forces>(c, d, log));
-    });
-    r.add("sets", [](const FunctionObjectConfig& c, const fs::path& d, std::ostream& log) {
-        return std::unique_ptr<FunctionObject>(std::make_unique<Sets>(c, d, log));
-    });
+    add<Probes>(r, "probes");
+    add<SurfaceElevation>(r, "surfaceElevation");
+    add<DamBreakFront>(r, "damBreakFront");
+    add<Integrals>(r, "integrals");
+    add<Forces>(r, "forces");
+    add<Sets>(r, "sets");
     return r;
 }
 } // namespace
@@ -113,8 +114,9 @@ std::string functionObjectType(const FunctionObjectConfig& config) {
 }
 
 std::unique_ptr<FunctionObject> makeFunctionObject(const FunctionObjectConfig& config,
-                                                   const fs::path& dir, std::ostream& log) {
-    return functionObjectRegistry().create(functionObjectType(config), config, dir, log);
+                                                   const fs::path& dir, std::ostream& log,
+                                                   const Communicator& comm) {
+    return functionObjectRegistry().create(functionObjectType(config), config, dir, log, comm);
 }
 
 std::string functionObjectTypes() {

@@ -10,17 +10,18 @@ namespace sph {
 class Integrals : public FunctionObject {
 public:
     Integrals(const FunctionObjectConfig& config, const std::filesystem::path& dir,
-              std::ostream& log);
+              std::ostream& log, const Communicator& comm = Communicator{});
     void sample(double time, const FieldView& fields) override;
 
     struct Result {
         double mass = 0.0, kineticEnergy = 0.0, potentialEnergy = 0.0;
         std::size_t particles = 0;
     };
+    /// Over every process's owned particles, on every process (collective).
     static Result measure(const FieldView& fields);
 
 private:
-    std::ofstream* file_;
+    std::ostream* file_;
 };
 
 } // namespace sph

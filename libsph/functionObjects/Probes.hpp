@@ -19,16 +19,20 @@ struct PointValues {
     /// A scalar field by name: p or rho.
     double scalar(const std::string& field) const { return field == "p" ? p : rho; }
 };
-PointValues sampleAt(const FieldView& f, const Vec3& x);
+/// The fields at each of the points, the serial values on every process: each point is read
+/// by the process whose subdomain holds it, and one reduction hands them to all. Every process
+/// must call it, with the same points.
+std::vector<PointValues> sampleAt(const FieldView& f, const std::vector<Vec3>& points);
 
 class Probes : public FunctionObject {
 public:
-    Probes(const FunctionObjectConfig& config, const std::filesystem::path& dir, std::ostream& log);
+    Probes(const FunctionObjectConfig& config, const std::filesystem::path& dir, std::ostream& log,
+           const Communicator& comm = Communicator{});
     void sample(double time, const FieldView& fields) override;
 
 private:
     ProbesConfig probes_;
-    std::vector<std::ofstream*> files_; // one per field
+    std::vector<std::ostream*> files_; // one per field
     std::vector<char> warned_;
 };
 

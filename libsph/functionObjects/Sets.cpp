@@ -83,8 +83,9 @@ std::string joined(const std::vector<std::string>& words) {
 }
 } // namespace
 
-Sets::Sets(const FunctionObjectConfig& config, const fs::path& dir, std::ostream& log)
-    : FunctionObject(config, dir, log), sets_(std::get<SetsConfig>(config.settings)),
+Sets::Sets(const FunctionObjectConfig& config, const fs::path& dir, std::ostream& log,
+           const Communicator& comm)
+    : FunctionObject(config, dir, log, comm), sets_(std::get<SetsConfig>(config.settings)),
       root_(dir.parent_path()), warned_(sets_.lines.size(), 0) {
     for (const std::string& field : sets_.fields)
         (field == "U" ? vectors_ : scalars_).push_back(field);
@@ -111,36 +112,51 @@ void Sets::sample(double time, const FieldView& f) {
     }
     lastName_ = timeDir;
     lastTime_ = time;
-    const fs::path dir = root_ / timeDir;
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) throw WriteError(dir.string(), ec.message());
+    // Every line's points where they are now (moved with the frame), in one reduction; the
+    // rows give them as declared.
+    std::vector<Vec3> xs;
+    for (const SetsConfig::Line& line : sets_.lines)
+        for (const Vec3& x : points(line)) xs.push_back(f.inFrame(sets_.frame, x));
+    const std::vector<PointValues> all = sampleAt(f, xs);
+    std::vector<std::vector<PointValues>> values;
+    for (auto first = all.begin(); const SetsConfig::Line& line : sets_.lines) {
+        values.emplace_back(first, first + line.nPoints);
+        first += line.nPoints;
+    }
     for (std::size_t l = 0; l < sets_.lines.size(); ++l) {
-        const SetsConfig::Line& line = sets_.lines[l];
-        // The points where they are now (moved with the frame); the rows give them as declared.
-        std::vector<PointValues> v;
-        for (const Vec3& x : points(line)) v.push_back(sampleAt(f, f.inFrame(sets_.frame, x)));
+        const std::vector<PointValues>& v = values[l];
         if (!warned_[l] && std::all_of(v.begin(), v.end(), [](auto& p) { return p.dry; })) {
             warned_[l] = 1;
-            log() << "--> Warning: " << name() << ": line " << line.name
+            log() << "--> Warning: " << name() << ": line " << sets_.lines[l].name
                   << " has no fluid within the support radius of any of its points at time " << time
                   << "; its points read nan while they are dry\n";
         }
-        const std::string what = "sets " + name();
-        if (!scalars_.empty())
-            writeFileAtomically(dir / (line.name + joined(scalars_) + ".xy"),
-                                table(sets_, line, what, scalars_, [&](std::size_t i) {
-                                    std::vector<double> row;
-                                    for (const std::string& s : scalars_)
-                                        row.push_back(v[i].scalar(s));
-                                    return row;
-                                }));
-        if (!vectors_.empty()) // U, the only vector field
-            writeFileAtomically(dir / (line.name + "_U.xy"),
-                                table(sets_, line, what, {"U_x", "U_y", "U_z"}, [&](std::size_t i) {
-                                    return std::vector<double>{v[i].U.x(), v[i].U.y(), v[i].U.z()};
-                                }));
     }
+    onMaster([&] {
+        const fs::path dir = root_ / timeDir;
+        std::error_code ec;
+        fs::create_directories(dir, ec);
+        if (ec) throw WriteError(dir.string(), ec.message());
+        for (std::size_t l = 0; l < sets_.lines.size(); ++l) {
+            const SetsConfig::Line& line = sets_.lines[l];
+            const std::vector<PointValues>& v = values[l];
+            const std::string what = "sets " + name();
+            if (!scalars_.empty())
+                writeFileAtomically(dir / (line.name + joined(scalars_) + ".xy"),
+                                    table(sets_, line, what, scalars_, [&](std::size_t i) {
+                                        std::vector<double> row;
+                                        for (const std::string& s : scalars_)
+                                            row.push_back(v[i].scalar(s));
+                                        return row;
+                                    }));
+            if (!vectors_.empty()) // U, the only vector field
+                writeFileAtomically(
+                    dir / (line.name + "_U.xy"),
+                    table(sets_, line, what, {"U_x", "U_y", "U_z"}, [&](std::size_t i) {
+                        return std::vector<double>{v[i].U.x(), v[i].U.y(), v[i].U.z()};
+                    }));
+        }
+    });
 }
 
 } // namespace sph

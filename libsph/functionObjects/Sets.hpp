@@ -4,7 +4,8 @@
 // (Probes.hpp: sampleAt); a point with no fluid within the support radius reads nan, so that
 // every file of a line has one row per point. Every sample writes, whole (AtomicFile),
 // postProcessing/<name>/<time>/<line>_<scalar fields joined by _>.xy and <line>_U.xy: '#'
-// header lines, then a row per point, the axis coordinate(s) first.
+// header lines, then a row per point, the axis coordinate(s) first. In parallel each point is
+// read by the process whose subdomain holds it, and the master writes.
 
 #include "functionObjects/FunctionObject.hpp"
 
@@ -14,7 +15,8 @@ class Sets : public FunctionObject {
 public:
     /// `dir` is postProcessing/<name>/<startTime>; each sample writes beside it, into
     /// postProcessing/<name>/<its own time>/.
-    Sets(const FunctionObjectConfig& config, const std::filesystem::path& dir, std::ostream& log);
+    Sets(const FunctionObjectConfig& config, const std::filesystem::path& dir, std::ostream& log,
+         const Communicator& comm = Communicator{});
     void sample(double time, const FieldView& fields) override;
 
     /// The points of a line: start + (end - start) i / (nPoints - 1), i = 0 .. nPoints - 1.

@@ -11,15 +11,16 @@ namespace sph {
 class SurfaceElevation : public FunctionObject {
 public:
     SurfaceElevation(const FunctionObjectConfig& config, const std::filesystem::path& dir,
-                     std::ostream& log);
+                     std::ostream& log, const Communicator& comm = Communicator{});
     void sample(double time, const FieldView& fields) override;
 
-    /// The height at one gauge location, along `up` (against gravity for a fixed gauge).
+    /// The height at one gauge location, along `up` (against gravity for a fixed gauge): the
+    /// serial one on every process (collective).
     static double height(const FieldView& fields, const Vec3& location, const Vec3& up);
 
 private:
     SurfaceElevationConfig gauges_;
-    std::ofstream* file_;
+    std::ostream* file_;
 };
 
 } // namespace sph

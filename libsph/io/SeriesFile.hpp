@@ -13,11 +13,12 @@ class SeriesFile {
 public:
     SeriesFile(std::filesystem::path file, std::vector<std::string> setNames);
 
-    /// Add a written time whose files are <timeName>/<set>.vtp, replacing an entry of the same
-    /// time, and rewrite the file.
-    void add(double time, const std::string& timeName);
-    /// List exactly these (time, time name) entries, written once: what a restart found on disk.
-    void reset(std::vector<std::pair<double, std::string>> times);
+    /// Add a written time whose files are <timeName>/<set><extension> (.vtp, or a parallel
+    /// run's .pvtp), replacing an entry of the same time, and rewrite the file.
+    void add(double time, const std::string& timeName, const std::string& extension = ".vtp");
+    /// List exactly these (time, time name) entries, written once: what a restart found on disk
+    /// (each a .vtp where its directory has one, else a .pvtp).
+    void reset(const std::vector<std::pair<double, std::string>>& times);
     /// Drop the entry of this time name (purgeWrite) and rewrite the file.
     void remove(const std::string& timeName);
 
@@ -28,7 +29,12 @@ private:
 
     std::filesystem::path file_;
     std::vector<std::string> setNames_;
-    std::vector<std::pair<double, std::string>> times_;
+    struct Entry {
+        double time;
+        std::string name, extension;
+        bool operator<(const Entry& o) const { return time < o.time; }
+    };
+    std::vector<Entry> times_;
 };
 
 } // namespace sph

@@ -20,22 +20,25 @@
 namespace sph {
 
 namespace {
-vtkNew<vtkDoubleArray> scalarArray(const char* name, const std::vector<double>& values) {
+/// The first n values.
+vtkNew<vtkDoubleArray> scalarArray(const char* name, const std::vector<double>& values,
+                                   std::size_t n) {
     vtkNew<vtkDoubleArray> a;
     a->SetName(name);
-    a->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-    std::copy(values.begin(), values.end(), a->GetPointer(0));
+    a->SetNumberOfValues(static_cast<vtkIdType>(n));
+    std::copy(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(n), a->GetPointer(0));
     return a;
 }
 
 vtkNew<vtkDoubleArray> vectorArray(const char* name, const std::vector<double>& x,
-                                   const std::vector<double>& y, const std::vector<double>& z) {
+                                   const std::vector<double>& y, const std::vector<double>& z,
+                                   std::size_t n) {
     vtkNew<vtkDoubleArray> a;
     a->SetName(name);
     a->SetNumberOfComponents(3);
-    a->SetNumberOfTuples(static_cast<vtkIdType>(x.size()));
+    a->SetNumberOfTuples(static_cast<vtkIdType>(n));
     double* out = a->GetPointer(0);
-    for (std::size_t i = 0; i < x.size(); ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
         out[3 * i] = x[i];
         out[3 * i + 1] = y[i];
         out[3 * i + 2] = z[i];
@@ -55,12 +58,12 @@ std::vector<double> readScalars(vtkPointData* pd, const char* name, vtkIdType n)
 
 void writeVtp(const ParticleSet& set, const std::filesystem::path& file, double time,
               VtpEncoding encoding, double deltaT) {
-    const auto n = static_cast<vtkIdType>(set.size());
+    const auto n = static_cast<vtkIdType>(set.owned()); // not the ghosts
     vtkNew<vtkPolyData> poly;
 
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
-    points->SetData(vectorArray("Points", set.x, set.y, set.z));
+    points->SetData(vectorArray("Points", set.x, set.y, set.z, set.owned()));
     poly->SetPoints(points);
 
     // One vertex per particle: offsets 0..n, connectivity 0..n-1.
@@ -77,14 +80,14 @@ void writeVtp(const ParticleSet& set, const std::filesystem::path& file, double 
     poly->SetVerts(verts);
 
     vtkPointData* pd = poly->GetPointData();
-    pd->AddArray(vectorArray("velocity", set.vx, set.vy, set.vz));
-    pd->AddArray(scalarArray("pressure", set.p));
-    pd->AddArray(scalarArray("density", set.rho));
-    pd->AddArray(scalarArray("mass", set.mass));
+    pd->AddArray(vectorArray("velocity", set.vx, set.vy, set.vz, set.owned()));
+    pd->AddArray(scalarArray("pressure", set.p, set.owned()));
+    pd->AddArray(scalarArray("density", set.rho, set.owned()));
+    pd->AddArray(scalarArray("mass", set.mass, set.owned()));
     vtkNew<vtkTypeInt64Array> ids;
     ids->SetName("id");
     ids->SetNumberOfValues(n);
-    std::copy(set.id.begin(), set.id.end(), ids->GetPointer(0));
+    std::copy(set.id.begin(), set.id.begin() + n, ids->GetPointer(0));
     pd->AddArray(ids);
     pd->SetActiveVectors("velocity");
     pd->SetActiveScalars("pressure");
@@ -134,7 +137,7 @@ void writeVtp(const ParticleSet& set, const std::filesystem::path& file, double 
     writeFileAtomically(file, writer->GetOutputString());
 }
 
-VtpParticles readVtp(const std::filesystem::path& file, double maxPoints) {
+VtpParticles readVtp(const std::filesystem::path& file, double maxPoints, bool allowEmpty) {
     const std::string name = file.string();
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec))
@@ -162,15 +165,18 @@ VtpParticles readVtp(const std::filesystem::path& file, double maxPoints) {
         }
     }
     vtkPolyData* poly = reader->GetOutput();
-    const bool noPoints = vtkError.find("No Points element") != std::string::npos;
+    const bool noPoints = vtkError.find("No Points element") != std::string::npos ||
+                          vtkError.find("Cannot read points array") != std::string::npos;
     if ((!vtkError.empty() && !noPoints) || reader->GetErrorCode() != 0)
         throw InputError(name, 0, "",
                          "not a valid VTK XML PolyData (.vtp) file" +
                              (vtkError.empty() ? std::string() : " (VTK: " + vtkError + ")"));
-    if (!poly || !poly->GetPoints() || poly->GetNumberOfPoints() == 0)
-        throw InputError(name, 0, "", "the file holds no points");
-
     VtpParticles out;
+    if (!poly || !poly->GetPoints() || poly->GetNumberOfPoints() == 0) {
+        if (!allowEmpty) throw InputError(name, 0, "", "the file holds no points");
+        return out;
+    }
+
     const vtkIdType n = poly->GetNumberOfPoints();
     out.points.resize(n);
     for (vtkIdType i = 0; i < n; ++i) {

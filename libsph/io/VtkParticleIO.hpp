@@ -50,7 +50,10 @@ struct VtpParticles {
 /// appended; zlib, lz4 or lzma), so every run sphFoam has written restarts; throws InputError
 /// naming the file when it cannot be read or holds no points.
 /// `maxPoints`: a file whose header claims more points is refused before they are read.
+/// `allowEmpty`: a file of no points is not an error (a parallel run's piece of a set that has
+/// no particles in that subdomain).
 VtpParticles readVtp(const std::filesystem::path& file,
-                     double maxPoints = std::numeric_limits<double>::infinity());
+                     double maxPoints = std::numeric_limits<double>::infinity(),
+                     bool allowEmpty = false);
 
 } // namespace sph

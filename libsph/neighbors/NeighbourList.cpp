@@ -56,7 +56,7 @@ inline std::uint32_t keepWithin(double xi, double yi, double zi, double r2, cons
 
 void NeighbourLists::build(const ParticleSet& query, const std::vector<const CellList*>& targets,
                            double radius) {
-    n_ = query.size();
+    n_ = query.owned();
     const std::size_t nBlocks = (n_ + blockMask) >> blockShift;
     const std::size_t nTargets = targets.size();
     lists_.resize(nTargets);

@@ -1,17 +1,25 @@
 #pragma once
-// Domain decomposition, as OpenFOAM's decomposePar splits a mesh: which subdomain (MPI rank)
-// each particle belongs to, from system/decomposeParDict.yaml. Geometric methods, on the
-// particles' positions:
-//  - simple: along each axis separately, the particles sorted by that coordinate and cut into
-//    n[axis] groups of equal count; the subdomain is (ix, iy, iz), ix + nx (iy + ny iz);
+// Domain decomposition, as OpenFOAM's decomposePar splits a mesh: the subdomain (MPI rank) of
+// every point, from system/decomposeParDict.yaml. The subdomains are boxes between cut planes,
+// so a particle's owner is found from its position alone (after it moves, a restart, a
+// repartition), and the particles within the support radius of a box are the halo its rank
+// needs. Geometric methods:
+//  - simple: each axis cut separately into n[axis] slabs of equal work; the subdomain is
+//    (ix, iy, iz), ix + nx (iy + ny iz);
 //  - hierarchical: the same cuts nested in `order` (xyz: into nx slabs by x, each slab into ny
-//    by y, each of those into nz by z), so that every subdomain holds the same count, whatever
-//    the particles' distribution (a dam break collapsed to one side).
-// Counts may be weighted: a wall particle does a twelfth of a fluid particle's work.
+//    by y, each of those into nz by z), so that every subdomain does the same work, whatever the
+//    particles' distribution (a dam break collapsed to one side).
+// Work is counted in whole units, the same sum on every process: a fluid particle does 12, a
+// wall particle 1 (wallParticleWork). The cuts are weighted quantiles found by bisection, each
+// step one reduction over every process's particles, so a running parallel job repartitions
+// (dynamic load balancing) without gathering its particles anywhere.
 
 #include "core/Vector.hpp"
+#include "parallel/Communicator.hpp"
 
 #include <array>
+#include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,23 +31,60 @@ struct DecompositionConfig {
     Method method = Method::simple;
     std::array<int, 3> n{1, 1, 1};     ///< cuts along x, y, z; their product is numberOfSubdomains
     std::array<int, 3> order{0, 1, 2}; ///< hierarchical: the axes in the order they are cut
+    /// Dynamic load balancing: repartition when the largest subdomain's work exceeds the mean
+    /// by more than this fraction (OpenFOAM's loadBalancer maxImbalance); 0 turns it off.
+    double maxImbalance = 0.1;
+    /// Steps between two checks of the imbalance (OpenFOAM's redistributionInterval).
+    int redistributionInterval = 16;
 };
 
 /// The names the case file may give `method`, in the order of DecompositionConfig::Method.
 const std::vector<std::string>& decompositionMethodNames();
-
-/// The subdomain of each point, 0 to numberOfSubdomains - 1, each cut holding equal counts.
-/// Ties in a coordinate are broken by the points' order, so the result depends only on the
-/// positions and their order.
-std::vector<int> decompose(const std::vector<Vec3>& points, const DecompositionConfig& config);
-/// The same with each cut holding equal sums of `weight` (a particle's share of a step's work).
-std::vector<int> decompose(const std::vector<Vec3>& points, const std::vector<double>& weight,
-                           const DecompositionConfig& config);
 
 /// A wall particle's work in a step over a fluid particle's: its wall-state extrapolation and
 /// its neighbour list, against the fluid's density and momentum sweeps and longer list
 /// (perf on tutorials/damBreak, one thread: 1.8 % + about a fifth of the neighbour search's
 /// 15 % for 2043 wall particles, 78 % + the rest for 3200 fluid ones: 1/12).
 constexpr double wallParticleWork = 1.0 / 12.0;
+/// The same in whole work units.
+constexpr std::int64_t fluidWorkUnits = 12, wallWorkUnits = 1;
+
+struct Box {
+    Vec3 lo, hi; ///< a point x is inside when lo <= x < hi on every axis
+};
+
+class Decomposition {
+public:
+    /// One subdomain: everything.
+    Decomposition() = default;
+    /// Cuts that give every subdomain an equal share of the work of the points of every process
+    /// of `comm` (each passes its own; with the default communicator, every point is here).
+    Decomposition(const DecompositionConfig& config, std::span<const Vec3> points,
+                  std::span<const std::int64_t> work, const Communicator& comm = {});
+
+    int size() const { return config_.numberOfSubdomains; }
+    /// The subdomain a point lies in.
+    int subdomainOf(const Vec3& x) const;
+    /// Subdomain r's box; the outer faces are at infinity, so the boxes fill all space.
+    Box box(int r) const;
+    const DecompositionConfig& config() const { return config_; }
+
+private:
+    /// The axes in the order they are cut, and whether each level's cuts are the same for every
+    /// group of the levels before (simple) or each group's own (hierarchical).
+    std::array<int, 3> axes() const;
+    bool nested() const { return config_.method == DecompositionConfig::Method::hierarchical; }
+    /// The group (of the levels before `level`) a point lies in, and its part at that level.
+    int partAt(int level, int group, double coordinate) const;
+
+    DecompositionConfig config_;
+    std::array<std::vector<double>, 3> cuts_; // [level][group * (parts - 1) + k]
+};
+
+/// The subdomain of each point, each subdomain holding an equal share of `weight` (a particle's
+/// share of a step's work, in multiples of wallParticleWork), or of the count.
+std::vector<int> decompose(const std::vector<Vec3>& points, const std::vector<double>& weight,
+                           const DecompositionConfig& config);
+std::vector<int> decompose(const std::vector<Vec3>& points, const DecompositionConfig& config);
 
 } // namespace sph

@@ -1,21 +1,47 @@
 #include "particles/ParticleSet.hpp"
 
+#include <bit>
+#include <stdexcept>
+
 namespace sph {
 
-template <class F> void ParticleSet::forEachRealField(F&& f) {
-    for (auto* field : {&x,    &y, &z,    &vx, &vy, &vz, &ax, &ay, &az, &rho,
-                        &drho, &p, &mass, &gx, &gy, &gz, &gm, &sx, &sy, &sz})
+template <class Self, class F> void ParticleSet::forEachRealField(Self& s, F&& f) {
+    for (auto* field : {&s.x,    &s.y,  &s.z,  &s.vx,   &s.vy, &s.vz, &s.ax,
+                        &s.ay,   &s.az, &s.rho, &s.drho, &s.p,  &s.mass, &s.gx,
+                        &s.gy,   &s.gz, &s.gm, &s.sx,   &s.sy, &s.sz})
         f(*field);
 }
 
+void ParticleSet::dropGhosts() {
+    const std::size_t n = owned();
+    forEachRealField(*this, [n](std::vector<double>& a) { a.resize(n); });
+    id.resize(n);
+    ghosts_ = 0;
+}
+
+void ParticleSet::pack(std::size_t i, double* out) const {
+    std::size_t k = 0;
+    forEachRealField(*this, [&](const std::vector<double>& a) { out[k++] = a[i]; });
+    out[k] = std::bit_cast<double>(id[i]);
+}
+
+void ParticleSet::appendPacked(const double* in, bool ghost) {
+    if (!ghost && ghosts_ > 0) throw std::logic_error("an owned particle appended after ghosts");
+    std::size_t k = 0;
+    forEachRealField(*this, [&](std::vector<double>& a) { a.push_back(in[k++]); });
+    id.push_back(std::bit_cast<std::int64_t>(in[k]));
+    if (ghost) ++ghosts_;
+}
+
 void ParticleSet::reserve(std::size_t n) {
-    forEachRealField([n](std::vector<double>& a) { a.reserve(n); });
+    forEachRealField(*this, [n](std::vector<double>& a) { a.reserve(n); });
     id.reserve(n);
 }
 
 void ParticleSet::add(const Vec3& position, const Vec3& velocity, double particleMass,
                       double density, std::int64_t particleId) {
-    forEachRealField([](std::vector<double>& a) { a.push_back(0.0); });
+    if (ghosts_ > 0) throw std::logic_error("an owned particle added after ghosts");
+    forEachRealField(*this, [](std::vector<double>& a) { a.push_back(0.0); });
     const std::size_t i = x.size() - 1;
     x[i] = position.x();
     y[i] = position.y();
@@ -30,10 +56,11 @@ void ParticleSet::add(const Vec3& position, const Vec3& velocity, double particl
 
 void ParticleSet::permute(const std::vector<std::uint32_t>& order, std::vector<double>& scratch,
                           std::vector<std::int64_t>& idScratch) {
+    if (ghosts_ > 0) throw std::logic_error("particles reordered while there are ghosts");
     const std::size_t n = order.size();
     scratch.resize(n);
     idScratch.resize(n);
-    forEachRealField([&](std::vector<double>& a) {
+    forEachRealField(*this, [&](std::vector<double>& a) {
 #pragma omp parallel for schedule(static)
         for (std::size_t k = 0; k < n; ++k) scratch[k] = a[order[k]];
         a.swap(scratch);
@@ -44,6 +71,7 @@ void ParticleSet::permute(const std::vector<std::uint32_t>& order, std::vector<d
 }
 
 std::size_t ParticleSet::removeFlagged(const std::vector<char>& flagged) {
+    if (ghosts_ > 0) throw std::logic_error("particles removed while there are ghosts");
     const std::size_t n = size();
     auto kept = [&](std::size_t i) { return !flagged[i]; };
     auto compact = [&](auto& a) {
@@ -55,7 +83,7 @@ std::size_t ParticleSet::removeFlagged(const std::vector<char>& flagged) {
     std::size_t removed = 0;
     for (std::size_t i = 0; i < n; ++i) removed += flagged[i] ? 1 : 0;
     if (removed == 0) return 0;
-    forEachRealField(compact);
+    forEachRealField(*this, compact);
     compact(id);
     return removed;
 }

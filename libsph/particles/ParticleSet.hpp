@@ -1,10 +1,11 @@
 #pragma once
 // A named set of particles stored as structure of arrays: one contiguous array per field.
 //
-// Owned and ghost particles: a set holds the particles this process owns and integrates. Copies
-// of another process's particles (a later MPI decomposition) go into a halo set of the same
-// kind, which the neighbour search treats as one more target set; pair loops write only to
-// owned particles and read neighbours from every target set, so nothing here changes then.
+// Owned and ghost particles: a set holds first the particles this process owns and integrates,
+// [0, owned()), then its ghosts, [owned(), size()): copies of other processes' particles within
+// the support radius of this process's subdomain (parallel/Halo.hpp). Neighbour searches see
+// both, in one cell list, so a particle's neighbours come in the same order whichever process
+// owns them; pair loops and integration write owned particles only. A serial run has no ghosts.
 
 #include "core/Vector.hpp"
 
@@ -26,8 +27,20 @@ public:
 
     std::size_t size() const { return x.size(); }
     bool empty() const { return x.empty(); }
+    /// The particles this process owns: the first owned() of size().
+    std::size_t owned() const { return x.size() - ghosts_; }
+    std::size_t ghosts() const { return ghosts_; }
+    /// Remove the ghosts, keeping the owned particles.
+    void dropGhosts();
 
-    /// Append one owned particle; the rest of its fields start at zero.
+    /// A particle packed for sending: every field, then the id bit for bit.
+    static constexpr std::size_t packedSize = 21;
+    void pack(std::size_t i, double* out) const;
+    /// Append a packed particle: a ghost, or an owned one (only while there are no ghosts).
+    void appendPacked(const double* in, bool ghost);
+
+    /// Append one owned particle (only while there are no ghosts); the rest of its fields start
+    /// at zero.
     void add(const Vec3& position, const Vec3& velocity, double particleMass, double density,
              std::int64_t particleId);
 
@@ -58,9 +71,10 @@ public:
     std::vector<std::int64_t> id;   ///< a particle's identity, kept through sorting
 
 private:
-    template <class F> void forEachRealField(F&& f);
+    template <class Self, class F> static void forEachRealField(Self& self, F&& f);
 
     std::string name_;
+    std::size_t ghosts_ = 0;
     ParticleKind kind_;
 };
 

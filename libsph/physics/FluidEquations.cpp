@@ -17,7 +17,7 @@ void sumDensity(ParticleSet& fluid, const std::vector<Interaction>& with, const 
     std::visit(
         [&](const auto& kernelRef) {
             const auto W = kernelRef; // a local copy: its constants stay in registers
-            const std::size_t n = fluid.size();
+            const std::size_t n = fluid.owned();
 #pragma omp parallel for schedule(dynamic, 256)
             for (std::size_t i = 0; i < n; ++i) {
                 double rho = 0.0;
@@ -53,7 +53,7 @@ void continuityRate(ParticleSet& fluid, const std::vector<Interaction>& with, co
     std::visit(
         [&](const auto& kernelRef) {
             const auto W = kernelRef;
-            const std::size_t n = fluid.size();
+            const std::size_t n = fluid.owned();
 #pragma omp parallel for schedule(dynamic, 256)
             for (std::size_t i = 0; i < n; ++i) {
                 const double rhoI = fluid.rho[i];
@@ -87,7 +87,7 @@ void continuityRate(ParticleSet& fluid, const std::vector<Interaction>& with, co
 }
 
 void applyEquationOfState(ParticleSet& fluid, const EquationOfState& eos) {
-    const std::size_t n = fluid.size();
+    const std::size_t n = fluid.owned();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) fluid.p[i] = eos.pressure(fluid.rho[i]);
 }
@@ -100,7 +100,7 @@ void computeAcceleration(ParticleSet& fluid, const std::vector<Interaction>& wit
                 const auto W = kernelRef; // local copies: their constants stay in registers
                 const auto K = termRef;
                 using Term = std::remove_cvref_t<decltype(K)>;
-                const std::size_t n = fluid.size();
+                const std::size_t n = fluid.owned();
 #pragma omp parallel for schedule(dynamic, 256)
                 for (std::size_t i = 0; i < n; ++i) {
                     const double rhoI = fluid.rho[i];

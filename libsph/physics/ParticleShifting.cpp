@@ -45,8 +45,8 @@ void concentrationGradient(ParticleSet& fluid, const std::vector<Interaction>& w
         [&](const auto& kernelRef) {
             const auto W = kernelRef;
             const double invWdp = 1.0 / W.W(spacing);
-            const std::size_t n = fluid.size();
-            divR.resize(n);
+            const std::size_t n = fluid.owned();
+            divR.resize(fluid.size()); // the ghosts' from their owners (Halo::refresh)
 #pragma omp parallel for schedule(dynamic, 256)
             for (std::size_t i = 0; i < n; ++i) {
                 double div = 0.0, cx = 0.0, cy = 0.0, cz = 0.0;
@@ -84,7 +84,7 @@ void shiftingVelocity(ParticleSet& fluid, const std::vector<Interaction>& with,
     const double alone = 0.5 * dim;
     const double gain = shifting.coefficient * h * vMax;
     const double limit = 0.5 * vMax;
-    const std::size_t n = fluid.size();
+    const std::size_t n = fluid.owned();
 #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i) {
         double sx = -gain * fluid.sx[i], sy = -gain * fluid.sy[i], sz = -gain * fluid.sz[i];

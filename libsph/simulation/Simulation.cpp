@@ -33,8 +33,8 @@ private:
 };
 } // namespace
 
-Simulation::Simulation(const CaseConfig& config)
-    : config_(config), dim_(config.particles.dimension), h_(config.particles.supportRadius),
+Simulation::Simulation(const CaseConfig& config, const Communicator& comm)
+    : config_(config), comm_(comm), dim_(config.particles.dimension), h_(config.particles.supportRadius),
       kernel_(makeKernel(config.schemes.kernel, dim_, h_)), eos_(config.physics.eos),
       viscosity_(config.schemes.viscosity, dim_, config.physics.nu, eos_.soundSpeed(), h_),
       integrator_(makeIntegrator(config.schemes.integrator)),
@@ -82,7 +82,77 @@ Simulation::Simulation(const CaseConfig& config)
     interactions_.resize(sets_.size());
     divR_.resize(sets_.size());
     divROf_.resize(sets_.size());
+    if (comm_.parallel()) {
+        if (!config_.decomposition || config_.decomposition->numberOfSubdomains != comm_.size())
+            throw std::invalid_argument(
+                "a parallel run of " + std::to_string(comm_.size()) +
+                " processes needs system/decomposeParDict.yaml with numberOfSubdomains " +
+                std::to_string(comm_.size()));
+        distribute();
+    }
     start(0.0);
+}
+
+void Simulation::distribute() {
+    // Every process holds every particle here, so each makes the same cuts on its own.
+    std::vector<Vec3> points;
+    std::vector<std::int64_t> work;
+    for (const ParticleSet& s : sets_)
+        for (std::size_t i = 0; i < s.owned(); ++i) {
+            points.push_back(s.position(i));
+            work.push_back(s.isWall() ? wallWorkUnits : fluidWorkUnits);
+        }
+    halo_ = Halo(comm_, Decomposition(*config_.decomposition, points, work), h_);
+    for (ParticleSet& s : sets_) {
+        s.dropGhosts();
+        escaped_.assign(s.size(), 0);
+        for (std::size_t i = 0; i < s.size(); ++i) escaped_[i] = !halo_.owns(s.position(i));
+        s.removeFlagged(escaped_);
+    }
+}
+
+void Simulation::dropGhosts() {
+    for (ParticleSet& s : sets_) s.dropGhosts();
+}
+
+double Simulation::imbalance() const {
+    std::int64_t work = 0;
+    for (const ParticleSet& s : sets_)
+        work += static_cast<std::int64_t>(s.owned()) * (s.isWall() ? wallWorkUnits : fluidWorkUnits);
+    const double total = comm_.sum(static_cast<double>(work));
+    const double largest = comm_.max(static_cast<double>(work));
+    return total > 0.0 ? largest * comm_.size() / total : 1.0;
+}
+
+void Simulation::exchangeParticles(bool sortOwned, StepReport* report) {
+    const PhaseTimer timer(times_.halo);
+    dropGhosts();
+    const DecompositionConfig& d = *config_.decomposition;
+    if (report && d.maxImbalance > 0.0 && steps_ % d.redistributionInterval == 0) {
+        // Dynamic load balancing: new cuts from the particles where they are now, found
+        // together by every process; migrate() then sends each particle to its new owner.
+        const double before = imbalance();
+        if (before > 1.0 + d.maxImbalance) {
+            std::vector<Vec3> points;
+            std::vector<std::int64_t> work;
+            for (const ParticleSet& s : sets_)
+                for (std::size_t i = 0; i < s.owned(); ++i) {
+                    points.push_back(s.position(i));
+                    work.push_back(s.isWall() ? wallWorkUnits : fluidWorkUnits);
+                }
+            halo_ = Halo(comm_, Decomposition(d, points, work, comm_), h_);
+            halo_.migrate(sets_);
+            report->imbalanceBefore = before;
+            report->imbalanceAfter = imbalance();
+        }
+    }
+    halo_.migrate(sets_);
+    if (sortOwned)
+        for (std::size_t s = 0; s < sets_.size(); ++s) {
+            cells_[s].sortAndBuild(sets_[s], h_, dim_); // rebinned below, ghosts and all
+            cellsVersion_[s] = -1;
+        }
+    halo_.build(sets_);
 }
 
 void Simulation::startHydrostatic(ParticleSet& fluid, double spacing) const {
@@ -139,8 +209,15 @@ void Simulation::startHydrostatic(ParticleSet& fluid, double spacing) const {
 std::size_t Simulation::count(ParticleKind kind) const {
     std::size_t n = 0;
     for (const auto& s : sets_)
-        if (s.kind() == kind) n += s.size();
-    return n;
+        if (s.kind() == kind) n += s.owned();
+    return static_cast<std::size_t>(comm_.sum(static_cast<std::int64_t>(n)));
+}
+
+std::vector<std::size_t> Simulation::setSizes() const {
+    std::vector<std::int64_t> n;
+    for (const auto& s : sets_) n.push_back(static_cast<std::int64_t>(s.owned()));
+    comm_.sum(n);
+    return {n.begin(), n.end()};
 }
 
 void Simulation::updateGrid(Rebin rebin) {
@@ -209,8 +286,8 @@ void Simulation::searchNeighbours(Rebin rebin) {
     updateGrid(rebin);
     for (std::size_t s = 0; s < sets_.size(); ++s) {
         if (isStatic(s) && cellsVersion_[s] == gridVersion_ && rebin != Rebin::everything) continue;
-        if (rebin != Rebin::moving || isStatic(s))
-            cells_[s].sortAndBuild(sets_[s], grid_);
+        if (!comm_.parallel() && (rebin != Rebin::moving || isStatic(s)))
+            cells_[s].sortAndBuild(sets_[s], grid_); // in parallel: exchangeParticles sorts
         else
             cells_[s].build(sets_[s], grid_);
         cellsVersion_[s] = gridVersion_;
@@ -242,6 +319,7 @@ void Simulation::start(double t) {
     steps_ = 0;
     moveWalls(t);
     evaluate(Rebin::everything);
+    statistics_ = computeStatistics();
 }
 
 void Simulation::restart(std::vector<ParticleSet> sets, double t, double previousDeltaT) {
@@ -255,6 +333,7 @@ void Simulation::restart(std::vector<ParticleSet> sets, double t, double previou
         sets_[s] = std::move(sets[s]);
     }
     previousDeltaT_ = previousDeltaT;
+    if (comm_.parallel()) distribute(); // every process read the whole time
     start(t);
 }
 
@@ -262,7 +341,7 @@ void Simulation::moveWalls(double t) {
     for (const MovingWall& m : movingWalls_) {
         ParticleSet& w = sets_[m.set];
         const RigidPose pose = m.motion.pose(t);
-        const std::size_t n = w.size();
+        const std::size_t n = w.owned();
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) {
             Vec3 x, v, a;
@@ -280,7 +359,8 @@ void Simulation::moveWalls(double t) {
     }
 }
 
-void Simulation::evaluate(Rebin rebin) {
+void Simulation::evaluate(Rebin rebin, StepReport* report) {
+    if (comm_.parallel()) exchangeParticles(rebin != Rebin::moving, report);
     searchNeighbours(rebin);
     {
         const PhaseTimer timer(times_.density);
@@ -290,12 +370,16 @@ void Simulation::evaluate(Rebin rebin) {
             if (summation) sumDensity(sets_[q], interactions_[q], kernel_);
             applyEquationOfState(sets_[q], eos_);
         }
+        halo_.refresh(sets_, ParticleKind::fluid, {&ParticleSet::rho, &ParticleSet::p});
     }
     {
         const PhaseTimer timer(times_.walls);
         for (std::size_t w = 0; w < sets_.size(); ++w)
             if (sets_[w].isWall() && !sets_[w].empty())
                 extrapolateWallState(sets_[w], interactions_[w], kernel_, eos_, config_.physics.g);
+        halo_.refresh(sets_, ParticleKind::wall,
+                      {&ParticleSet::p, &ParticleSet::rho, &ParticleSet::gm, &ParticleSet::gx,
+                       &ParticleSet::gy, &ParticleSet::gz});
     }
     const PhaseTimer timer(times_.forces);
     for (std::size_t q = 0; q < sets_.size(); ++q)
@@ -311,7 +395,8 @@ void Simulation::shiftingVelocities() {
         if (!sets_[q].isWall())
             concentrationGradient(sets_[q], interactions_[q], kernel_, config_.particles.spacing,
                                   divR_[q]);
-    const double vMax = statistics().vMax;
+    halo_.refresh(sets_, ParticleKind::fluid, divR_);
+    const double vMax = computeStatistics().vMax;
     for (std::size_t q = 0; q < sets_.size(); ++q) {
         if (sets_[q].isWall()) continue;
         divROf_[q].clear();
@@ -325,6 +410,7 @@ void Simulation::shiftingVelocities() {
 
 void Simulation::densityRates() {
     if (config_.schemes.density.model != DensityModel::continuity) return;
+    halo_.refresh(sets_, ParticleKind::fluid, {&ParticleSet::vx, &ParticleSet::vy, &ParticleSet::vz});
     const PhaseTimer timer(times_.density);
     for (std::size_t q = 0; q < sets_.size(); ++q)
         if (!sets_[q].isWall() && !sets_[q].empty())
@@ -352,15 +438,18 @@ StepReport Simulation::step(double dt) {
     ++steps_;
     checkFinite();
     // 4. Fluid that left the domain is removed; the walls move to t_n+1.
+    dropGhosts(); // in parallel: made anew at the new positions in 5
     removed_ += removeEscaped(report);
     moveWalls(time_);
-    // 5. Neighbours, density and pressure, the walls' state and the accelerations at t_n+1.
-    evaluate(steps_ % sortInterval == 0 ? Rebin::movingSorted : Rebin::moving);
+    // 5. Neighbours, density and pressure, the walls' state and the accelerations at t_n+1
+    //    (in parallel: the particles that left a subdomain migrate first, then the ghosts).
+    evaluate(steps_ % sortInterval == 0 ? Rebin::movingSorted : Rebin::moving, &report);
     // 6. The closing kick with them: v += f2 dt a_n+1 (none for symplectic Euler).
     if (f2 > 0.0)
         for (ParticleSet& s : sets_)
             if (!s.isWall()) kick(s, f2 * dt);
     previousDeltaT_ = dt;
+    statistics_ = computeStatistics();
     checkCompression();
     // Integration: the step's time less what the other phases counted.
     times_.integration +=
@@ -386,7 +475,7 @@ double Simulation::meanNeighbourCount() const {
     std::size_t pairs = 0, particles = 0;
     for (std::size_t q = 0; q < sets_.size(); ++q) {
         if (sets_[q].isWall()) continue;
-        particles += sets_[q].size();
+        particles += sets_[q].owned();
         for (std::size_t k = 0; k < lists_[q].nTargets(); ++k) pairs += lists_[q].pairs(k);
     }
     return particles ? static_cast<double>(pairs) / particles : 0.0;
@@ -403,17 +492,19 @@ FieldView Simulation::fieldView() const {
                      time_,
                      motionOfSet_,
                      viscosity_,
-                     conditions_};
+                     conditions_,
+                     comm_,
+                     halo_};
 }
 
-FluidStatistics Simulation::statistics() const {
+FluidStatistics Simulation::computeStatistics() const {
     FluidStatistics st;
     const double invRho0 = 1.0 / eos_.rho0();
     for (const auto& s : sets_) {
         if (s.isWall()) continue;
-        st.nParticles += s.size();
+        st.nParticles += s.owned();
         double v2 = 0.0, a2 = 0.0, deficit = 0.0, compression = 0.0;
-        const std::size_t n = s.size();
+        const std::size_t n = s.owned();
 #pragma omp parallel for schedule(static) reduction(max : v2, a2, deficit, compression)
         for (std::size_t i = 0; i < n; ++i) {
             const double ci = s.rho[i] * invRho0 - 1.0;
@@ -427,6 +518,12 @@ FluidStatistics Simulation::statistics() const {
         st.deficit = std::max(st.deficit, deficit);
         st.compression = std::max(st.compression, compression);
     }
+    if (comm_.parallel()) { // the maxima are exact in any order: the serial run's
+        std::array<double, 4> m = {st.vMax, st.aMax, st.deficit, st.compression};
+        comm_.max(m);
+        st = {static_cast<std::size_t>(comm_.sum(static_cast<std::int64_t>(st.nParticles))), m[0],
+              m[1], m[3], m[2]};
+    }
     return st;
 }
 
@@ -434,7 +531,7 @@ std::size_t Simulation::removeEscaped(StepReport& report) {
     std::size_t removed = 0;
     for (auto& s : sets_) {
         if (s.isWall()) continue;
-        const std::size_t n = s.size();
+        const std::size_t n = s.owned();
         escaped_.assign(n, 0);
         bool any = false;
         for (std::size_t i = 0; i < n; ++i) {
@@ -450,23 +547,38 @@ std::size_t Simulation::removeEscaped(StepReport& report) {
         }
         if (any) removed += s.removeFlagged(escaped_);
     }
+    if (comm_.parallel()) {
+        removed = static_cast<std::size_t>(comm_.sum(static_cast<std::int64_t>(removed)));
+        if (removed > 0) { // the log names one: the last of the highest rank that removed any
+            const Vec3& x = report.lastRemovedPosition;
+            const std::vector<double> all = comm_.allGather(
+                {static_cast<double>(report.lastRemovedId), x.x(), x.y(), x.z()});
+            for (std::size_t r = 0; r < all.size(); r += 4)
+                if (all[r] >= 0.0) {
+                    report.lastRemovedId = static_cast<std::int64_t>(all[r]);
+                    report.lastRemovedPosition = {all[r + 1], all[r + 2], all[r + 3]};
+                }
+        }
+    }
     report.removed = removed;
     return removed;
 }
 
 void Simulation::checkFinite() const {
+    // Every process checks its own, and all raise the first one's message together.
+    std::optional<std::string> problem;
     for (const ParticleSet& s : sets_) {
-        if (s.isWall()) continue;
+        if (s.isWall() || problem) continue;
         // A sum of finite numbers is finite (short of overflowing near 1e308).
         const auto finiteAt = [&s](std::size_t i) {
             return std::isfinite(s.x[i] + s.y[i] + s.z[i] + s.vx[i] + s.vy[i] + s.vz[i] + s.rho[i]);
         };
-        const std::size_t n = s.size();
+        const std::size_t n = s.owned();
         bool finite = true;
 #pragma omp parallel for schedule(static) reduction(&& : finite)
         for (std::size_t i = 0; i < n; ++i) finite = finiteAt(i) && finite;
         if (finite) continue;
-        for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t i = 0; i < n && !problem; ++i)
             if (!finiteAt(i)) {
                 std::ostringstream msg;
                 msg << "the solution blew up at time " << time_ << " s (step " << steps_
@@ -474,41 +586,48 @@ void Simulation::checkFinite() const {
                     << ") has a non-finite value. Likely causes: the time step is too large "
                        "(lower maxCo or deltaT) or the stiffness (c0) is too low for this flow. "
                        "The time directories written so far are intact.";
-                throw SimulationError(msg.str());
+                problem = msg.str();
             }
     }
+    if (const auto e = comm_.firstError(problem)) throw SimulationError(*e);
 }
 
 void Simulation::checkCompression() const {
     const double limit = config_.control.maxDensityError;
-    if (!(statistics().compression > limit)) return;
-    // The most compressed fluid particle, to name it.
-    const double rho0 = eos_.rho0();
+    const double compression = statistics_.compression; // every process's: they all agree
+    if (!(compression > limit)) return;
+    // The most compressed fluid particle, to name it: on the process that holds it.
+    const double invRho0 = 1.0 / eos_.rho0();
     double worst = -1.0;
     const ParticleSet* worstSet = nullptr;
     std::size_t worstIndex = 0;
     for (const ParticleSet& s : sets_) {
         if (s.isWall()) continue;
-        for (std::size_t i = 0; i < s.size(); ++i)
-            if (s.rho[i] / rho0 - 1.0 > worst) {
-                worst = s.rho[i] / rho0 - 1.0;
+        for (std::size_t i = 0; i < s.owned(); ++i)
+            if (s.rho[i] * invRho0 - 1.0 > worst) {
+                worst = s.rho[i] * invRho0 - 1.0;
                 worstSet = &s;
                 worstIndex = i;
             }
     }
     std::ostringstream msg;
     msg << "the density error exceeded maxDensityError = " << limit << " at time " << time_
-        << " s (step " << steps_ << "): particle " << worstSet->id[worstIndex] << " near ("
-        << worstSet->position(worstIndex).transpose()
-        << ") is compressed by rho/rho0 - 1 = " << worst << " (rho = " << rho0 * (1.0 + worst)
-        << " kg/m^3, |U| max " << statistics().vMax
+        << " s (step " << steps_ << "): ";
+    if (worstSet && worst == compression)
+        msg << "particle " << worstSet->id[worstIndex] << " near ("
+            << worstSet->position(worstIndex).transpose() << ") is ";
+    msg << "compressed by rho/rho0 - 1 = " << compression
+        << " (rho = " << eos_.rho0() * (1.0 + compression) << " kg/m^3, |U| max "
+        << statistics_.vMax
         << " m/s). Likely causes: the time step is too large (lower maxCo or deltaT), or the "
            "speed of sound c0 = "
         << eos_.soundSpeed()
         << " m/s (the stiffness) is too low for this flow: weakly compressible SPH needs c0 of "
            "about 10 times the largest velocity (10 sqrt(2 g H) for a column of height H). The "
            "time directories written so far are intact.";
-    throw SimulationError(msg.str());
+    const std::optional<std::string> mine =
+        worstSet && worst == compression ? std::optional<std::string>(msg.str()) : std::nullopt;
+    throw SimulationError(comm_.firstError(mine).value_or(msg.str()));
 }
 
 } // namespace sph

@@ -9,6 +9,8 @@
 #include "neighbors/CellGrid.hpp"
 #include "neighbors/CellList.hpp"
 #include "neighbors/NeighbourList.hpp"
+#include "parallel/Communicator.hpp"
+#include "parallel/Halo.hpp"
 #include "physics/EquationOfState.hpp"
 #include "physics/Interaction.hpp"
 #include "physics/Viscosity.hpp"
@@ -34,7 +36,8 @@ struct PhaseTimes {
     double walls = 0.0;           ///< wall pressure extrapolation
     double forces = 0.0;          ///< pressure, viscous and gravity accelerations
     double integration = 0.0;     ///< kicks and drifts (and moving walls)
-    double evaluation() const { return neighbourSearch + density + walls + forces; }
+    double halo = 0.0;            ///< parallel runs: migration, ghosts, repartitions
+    double evaluation() const { return neighbourSearch + density + walls + forces + halo; }
 };
 
 /// What a step did besides advancing: the fluid particles it removed for leaving the domain.
@@ -43,21 +46,40 @@ struct StepReport {
     std::size_t removed = 0;
     std::int64_t lastRemovedId = -1; ///< the last one removed, for the log
     Vec3 lastRemovedPosition = Vec3::Zero();
+    /// Parallel runs: the work imbalance (largest subdomain's over the mean) before and after
+    /// a repartition in this step (dynamic load balancing); 0 when none was made.
+    double imbalanceBefore = 0.0, imbalanceAfter = 0.0;
 };
 
 /// The simulation keeps one invariant: outside step() and start(), every field derived from
 /// the particles (neighbour lists, density by summation, pressure, the walls' extrapolated
 /// state, the accelerations) belongs to the current positions at time(). Nothing needs
 /// refreshing before it is written or sampled, and there are no flags saying what is current.
+///
+/// In parallel (a communicator of several processes), each process owns the particles in its
+/// subdomain (system/decomposeParDict.yaml) and holds the ghosts of its neighbours' within the
+/// support radius (parallel/Halo.hpp); the invariant holds for the ghosts too. Every public
+/// member that is not const is collective (every process calls it), and so are count(),
+/// setSizes() and imbalance(); statistics() is the whole run's.
 class Simulation {
 public:
     /// Particle sets are made from the case's specifications (ids numbered in set order), and
-    /// started at t = 0.
-    explicit Simulation(const CaseConfig& config);
+    /// started at t = 0. With a parallel communicator, the case must have a decomposeParDict
+    /// for as many subdomains as processes; each process keeps the particles of its own.
+    explicit Simulation(const CaseConfig& config, const Communicator& comm = {});
 
     const CaseConfig& config() const { return config_; }
+    const Communicator& communicator() const { return comm_; }
+    /// This process's sets: its owned particles, then its ghosts (ParticleSet.hpp).
     const std::vector<ParticleSet>& sets() const { return sets_; }
+    /// The particles of a kind, over every process.
     std::size_t count(ParticleKind kind) const;
+    /// Each set's particles, over every process.
+    std::vector<std::size_t> setSizes() const;
+    /// The largest process's work (a fluid particle 12, a wall particle 1) over the mean.
+    double imbalance() const;
+    /// What the halo exchanges moved since the start (zeros in a serial run).
+    const HaloTraffic& haloTraffic() const { return halo_.traffic(); }
 
     /// Start at time t from the current particles: the walls go where their motion has them at
     /// t, and every derived field is evaluated afresh.
@@ -87,7 +109,8 @@ public:
     /// The three bounds on the time step at the current state.
     TimeStepBounds stableDeltaT(double maxCo) const;
 
-    FluidStatistics statistics() const;
+    /// The fluid's statistics at the current state, over every process.
+    const FluidStatistics& statistics() const { return statistics_; }
     const PhaseTimes& phaseTimes() const { return times_; }
     /// Mean number of neighbours (within the support, any set, itself included) of a fluid
     /// particle, from the last neighbour search.
@@ -107,7 +130,8 @@ private:
     enum class Rebin { everything, movingSorted, moving };
     /// Every field at the current positions: neighbours, density (summation) and pressure,
     /// the walls' state, the accelerations.
-    void evaluate(Rebin rebin);
+    /// `report`: the step's, when a step evaluates (it may repartition, and says so there).
+    void evaluate(Rebin rebin, StepReport* report = nullptr);
     void searchNeighbours(Rebin rebin);
     /// The particle-shifting velocity of every fluid particle at the current positions.
     void shiftingVelocities();
@@ -118,8 +142,22 @@ private:
     void startHydrostatic(ParticleSet& fluid, double spacing) const;
     /// Make the grid cover every particle (kept while it does, so static walls stay binned).
     void updateGrid(Rebin rebin);
-    /// A wall set that never moves: binned and sorted once per grid.
-    bool isStatic(std::size_t set) const { return sets_[set].isWall() && !motionOfSet_[set]; }
+    /// A wall set that never moves: binned and sorted once per grid (in a serial run; in
+    /// parallel its ghosts change with the fluid's, so it is binned again every time).
+    bool isStatic(std::size_t set) const {
+        return !comm_.parallel() && sets_[set].isWall() && !motionOfSet_[set];
+    }
+    /// Parallel runs: each process keeps the particles of its subdomain, of a decomposition of
+    /// the sets as they are now, which every process holds whole (the start, a restart).
+    void distribute();
+    /// Parallel runs: repartition when the imbalance is above decomposeParDict's maxImbalance
+    /// (every redistributionInterval steps), send the particles that left each subdomain to
+    /// their owners, and make the ghosts anew; `sortOwned` reorders the owned particles by cell
+    /// first.
+    void exchangeParticles(bool sortOwned, StepReport* report);
+    void dropGhosts();
+    /// The fluid's statistics now, over every process (one reduction).
+    FluidStatistics computeStatistics() const;
     /// Put every moving wall where its motion has it at time t, with its velocity and
     /// acceleration.
     void moveWalls(double t);
@@ -132,6 +170,9 @@ private:
     void checkCompression() const;
 
     CaseConfig config_;
+    Communicator comm_;
+    Halo halo_;
+    FluidStatistics statistics_;
     int dim_;
     double h_;
     Kernel kernel_;

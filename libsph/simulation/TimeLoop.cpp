@@ -4,16 +4,19 @@
 #include "core/TimeName.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/Log.hpp"
+#include "io/PvtpFile.hpp"
 #include "io/StopSignals.hpp"
 #include "io/VtkParticleIO.hpp"
 #include "time/TimeStep.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <optional>
 
 namespace sph {
 
@@ -50,6 +53,23 @@ std::string incompleteBecause(const fs::path& file) {
         return file.filename().string() + " is cut short (no closing </VTKFile>)";
     return "";
 }
+
+/// The same for a set at a written time: its .vtp, or else its .pvtp and every piece it names.
+std::string setIncompleteBecause(const fs::path& dir, const std::string& set) {
+    std::error_code ec;
+    const fs::path pvtp = dir / (set + ".pvtp");
+    if (fs::exists(dir / (set + ".vtp"), ec) || !fs::exists(pvtp, ec))
+        return incompleteBecause(dir / (set + ".vtp"));
+    if (std::string why = incompleteBecause(pvtp); !why.empty()) return why;
+    try {
+        for (const fs::path& piece : pvtpPieces(pvtp))
+            if (std::string why = incompleteBecause(piece); !why.empty())
+                return piece.lexically_relative(dir.parent_path()).string() + ": " + why;
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
 } // namespace
 
 std::vector<std::pair<double, std::string>>
@@ -65,7 +85,7 @@ listTimeDirectories(const fs::path& caseDir, const std::vector<std::string>& set
         if (name.empty() || *end != '\0' || !std::isfinite(t)) continue;
         std::string why;
         for (const std::string& s : sets)
-            if (why.empty()) why = incompleteBecause(entry.path() / (s + ".vtp"));
+            if (why.empty()) why = setIncompleteBecause(entry.path(), s);
         if (why.empty())
             times.emplace_back(t, name);
         else if (skipped)
@@ -88,13 +108,23 @@ std::size_t removeStaleTemporaryFiles(const fs::path& caseDir) {
     };
     const std::string tmp = temporarySuffix;
     removeIn(caseDir, ".pvd" + tmp);
-    for (const auto& entry : fs::directory_iterator(caseDir, ec)) {
-        const std::string name = entry.path().filename().string();
-        char* end = nullptr;
-        std::strtod(name.c_str(), &end);
-        if (entry.is_directory() && !name.empty() && *end == '\0')
-            removeIn(entry.path(), ".vtp" + tmp);
-    }
+    // In the time directories of the case and of each processor<N> (a parallel run's pieces).
+    const auto removeInTimes = [&](const fs::path& dir) {
+        std::error_code e;
+        for (const auto& entry : fs::directory_iterator(dir, e)) {
+            const std::string name = entry.path().filename().string();
+            char* end = nullptr;
+            std::strtod(name.c_str(), &end);
+            if (entry.is_directory() && !name.empty() && *end == '\0') {
+                removeIn(entry.path(), ".vtp" + tmp);
+                removeIn(entry.path(), ".pvtp" + tmp);
+            }
+        }
+    };
+    removeInTimes(caseDir);
+    for (const auto& entry : fs::directory_iterator(caseDir, ec))
+        if (entry.is_directory() && entry.path().filename().string().starts_with("processor"))
+            removeInTimes(entry.path());
     return removed;
 }
 
@@ -102,8 +132,11 @@ TimeLoop::TimeLoop(Simulation& sim, std::ostream& log)
     : sim_(sim), log_(log), control_(sim.config().control), caseDir_(sim.config().caseDir),
       series_(seriesFileOf(caseDir_), setNames(sim)), startTime_(control_.startTime) {
     // What a run killed in mid-write left (io/AtomicFile.hpp): never a file anything lists.
-    if (const std::size_t stale = removeStaleTemporaryFiles(caseDir_))
-        log_ << "--> removed " << stale << " temporary file(s) a killed run left\n";
+    // The master removes them, before any process writes.
+    if (sim_.communicator().master())
+        if (const std::size_t stale = removeStaleTemporaryFiles(caseDir_))
+            log_ << "--> removed " << stale << " temporary file(s) a killed run left\n";
+    sim_.communicator().barrier();
     if (control_.startFrom == StartFrom::latestTime) restoreLatestTime();
     std::error_code ec;
     controlDictTime_ = fs::last_write_time(caseDir_ / "system" / "controlDict.yaml", ec);
@@ -158,8 +191,10 @@ double TimeLoop::restoreTimeDirectory(const std::string& name, double nameTime) 
     double previousDeltaT = control_.deltaT;
     std::vector<ParticleSet> restored;
     for (const ParticleSet& s : sim_.sets()) {
+        // Every process reads the whole time (a serial run's .vtp or all the pieces of a
+        // parallel one, of any number of processes) and keeps its own (Simulation::restart).
         const fs::path file = caseDir_ / name / (s.name() + ".vtp");
-        const VtpParticles in = readVtp(file);
+        const VtpParticles in = readTimeDirectorySet(caseDir_ / name, s.name());
         if (in.deltaT > 0.0) previousDeltaT = in.deltaT;
         if (in.hasTime) exactTime = in.time; // the directory's name is rounded
         if (in.velocity.size() != in.points.size() || in.density.size() != in.points.size() ||
@@ -208,14 +243,48 @@ std::size_t TimeLoop::postProcess(const TimeSelection& selection) {
 
 void TimeLoop::write(double time) {
     const std::string name = timeName(time, control_.timePrecision);
-    const fs::path dir = caseDir_ / name;
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) throw WriteError(dir.string(), ec.message());
-    for (const ParticleSet& s : sim_.sets())
-        writeVtp(s, dir / (s.name() + ".vtp"), time,
-                 {control_.writeFormat, control_.writeCompression}, sim_.previousDeltaT());
-    series_.add(time, name);
+    const Communicator& comm = sim_.communicator();
+    const VtpEncoding encoding{control_.writeFormat, control_.writeCompression};
+    const auto writeSets = [&](const fs::path& dir) {
+        std::error_code ec;
+        fs::create_directories(dir, ec);
+        if (ec) throw WriteError(dir.string(), ec.message());
+        for (const ParticleSet& s : sim_.sets())
+            writeVtp(s, dir / (s.name() + ".vtp"), time, encoding, sim_.previousDeltaT());
+    };
+    if (!comm.parallel()) {
+        writeSets(caseDir_ / name);
+        series_.add(time, name);
+    } else {
+        // Each process its pieces, processor<N>/<time>/<set>.vtp; once every piece is whole,
+        // the master the .pvtp naming them and the series entry. A failure on any process
+        // stops them all with its message.
+        const auto onEvery = [&](auto&& what) {
+            std::optional<std::string> failed;
+            try {
+                what();
+            } catch (const WriteError& e) {
+                failed = e.what();
+            }
+            if (const auto e = comm.firstError(failed)) throw WriteError(*e);
+        };
+        onEvery([&] { writeSets(caseDir_ / processorDirectory(comm.rank()) / name); });
+        onEvery([&] {
+            if (!comm.master()) return;
+            const fs::path dir = caseDir_ / name;
+            std::error_code ec;
+            fs::create_directories(dir, ec);
+            if (ec) throw WriteError(dir.string(), ec.message());
+            for (const ParticleSet& s : sim_.sets()) {
+                std::vector<std::string> pieces;
+                for (int r = 0; r < comm.size(); ++r)
+                    pieces.push_back("../" + processorDirectory(r) + "/" + name + "/" + s.name() +
+                                     ".vtp");
+                writePvtp(dir / (s.name() + ".pvtp"), pieces);
+            }
+            series_.add(time, name, ".pvtp");
+        });
+    }
     if (control_.purgeWrite > 0 && time > startTime_) purgeOldWrites(name);
 }
 
@@ -227,11 +296,20 @@ void TimeLoop::purgeOldWrites(const std::string& written) {
     while (purgeQueue_.size() > static_cast<std::size_t>(control_.purgeWrite)) {
         const std::string old = purgeQueue_.front();
         purgeQueue_.erase(purgeQueue_.begin());
-        series_.remove(old);
+        const Communicator& comm = sim_.communicator();
+        if (comm.master()) series_.remove(old);
+        comm.barrier(); // out of the series before any piece goes
         std::error_code ec;
-        for (const ParticleSet& s : sim_.sets())
-            fs::remove(caseDir_ / old / (s.name() + ".vtp"), ec);
-        if (fs::is_empty(caseDir_ / old, ec)) fs::remove(caseDir_ / old, ec);
+        const auto removeFrom = [&](const fs::path& dir, const std::string& extension) {
+            for (const ParticleSet& s : sim_.sets()) fs::remove(dir / (s.name() + extension), ec);
+            if (fs::is_empty(dir, ec)) fs::remove(dir, ec);
+        };
+        if (comm.parallel()) {
+            removeFrom(caseDir_ / processorDirectory(comm.rank()) / old, ".vtp");
+            if (comm.master()) removeFrom(caseDir_ / old, ".pvtp");
+        } else {
+            removeFrom(caseDir_ / old, ".vtp");
+        }
     }
 }
 
@@ -262,13 +340,18 @@ RunSummary TimeLoop::run() {
     std::vector<std::pair<double, std::string>> earlier;
     for (const auto& [t, name] : listTimeDirectories(caseDir_, setNames(sim_)))
         if (t < startTime_ - eps || name == restartName_) earlier.emplace_back(t, name);
-    series_.reset(std::move(earlier));
+    const Communicator& comm = sim_.communicator();
+    if (comm.master()) series_.reset(earlier);
 
     log_ << "Particles: " << sim_.count(ParticleKind::fluid) << " fluid, "
          << sim_.count(ParticleKind::wall) << " wall";
-    for (const ParticleSet& s : sim_.sets())
-        log_ << (&s == &sim_.sets().front() ? "  (" : ", ") << s.name() << " " << s.size();
+    const std::vector<std::size_t> sizes = sim_.setSizes();
+    for (std::size_t k = 0; k < sizes.size(); ++k)
+        log_ << (k == 0 ? "  (" : ", ") << sim_.sets()[k].name() << " " << sizes[k];
     log_ << ")\n";
+    if (comm.parallel())
+        log_ << "Parallel run: " << comm.size() << " processes, work imbalance (largest/mean) "
+             << sim_.imbalance() << "\n";
     log_ << "Speed of sound c0 = " << sim_.eos().soundSpeed() << " m/s, support radius "
          << sim_.config().particles.supportRadius << " m\n\nStarting time loop\n\n";
 
@@ -310,9 +393,28 @@ RunSummary TimeLoop::run() {
                  << report.lastRemovedPosition.transpose() << "))\n";
         }
 
-        // Stop requests: a signal or stopAt (re-read when controlDict.yaml changes).
-        if (control_.runTimeModifiable) rereadControlDict();
-        const int signal = StopSignals::received();
+        if (report.imbalanceBefore > 0.0)
+            log_ << "--> load balancing at time " << time << ": work imbalance "
+                 << report.imbalanceBefore << " above 1 + maxImbalance, repartitioned: "
+                 << report.imbalanceAfter << "\n";
+
+        // Stop requests: a signal or stopAt (re-read when controlDict.yaml changes). In
+        // parallel, the master reads controlDict.yaml and every process hears of any signal:
+        // they all stop at the same step.
+        if (control_.runTimeModifiable && comm.master()) rereadControlDict();
+        int signal = StopSignals::received();
+        if (comm.parallel()) {
+            std::array<double, 3> agreed = {static_cast<double>(signal), -1.0,
+                                            -std::numeric_limits<double>::infinity()};
+            if (comm.master()) {
+                agreed[1] = static_cast<double>(control_.stopAt);
+                agreed[2] = control_.endTime;
+            }
+            comm.max(agreed);
+            signal = static_cast<int>(agreed[0]);
+            control_.stopAt = static_cast<StopAt>(static_cast<int>(agreed[1]));
+            control_.endTime = agreed[2];
+        }
         const bool stopNow = signal != 0 || control_.stopAt == StopAt::writeNow ||
                              control_.stopAt == StopAt::noWriteNow;
         const bool writeBeforeStop = signal != 0 || control_.stopAt == StopAt::writeNow;
@@ -335,7 +437,10 @@ RunSummary TimeLoop::run() {
                  << "  |U| max: " << now.vMax << " m/s\n"
                  << "Compression max (rho/rho0 - 1): " << now.compression
                  << "  free-surface density deficit max (1 - rho/rho0): " << now.deficit << "\n"
-                 << "Fluid particles: " << now.nParticles << "\n"
+                 << "Fluid particles: " << now.nParticles << "\n";
+            if (comm.parallel())
+                log_ << "Work imbalance (largest/mean): " << sim_.imbalance() << "\n";
+            log_
                  << "Writing time directory " << timeName(time, control_.timePrecision) << "\n"
                  << "ExecutionTime = " << std::fixed << std::setprecision(2) << executionTime()
                  << " s  ClockTime = " << std::setprecision(0) << clockTime() - clock0 << " s\n\n"

@@ -16,7 +16,7 @@ Registry<Integrator> integratorRegistry() {
 } // namespace
 
 void kick(ParticleSet& s, double dt) {
-    const std::size_t n = s.size();
+    const std::size_t n = s.owned();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         s.vx[i] += dt * s.ax[i];
@@ -26,7 +26,7 @@ void kick(ParticleSet& s, double dt) {
 }
 
 void drift(ParticleSet& s, double dt, double rhoMin) {
-    const std::size_t n = s.size();
+    const std::size_t n = s.owned();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
         s.x[i] += dt * (s.vx[i] + s.sx[i]);

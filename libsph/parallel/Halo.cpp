@@ -1,0 +1,176 @@
+#include "parallel/Halo.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace sph {
+
+namespace {
+bool inside(const Box& b, const Vec3& x) {
+    return (x.array() >= b.lo.array()).all() && (x.array() < b.hi.array()).all();
+}
+bool within(const Box& reach, const Vec3& x) {
+    return (x.array() >= reach.lo.array()).all() && (x.array() <= reach.hi.array()).all();
+}
+Box grown(const Box& b, double by) {
+    return {b.lo - Vec3::Constant(by), b.hi + Vec3::Constant(by)};
+}
+} // namespace
+
+Halo::Halo(const Communicator& comm, const Decomposition& decomposition, double supportRadius)
+    : comm_(comm), decomposition_(decomposition), radius_(supportRadius),
+      mine_(decomposition.box(comm.rank())) {
+    // Peers: the subdomains within the support radius of this one (a symmetric relation).
+    const Box reach = grown(mine_, radius_);
+    for (int r = 0; r < decomposition.size(); ++r) {
+        if (r == comm.rank()) continue;
+        everyone_.push_back(r);
+        const Box b = decomposition.box(r);
+        if ((b.lo.array() <= reach.hi.array()).all() && (b.hi.array() >= reach.lo.array()).all()) {
+            peers_.push_back(r);
+            peerReach_.push_back(grown(b, radius_));
+        }
+    }
+}
+
+bool Halo::owns(const Vec3& x) const { return !comm_.parallel() || inside(mine_, x); }
+
+void Halo::exchange(const std::vector<int>& peers) {
+    for (const auto& o : out_) traffic_.bytesSent += 8.0 * static_cast<double>(o.size());
+    comm_.exchange(peers, out_, in_);
+}
+
+void Halo::migrate(std::vector<ParticleSet>& sets) {
+    if (!comm_.parallel()) return;
+    // Where each leaving particle goes: a peer, unless one reduction says some go further.
+    std::vector<std::vector<std::pair<std::uint32_t, int>>> leaving(sets.size());
+    bool far = false;
+    for (std::size_t s = 0; s < sets.size(); ++s) {
+        const ParticleSet& set = sets[s];
+        for (std::size_t i = 0; i < set.owned(); ++i) {
+            const Vec3 x = set.position(i);
+            if (inside(mine_, x)) continue;
+            const int to = decomposition_.subdomainOf(x);
+            leaving[s].emplace_back(static_cast<std::uint32_t>(i), to);
+            far = far || !std::binary_search(peers_.begin(), peers_.end(), to);
+        }
+    }
+    const std::vector<int>& to = comm_.max(far ? 1.0 : 0.0) > 0.0 ? everyone_ : peers_;
+    std::vector<char> flagged;
+    // Pack set after set: per peer, the set's count and then its particles.
+    out_.assign(to.size(), {});
+    for (std::size_t s = 0; s < sets.size(); ++s) {
+        std::vector<std::vector<std::uint32_t>> lists(to.size());
+        for (const auto& [i, rank] : leaving[s])
+            lists[static_cast<std::size_t>(std::lower_bound(to.begin(), to.end(), rank) -
+                                           to.begin())]
+                .push_back(i);
+        for (std::size_t k = 0; k < to.size(); ++k) {
+            std::vector<double>& o = out_[k];
+            o.push_back(static_cast<double>(lists[k].size()));
+            const std::size_t at = o.size();
+            o.resize(at + lists[k].size() * ParticleSet::packedSize);
+            for (std::size_t m = 0; m < lists[k].size(); ++m)
+                sets[s].pack(lists[k][m], o.data() + at + m * ParticleSet::packedSize);
+        }
+        traffic_.migrated += leaving[s].size();
+        flagged.assign(sets[s].size(), 0);
+        for (const auto& [i, rank] : leaving[s]) flagged[i] = 1;
+        if (!leaving[s].empty()) sets[s].removeFlagged(flagged);
+    }
+    exchange(to);
+    for (std::size_t k = 0; k < to.size(); ++k) {
+        const double* in = in_[k].data();
+        for (ParticleSet& set : sets) {
+            const auto n = static_cast<std::size_t>(*in++);
+            for (std::size_t m = 0; m < n; ++m, in += ParticleSet::packedSize)
+                set.appendPacked(in, false);
+        }
+    }
+}
+
+void Halo::build(std::vector<ParticleSet>& sets) {
+    if (!comm_.parallel()) return;
+    send_.resize(sets.size());
+    ghostsFrom_.resize(sets.size());
+    out_.assign(peers_.size(), {});
+    for (std::size_t s = 0; s < sets.size(); ++s) {
+        const ParticleSet& set = sets[s];
+        send_[s].resize(peers_.size());
+        for (auto& list : send_[s]) list.clear();
+        for (std::size_t i = 0; i < set.owned(); ++i) {
+            const Vec3 x = set.position(i);
+            for (std::size_t k = 0; k < peers_.size(); ++k)
+                if (within(peerReach_[k], x)) send_[s][k].push_back(static_cast<std::uint32_t>(i));
+        }
+        for (std::size_t k = 0; k < peers_.size(); ++k) {
+            std::vector<double>& o = out_[k];
+            o.push_back(static_cast<double>(send_[s][k].size()));
+            const std::size_t at = o.size();
+            o.resize(at + send_[s][k].size() * ParticleSet::packedSize);
+            for (std::size_t m = 0; m < send_[s][k].size(); ++m)
+                set.pack(send_[s][k][m], o.data() + at + m * ParticleSet::packedSize);
+        }
+    }
+    exchange(peers_);
+    traffic_.ghosts = 0;
+    for (std::size_t s = 0; s < sets.size(); ++s) ghostsFrom_[s].assign(peers_.size(), 0);
+    for (std::size_t k = 0; k < peers_.size(); ++k) {
+        const double* in = in_[k].data();
+        for (std::size_t s = 0; s < sets.size(); ++s) {
+            const auto n = static_cast<std::size_t>(*in++);
+            for (std::size_t m = 0; m < n; ++m, in += ParticleSet::packedSize)
+                sets[s].appendPacked(in, true);
+            ghostsFrom_[s][k] = n;
+            traffic_.ghosts += n;
+        }
+    }
+}
+
+template <class FieldOf>
+void Halo::refreshWith(const std::vector<ParticleSet>& sets, ParticleKind kind,
+                       std::size_t nFields, FieldOf&& field) {
+    if (!comm_.parallel()) return;
+    out_.assign(peers_.size(), {});
+    for (std::size_t k = 0; k < peers_.size(); ++k)
+        for (std::size_t s = 0; s < sets.size(); ++s) {
+            if (sets[s].kind() != kind) continue;
+            std::vector<double>& o = out_[k];
+            const std::vector<std::uint32_t>& list = send_[s][k];
+            const std::size_t at = o.size();
+            o.resize(at + list.size() * nFields);
+            for (std::size_t f = 0; f < nFields; ++f) {
+                const std::vector<double>& a = field(s, f);
+                double* out = o.data() + at + f * list.size();
+                for (std::size_t m = 0; m < list.size(); ++m) out[m] = a[list[m]];
+            }
+        }
+    exchange(peers_);
+    for (std::size_t k = 0; k < peers_.size(); ++k) {
+        const double* in = in_[k].data();
+        for (std::size_t s = 0; s < sets.size(); ++s) {
+            if (sets[s].kind() != kind) continue;
+            const std::size_t n = ghostsFrom_[s][k];
+            const std::size_t first =
+                sets[s].owned() +
+                std::accumulate(ghostsFrom_[s].begin(), ghostsFrom_[s].begin() + k, std::size_t{0});
+            for (std::size_t f = 0; f < nFields; ++f, in += n)
+                std::copy(in, in + n, field(s, f).begin() + first);
+        }
+    }
+}
+
+void Halo::refresh(std::vector<ParticleSet>& sets, ParticleKind kind,
+                   std::initializer_list<Field> fields) {
+    refreshWith(sets, kind, fields.size(), [&](std::size_t s, std::size_t f) -> std::vector<double>& {
+        return sets[s].*(fields.begin()[f]);
+    });
+}
+
+void Halo::refresh(const std::vector<ParticleSet>& sets, ParticleKind kind,
+                   std::vector<std::vector<double>>& perSet) {
+    refreshWith(sets, kind, 1,
+                [&](std::size_t s, std::size_t) -> std::vector<double>& { return perSet[s]; });
+}
+
+} // namespace sph
