@@ -17,6 +17,7 @@ add_executable(unitTests
   testSurfaces.cpp
   testTutorialGeometry.cpp
   testDecomposition.cpp
+  testFunctionObjectsParallel.cpp
 )
 target_link_libraries(unitTests PRIVATE sph GTest::gtest_main EXPAT::EXPAT)
 target_compile_definitions(unitTests PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -84,4 +85,23 @@ if(SPH_PLOT_PYTHON)
 else()
   message(WARNING "No Python 3 with matplotlib and numpy (tried: ${_sphPlotPythons}): the "
     "sphPlot test is not registered; apt-get install python3-matplotlib python3-numpy")
+endif()
+
+# Parallel runs (MPI): sphFoam under mpirun --oversubscribe -np 2 and 4, against serial runs.
+# Registered when sphFoam is built with MPI and mpirun is there (bin/installDependencies
+# installs libopenmpi-dev and openmpi-bin).
+if(SPH_MPI AND MPIEXEC_EXECUTABLE)
+  add_executable(parallelTests
+    testParallel.cpp
+  )
+  target_link_libraries(parallelTests PRIVATE sph GTest::gtest_main)
+  target_compile_definitions(parallelTests PRIVATE
+    SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    SPH_SOLVER="$<TARGET_FILE:sphFoam>"
+    SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(parallelTests sphFoam)
+  # Each test starts up to 4 processes of one thread each; RUN_SERIAL keeps ctest -j from
+  # starting other tests beside them on a 2-core machine.
+  gtest_discover_tests(parallelTests DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS parallel TIMEOUT 600 RUN_SERIAL TRUE ENVIRONMENT OMP_NUM_THREADS=1)
 endif()

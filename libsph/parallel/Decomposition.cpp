@@ -127,6 +127,18 @@ Box Decomposition::box(int r) const {
     return b;
 }
 
+Decomposition decomposeParticles(const DecompositionConfig& config,
+                                 const std::vector<ParticleSet>& sets, const Communicator& comm) {
+    std::vector<Vec3> points;
+    std::vector<std::int64_t> work;
+    for (const ParticleSet& s : sets)
+        for (std::size_t i = 0; i < s.owned(); ++i) {
+            points.push_back(s.position(i));
+            work.push_back(s.isWall() ? wallWorkUnits : fluidWorkUnits);
+        }
+    return Decomposition(config, points, work, comm);
+}
+
 std::vector<int> decompose(const std::vector<Vec3>& points, const std::vector<double>& weight,
                            const DecompositionConfig& config) {
     std::vector<std::int64_t> work(points.size());

@@ -16,6 +16,7 @@
 
 #include "core/Vector.hpp"
 #include "parallel/Communicator.hpp"
+#include "particles/ParticleSet.hpp"
 
 #include <array>
 #include <cstdint>
@@ -80,6 +81,12 @@ private:
     DecompositionConfig config_;
     std::array<std::vector<double>, 3> cuts_; // [level][group * (parts - 1) + k]
 };
+
+/// The cuts of `config` balancing the work of the owned particles of `sets` on every process of
+/// `comm` (a fluid particle fluidWorkUnits, a wall particle wallWorkUnits).
+Decomposition decomposeParticles(const DecompositionConfig& config,
+                                 const std::vector<ParticleSet>& sets,
+                                 const Communicator& comm = {});
 
 /// The subdomain of each point, each subdomain holding an equal share of `weight` (a particle's
 /// share of a step's work, in multiples of wallParticleWork), or of the count.

@@ -95,14 +95,7 @@ Simulation::Simulation(const CaseConfig& config, const Communicator& comm)
 
 void Simulation::distribute() {
     // Every process holds every particle here, so each makes the same cuts on its own.
-    std::vector<Vec3> points;
-    std::vector<std::int64_t> work;
-    for (const ParticleSet& s : sets_)
-        for (std::size_t i = 0; i < s.owned(); ++i) {
-            points.push_back(s.position(i));
-            work.push_back(s.isWall() ? wallWorkUnits : fluidWorkUnits);
-        }
-    halo_ = Halo(comm_, Decomposition(*config_.decomposition, points, work), h_);
+    halo_ = Halo(comm_, decomposeParticles(*config_.decomposition, sets_), h_);
     for (ParticleSet& s : sets_) {
         s.dropGhosts();
         escaped_.assign(s.size(), 0);
@@ -133,14 +126,7 @@ void Simulation::exchangeParticles(bool sortOwned, StepReport* report) {
         // together by every process; migrate() then sends each particle to its new owner.
         const double before = imbalance();
         if (before > 1.0 + d.maxImbalance) {
-            std::vector<Vec3> points;
-            std::vector<std::int64_t> work;
-            for (const ParticleSet& s : sets_)
-                for (std::size_t i = 0; i < s.owned(); ++i) {
-                    points.push_back(s.position(i));
-                    work.push_back(s.isWall() ? wallWorkUnits : fluidWorkUnits);
-                }
-            halo_ = Halo(comm_, Decomposition(d, points, work, comm_), h_);
+            halo_ = Halo(comm_, decomposeParticles(d, sets_, comm_), h_);
             halo_.migrate(sets_);
             report->imbalanceBefore = before;
             report->imbalanceAfter = imbalance();

@@ -1,0 +1,162 @@
+// Parallel runs (mpirun -np 2 and 4 sphFoam -parallel) against the serial run: bitwise the same
+// fields, for any number of processes and either method. Each particle's sums run over its
+// neighbours in an order fixed by the cells and the particles' ids (CellList.hpp), and a
+// process holds every neighbour of its own particles as ghosts (Halo.hpp), so nothing is
+// allowed to differ: the tolerance is zero.
+
+#include "ParallelFixture.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+namespace sph {
+namespace {
+
+namespace fs = std::filesystem;
+using test::bitwiseEqualFields;
+using test::readText;
+using test::runParallel;
+using test::runSolver;
+using test::writeDecomposeParDict;
+
+/// A copy of a tutorial that runs to `endTime`, writing every `writeInterval`.
+fs::path shortCopy(const std::string& tutorial, const std::string& tag, double endTime,
+                   double writeInterval) {
+    const fs::path dir =
+        test::copyCaseForThisTest(fs::path(SPH_SOURCE_DIR) / "tutorials" / tutorial, tag);
+    test::replaceInFile(dir / "system/controlDict.yaml", "\nendTime: [^ \n]+",
+                        "\nendTime: " + std::to_string(endTime));
+    test::replaceInFile(dir / "system/controlDict.yaml", "\nwriteInterval: [^ \n]+",
+                        "\nwriteInterval: " + std::to_string(writeInterval));
+    return dir;
+}
+
+std::size_t count(const fs::path& timeDir, const std::string& set) {
+    return test::readById(timeDir, set).id.size();
+}
+
+TEST(Parallel, DamBreakOnTwoAndFourProcessesIsBitwiseTheSerialRun) {
+    // The dam break to 0.1 s: the column has collapsed into a surge along the floor, so that
+    // particles cross the cuts (migration) and the fluid piles to one side; on 4 processes the
+    // imbalance rises past maxImbalance 0.02 and the run repartitions.
+    const fs::path serial = shortCopy("damBreak", "serial", 0.1, 0.05);
+    const fs::path two = shortCopy("damBreak", "p2", 0.1, 0.05);
+    const fs::path four = shortCopy("damBreak", "p4", 0.1, 0.05);
+    writeDecomposeParDict(two, 2, "simple", "[2, 1, 1]");
+    writeDecomposeParDict(four, 4, "hierarchical", "[2, 2, 1]",
+                          "maxImbalance: 0.02\nredistributionInterval: 8\n");
+    ASSERT_EQ(runSolver(SPH_SOLVER, serial, serial / "log"), 0) << readText(serial / "log");
+    ASSERT_EQ(runParallel(2, two, two / "log"), 0) << readText(two / "log");
+    ASSERT_EQ(runParallel(4, four, four / "log"), 0) << readText(four / "log");
+    for (const fs::path& run : {two, four}) {
+        SCOPED_TRACE(run.string());
+        for (const std::string time : {"0.05", "0.1"})
+            for (const std::string set : {"water", "walls"}) {
+                EXPECT_TRUE(bitwiseEqualFields(serial / time, run / time, set)) << time;
+                // Every particle once: migration neither loses nor duplicates any.
+                EXPECT_EQ(count(run / time, set), count(serial / "0", set));
+            }
+    }
+    // ParaView opens the parallel run as the serial one: the series names each time's .pvtp,
+    // which names a piece per process.
+    const std::string series = readText(four / (four.filename().string() + ".pvd"));
+    EXPECT_NE(series.find("file=\"0.1/water.pvtp\""), std::string::npos) << series;
+    EXPECT_EQ(pvtpPieces(four / "0.1" / "water.pvtp").size(), 4u);
+    EXPECT_TRUE(fs::is_regular_file(four / "processor3" / "0.1" / "walls.vtp"));
+    // The log reports the imbalance at each write and each repartition.
+    const std::string log = readText(four / "log");
+    EXPECT_NE(log.find("Parallel run: 4 processes"), std::string::npos) << log;
+    EXPECT_NE(log.find("--> load balancing at time"), std::string::npos) << log;
+    EXPECT_NE(log.find("Work imbalance (largest/mean): "), std::string::npos) << log;
+    for (const fs::path& dir : {serial, two, four}) fs::remove_all(dir);
+}
+
+TEST(Parallel, MovingWallSloshingIsBitwiseTheSerialRun) {
+    // The rolling tank: its wall particles move with the prescribed motion and cross the cuts
+    // (migrating between processes like the fluid), and the Adami wall state is extrapolated
+    // on each process from owned and ghost fluid alike.
+    // Started at full amplitude (a ramp of 0.01 s), the tank has rolled 3 degrees at 0.3 s:
+    // its floor has moved 1.5 cm along x under each cut, more than a particle spacing.
+    const fs::path serial = shortCopy("sloshing", "serial", 0.3, 0.15);
+    const fs::path two = shortCopy("sloshing", "p2", 0.3, 0.15);
+    const fs::path four = shortCopy("sloshing", "p4", 0.3, 0.15);
+    for (const fs::path& dir : {serial, two, four})
+        test::replaceInFile(dir / "0/particles.yaml", "rampTime: [0-9.]+", "rampTime: 0.01");
+    writeDecomposeParDict(two, 2, "hierarchical", "[1, 2, 1]");
+    writeDecomposeParDict(four, 4, "simple", "[4, 1, 1]");
+    ASSERT_EQ(runSolver(SPH_SOLVER, serial, serial / "log"), 0) << readText(serial / "log");
+    ASSERT_EQ(runParallel(2, two, two / "log"), 0) << readText(two / "log");
+    ASSERT_EQ(runParallel(4, four, four / "log"), 0) << readText(four / "log");
+    for (const fs::path& run : {two, four})
+        for (const std::string set : {"water", "tank"})
+            EXPECT_TRUE(bitwiseEqualFields(serial / "0.3", run / "0.3", set)) << run;
+    // Wall particles changed process: the pieces of the tank hold other counts than at 0.
+    const auto piece = [&](const std::string& time, int p) {
+        return test::readById(four / ("processor" + std::to_string(p)) / time, "tank").id;
+    };
+    bool migrated = false;
+    for (int p = 0; p < 4; ++p) migrated = migrated || piece("0", p) != piece("0.3", p);
+    EXPECT_TRUE(migrated);
+    for (const fs::path& dir : {serial, two, four}) fs::remove_all(dir);
+}
+
+TEST(Parallel, RestartsOnAnotherNumberOfProcesses) {
+    // Written by 2 processes at 0.05 s, then continued to 0.1 s by 4, and by 1 (a serial run
+    // reads the pieces too): both bitwise the uninterrupted serial run.
+    const fs::path serial = shortCopy("damBreak", "serial", 0.1, 0.05);
+    const fs::path parallel = shortCopy("damBreak", "p", 0.05, 0.05);
+    writeDecomposeParDict(parallel, 2, "simple", "[2, 1, 1]");
+    ASSERT_EQ(runSolver(SPH_SOLVER, serial, serial / "log"), 0) << readText(serial / "log");
+    ASSERT_EQ(runParallel(2, parallel, parallel / "log"), 0) << readText(parallel / "log");
+    const fs::path again = parallel.string() + "-serial";
+    fs::remove_all(again);
+    fs::copy(parallel, again, fs::copy_options::recursive);
+    for (const fs::path& dir : {parallel, again}) {
+        test::replaceInFile(dir / "system/controlDict.yaml", "\nendTime: [^ \n]+", "\nendTime: 0.1");
+        test::replaceInFile(dir / "system/controlDict.yaml", "\nstartFrom: [^ \n]+",
+                            "\nstartFrom: latestTime");
+    }
+    writeDecomposeParDict(parallel, 4, "hierarchical", "[2, 2, 1]");
+    ASSERT_EQ(runParallel(4, parallel, parallel / "log"), 0) << readText(parallel / "log");
+    EXPECT_NE(readText(parallel / "log").find("restarting from time 0.05"), std::string::npos);
+    ASSERT_EQ(runSolver(SPH_SOLVER, again, again / "log"), 0) << readText(again / "log");
+    for (const std::string set : {"water", "walls"}) {
+        EXPECT_TRUE(bitwiseEqualFields(serial / "0.1", parallel / "0.1", set));
+        EXPECT_TRUE(bitwiseEqualFields(serial / "0.1", again / "0.1", set));
+    }
+    // The series lists the earlier run's time (its .pvtp) and the new ones.
+    const std::string series = readText(parallel / (parallel.filename().string() + ".pvd"));
+    EXPECT_NE(series.find("file=\"0.05/water.pvtp\""), std::string::npos) << series;
+    EXPECT_NE(series.find("file=\"0.1/water.pvtp\""), std::string::npos) << series;
+    for (const fs::path& dir : {serial, parallel, again}) fs::remove_all(dir);
+}
+
+TEST(Parallel, BadDecompositionsAreClearErrorsThatWriteNothing) {
+    const fs::path dir = shortCopy("damBreak", "bad", 0.01, 0.01);
+    const auto fails = [&](const std::string& dict, int processes,
+                           const std::vector<std::string>& says) {
+        if (dict.empty())
+            fs::remove(dir / "system/decomposeParDict.yaml");
+        else
+            std::ofstream(dir / "system/decomposeParDict.yaml") << dict;
+        EXPECT_EQ(WEXITSTATUS(runParallel(processes, dir, dir / "log")), 1);
+        const std::string log = readText(dir / "log");
+        for (const std::string& s : says) EXPECT_NE(log.find(s), std::string::npos) << s << "\n" << log;
+        // Said once, by the master, not by every process.
+        const auto first = log.find("FOAM FATAL");
+        EXPECT_EQ(log.find("FOAM FATAL", first + 1), std::string::npos) << log;
+        EXPECT_FALSE(fs::exists(dir / "processor0")) << "nothing written";
+        EXPECT_FALSE(fs::exists(dir / "0" / "water.pvtp")) << "nothing written";
+    };
+    fails("numberOfSubdomains: 3\nmethod: simple\ncoeffs: {n: [3, 1, 1]}\n", 2,
+          {"decomposeParDict.yaml", "3 subdomains for 2 processes", "mpirun -np 3"});
+    fails("", 2, {"decomposeParDict.yaml", "-parallel needs this file"});
+    fails("numberOfSubdomains: 2\nmethod: simple\ncoeffs: {n: [2, 1, 1]}\nmaxImbalanse: 0.1\n", 2,
+          {"decomposeParDict.yaml:4", "maxImbalanse"});
+    fails("numberOfSubdomains: 2\nmethod: simple\ncoeffs: {n: [2, 1, 1]}\nmaxImbalance: -1\n", 2,
+          {"decomposeParDict.yaml", "maxImbalance", "at least 0"});
+    fs::remove_all(dir);
+}
+
+} // namespace
+} // namespace sph
