@@ -28,7 +28,26 @@ def fail(message):
 
 
 def header_of(vtp):
-    """What the .vtp says of itself: its point count and the point arrays it declares."""
+    """What the .vtp says of itself: its point count and the point arrays it declares. For a
+    parallel run's .pvtp: its pieces' points together, and the arrays it declares that every
+    piece declares too."""
+    if vtp.endswith(".pvtp"):
+        with open(vtp) as f:
+            text = f.read()
+        sources = re.findall(r'<Piece\s+Source="([^"]+)"', text)
+        if not sources:
+            fail("%s names no pieces" % vtp)
+            return -1, {}
+        declared = {}
+        for tag in re.finditer(r"<PDataArray\s([^>]*)>", text.split("<PPoints", 1)[0]):
+            attributes = dict(re.findall(r'(\w+)="([^"]*)"', tag.group(1)))
+            declared[attributes.get("Name")] = int(attributes.get("NumberOfComponents", "1"))
+        total = 0
+        for source in sources:
+            points, arrays = header_of(os.path.join(os.path.dirname(vtp), source))
+            total += points
+            declared = {k: v for k, v in declared.items() if arrays.get(k) == v}
+        return total, declared
     with open(vtp, "rb") as f:
         text = f.read().decode("latin-1")
     text = text.split("<AppendedData", 1)[0]  # raw appended bytes are not XML
