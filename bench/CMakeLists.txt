@@ -10,3 +10,9 @@ if(benchmark_FOUND)
 else()
   message(STATUS "Google Benchmark (libbenchmark-dev) not found: bench/microBenchmarks is not built")
 endif()
+
+# Parallel runs (MPI): strong scaling, halo and migration volume (bench/README.md).
+if(SPH_MPI)
+  add_executable(parallelBench parallelBench.cpp)
+  target_link_libraries(parallelBench PRIVATE sph)
+endif()
