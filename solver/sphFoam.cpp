@@ -154,7 +154,10 @@ protected:
 };
 
 int main(int argc, char** argv) {
-    const sph::MpiSession mpi(argc, argv);
+    // MPI starts for -parallel only: a serial run never pays for it.
+    const sph::MpiSession mpi(argc, argv,
+                              std::find(argv + 1, argv + argc, std::string("-parallel")) !=
+                                  argv + argc);
     std::filesystem::path caseDir = ".";
     bool dryRun = false, postProcess = false, listTimes = false, noFunctionObjects = false;
     bool parallel = false;

@@ -27,7 +27,8 @@ int count(std::size_t n) {
 }
 } // namespace
 
-MpiSession::MpiSession(int& argc, char**& argv) {
+MpiSession::MpiSession(int& argc, char**& argv, bool start) {
+    if (!start) return;
     // Threads (OpenMP) never call MPI: the main thread does, between parallel loops.
     int provided = 0;
     MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
@@ -126,7 +127,7 @@ std::optional<std::string> Communicator::firstError(const std::optional<std::str
 
 #else // one process
 
-MpiSession::MpiSession(int&, char**&) {}
+MpiSession::MpiSession(int&, char**&, bool) {}
 MpiSession::~MpiSession() = default;
 bool MpiSession::available() { return false; }
 void MpiSession::abort(int) {}

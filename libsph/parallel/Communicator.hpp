@@ -14,11 +14,12 @@
 
 namespace sph {
 
-/// MPI's lifetime for an executable: initialised at construction, finalised at destruction
-/// (nothing when built without MPI, or when started without mpirun, which gives one process).
+/// MPI's lifetime for an executable: initialised at construction when `start` (a parallel run:
+/// a serial one never starts MPI, its cost or its messages), finalised at destruction; nothing
+/// when built without MPI.
 class MpiSession {
 public:
-    MpiSession(int& argc, char**& argv);
+    MpiSession(int& argc, char**& argv, bool start = true);
     ~MpiSession();
     MpiSession(const MpiSession&) = delete;
     MpiSession& operator=(const MpiSession&) = delete;
