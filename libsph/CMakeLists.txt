@@ -16,7 +16,7 @@ add_library(sph
   io/AtomicFile.cpp
   io/CaseLock.cpp
   io/CsvPoints.cpp
-  io/DecomposeReconstruct.cpp
+  simulation/DecomposeReconstruct.cpp
   io/Log.cpp
   io/PvtpFile.cpp
   io/SeriesFile.cpp

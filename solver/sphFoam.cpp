@@ -11,6 +11,7 @@
 #include "parallel/Communicator.hpp"
 #include "parallel/Decomposition.hpp"
 #include "particles/MemoryEstimate.hpp"
+#include "simulation/DecomposeReconstruct.hpp"
 #include "simulation/TimeLoop.hpp"
 
 #include <algorithm>
@@ -125,26 +126,6 @@ void printDryRun(const sph::Simulation& sim, std::ostream& out) {
 
 } // namespace
 
-/// -time's range: "t" (that time), "a:b", "a:" (from a), ":b" (up to b); false when it is not.
-bool parseTimeRange(const std::string& text, sph::TimeSelection& out) {
-    auto number = [](const std::string& s, double& v) {
-        char* end = nullptr;
-        v = std::strtod(s.c_str(), &end);
-        return !s.empty() && *end == '\0' && std::isfinite(v);
-    };
-    const std::size_t colon = text.find(':');
-    if (colon == std::string::npos) {
-        double t = 0.0;
-        if (!number(text, t)) return false;
-        out.from = t - 1e-12 * std::max(1.0, std::abs(t));
-        out.to = t + 1e-12 * std::max(1.0, std::abs(t));
-        return true;
-    }
-    const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
-    return (a.empty() || number(a, out.from)) && (b.empty() || number(b, out.to)) &&
-           !(a.empty() && b.empty());
-}
-
 /// A stream buffer that takes everything and keeps nothing: the log of every process but the
 /// master in a parallel run.
 class DiscardBuffer : public std::streambuf {
@@ -187,7 +168,7 @@ int main(int argc, char** argv) {
         } else if (a == "-latestTime") {
             selection.latestOnly = selected = true;
         } else if (a == "-time") {
-            if (i + 1 >= argc || !parseTimeRange(argv[i + 1], selection))
+            if (i + 1 >= argc || !sph::parseTimeSelection(argv[i + 1], selection))
                 return fatal("-time needs a time or a range: 0.5, 0.1:0.3, 0.2: or :0.4");
             ++i;
             selected = true;
@@ -217,15 +198,7 @@ int main(int argc, char** argv) {
     std::ostream& err = comm.master() ? std::cerr : quiet;
 
     try {
-        // A directory without system/controlDict.yaml is not a case: say so (OpenFOAM's
-        // "cannot find file system/controlDict"), not which of its files is missing.
-        std::error_code ec;
-        if (std::filesystem::is_directory(caseDir, ec) &&
-            !std::filesystem::exists(caseDir / "system" / "controlDict.yaml", ec))
-            throw sph::InputError(
-                std::filesystem::absolute(caseDir).lexically_normal().string(), 0, "",
-                "not a case directory: there is no system/controlDict.yaml (run sphFoam in a "
-                "case, or name one with -case; tutorials/ holds some)");
+        if (std::filesystem::is_directory(caseDir)) sph::requireCaseDirectory(caseDir);
         sph::CaseConfig config = sph::readCase(caseDir);
         if (parallel) {
             const int n = config.decomposition ? config.decomposition->numberOfSubdomains : 0;

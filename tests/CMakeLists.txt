@@ -93,6 +93,7 @@ endif()
 if(SPH_MPI AND MPIEXEC_EXECUTABLE)
   add_executable(parallelTests
     testParallel.cpp
+    testParallelWorkflow.cpp
   )
   target_link_libraries(parallelTests PRIVATE sph GTest::gtest_main)
   target_compile_definitions(parallelTests PRIVATE
@@ -100,6 +101,11 @@ if(SPH_MPI AND MPIEXEC_EXECUTABLE)
     SPH_SOLVER="$<TARGET_FILE:sphFoam>"
     SPH_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(parallelTests sphFoam)
+  # testParallelWorkflow: the tools around a parallel run.
+  target_compile_definitions(parallelTests PRIVATE
+    SPH_RECONSTRUCTPAR="$<TARGET_FILE:reconstructPar>"
+    SPH_DECOMPOSEPAR="$<TARGET_FILE:decomposePar>")
+  add_dependencies(parallelTests reconstructPar decomposePar)
   # Each test starts up to 4 processes of one thread each; RUN_SERIAL keeps ctest -j from
   # starting other tests beside them on a 2-core machine.
   gtest_discover_tests(parallelTests DISCOVERY_TIMEOUT 60

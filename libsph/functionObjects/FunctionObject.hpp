@@ -83,7 +83,6 @@ protected:
     /// The log on the master, nothing elsewhere: a warning must then be decided from values
     /// every process has (reduced ones), so that the master knows of it.
     std::ostream& log() { return comm_.master() ? log_ : discard_; }
-    const Communicator& communicator() const { return comm_; }
     /// Run `write` on the master only; a WriteError it throws is thrown on every process
     /// together, so that none waits for the others in a later reduction. Every process must
     /// call it.

@@ -69,23 +69,27 @@ void Communicator::barrier() const {
 
 void Communicator::exchange(const std::vector<int>& peers,
                             const std::vector<std::vector<double>>& send,
-                            std::vector<std::vector<double>>& received) const {
+                            std::vector<std::vector<double>>& received, bool sizesKnown) const {
     received.resize(peers.size());
     if (!world_ || peers.empty()) return;
-    // The sizes first, then the values: two rounds of non-blocking sends and receives.
+    // The sizes first (unless known), then the values: rounds of non-blocking sends and
+    // receives.
     const std::size_t n = peers.size();
     std::vector<std::uint64_t> sizesOut(n), sizesIn(n);
     std::vector<MPI_Request> requests(2 * n);
-    for (std::size_t k = 0; k < n; ++k) {
-        sizesOut[k] = send[k].size();
-        MPI_Irecv(&sizesIn[k], 1, MPI_UINT64_T, peers[k], 1, MPI_COMM_WORLD, &requests[k]);
-        MPI_Isend(&sizesOut[k], 1, MPI_UINT64_T, peers[k], 1, MPI_COMM_WORLD, &requests[n + k]);
+    if (!sizesKnown) {
+        for (std::size_t k = 0; k < n; ++k) {
+            sizesOut[k] = send[k].size();
+            MPI_Irecv(&sizesIn[k], 1, MPI_UINT64_T, peers[k], 1, MPI_COMM_WORLD, &requests[k]);
+            MPI_Isend(&sizesOut[k], 1, MPI_UINT64_T, peers[k], 1, MPI_COMM_WORLD,
+                      &requests[n + k]);
+        }
+        MPI_Waitall(static_cast<int>(2 * n), requests.data(), MPI_STATUSES_IGNORE);
+        for (std::size_t k = 0; k < n; ++k) received[k].resize(sizesIn[k]);
     }
-    MPI_Waitall(static_cast<int>(2 * n), requests.data(), MPI_STATUSES_IGNORE);
     for (std::size_t k = 0; k < n; ++k) {
-        received[k].resize(sizesIn[k]);
-        MPI_Irecv(received[k].data(), count(sizesIn[k]), MPI_DOUBLE, peers[k], 2, MPI_COMM_WORLD,
-                  &requests[k]);
+        MPI_Irecv(received[k].data(), count(received[k].size()), MPI_DOUBLE, peers[k], 2,
+                  MPI_COMM_WORLD, &requests[k]);
         MPI_Isend(send[k].data(), count(send[k].size()), MPI_DOUBLE, peers[k], 2, MPI_COMM_WORLD,
                   &requests[n + k]);
     }
@@ -138,7 +142,7 @@ void Communicator::max(std::span<double>) const {}
 void Communicator::min(std::span<double>) const {}
 void Communicator::barrier() const {}
 void Communicator::exchange(const std::vector<int>& peers, const std::vector<std::vector<double>>&,
-                            std::vector<std::vector<double>>& received) const {
+                            std::vector<std::vector<double>>& received, bool) const {
     received.resize(peers.size());
 }
 void Communicator::broadcast(std::vector<double>&, int) const {}

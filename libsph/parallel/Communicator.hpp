@@ -54,9 +54,10 @@ public:
     void barrier() const;
 
     /// Send `send[k]` to `peers[k]` and receive `received[k]` from it, for every k (the peers of
-    /// every process must name each other).
+    /// every process must name each other). `sizesKnown`: each received[k] already has the size
+    /// of what comes (a halo refresh), which saves the round that sends the sizes.
     void exchange(const std::vector<int>& peers, const std::vector<std::vector<double>>& send,
-                  std::vector<std::vector<double>>& received) const;
+                  std::vector<std::vector<double>>& received, bool sizesKnown = false) const;
     /// Root's `values` on every process.
     void broadcast(std::vector<double>& values, int root = 0) const;
     /// Every process's `values`, rank after rank, on every process.

@@ -35,9 +35,9 @@ Halo::Halo(const Communicator& comm, const Decomposition& decomposition, double 
 
 bool Halo::owns(const Vec3& x) const { return !comm_.parallel() || inside(mine_, x); }
 
-void Halo::exchange(const std::vector<int>& peers) {
+void Halo::exchange(const std::vector<int>& peers, bool sizesKnown) {
     for (const auto& o : out_) traffic_.bytesSent += 8.0 * static_cast<double>(o.size());
-    comm_.exchange(peers, out_, in_);
+    comm_.exchange(peers, out_, in_, sizesKnown);
 }
 
 void Halo::migrate(std::vector<ParticleSet>& sets) {
@@ -145,7 +145,15 @@ void Halo::refreshWith(const std::vector<ParticleSet>& sets, ParticleKind kind,
                 for (std::size_t m = 0; m < list.size(); ++m) out[m] = a[list[m]];
             }
         }
-    exchange(peers_);
+    // What comes from each peer: its ghosts in the sets of `kind`, nFields values each.
+    in_.resize(peers_.size());
+    for (std::size_t k = 0; k < peers_.size(); ++k) {
+        std::size_t n = 0;
+        for (std::size_t s = 0; s < sets.size(); ++s)
+            if (sets[s].kind() == kind) n += ghostsFrom_[s][k];
+        in_[k].resize(n * nFields);
+    }
+    exchange(peers_, true);
     for (std::size_t k = 0; k < peers_.size(); ++k) {
         const double* in = in_[k].data();
         for (std::size_t s = 0; s < sets.size(); ++s) {

@@ -62,8 +62,9 @@ public:
     void resetTraffic() { traffic_ = {}; }
 
 private:
-    /// Send out_[k] to peers[k], receive in_[k]; counts the bytes.
-    void exchange(const std::vector<int>& peers);
+    /// Send out_[k] to peers[k], receive in_[k] (of its size already, when `sizesKnown`);
+    /// counts the bytes.
+    void exchange(const std::vector<int>& peers, bool sizesKnown = false);
     /// Send field(s, f)[i] of every particle i sent to each peer, for every set s of `kind`
     /// and f < nFields, and put the values received into the ghosts' field(s, f).
     template <class FieldOf>

@@ -22,22 +22,6 @@ namespace sph {
 
 namespace fs = std::filesystem;
 
-namespace {
-std::vector<std::string> setNames(const Simulation& sim) {
-    std::vector<std::string> names;
-    for (const auto& s : sim.sets()) names.push_back(s.name());
-    return names;
-}
-
-fs::path seriesFileOf(const fs::path& caseDir) {
-    const fs::path abs = fs::absolute(caseDir).lexically_normal();
-    std::string name = abs.filename().string();
-    if (name.empty()) name = abs.parent_path().filename().string();
-    return caseDir / (name + ".pvd");
-}
-
-/// Why a written .vtp is not whole, or "" when it looks whole: it exists, is not empty and
-/// ends with VTK's closing tag (what a cut-off or emptied file lacks). Reads 32 bytes.
 std::string incompleteBecause(const fs::path& file) {
     std::error_code ec;
     if (!fs::is_regular_file(file, ec)) return file.filename().string() + " is missing";
@@ -54,7 +38,15 @@ std::string incompleteBecause(const fs::path& file) {
     return "";
 }
 
-/// The same for a set at a written time: its .vtp, or else its .pvtp and every piece it names.
+namespace {
+std::vector<std::string> setNames(const Simulation& sim) {
+    std::vector<std::string> names;
+    for (const auto& s : sim.sets()) names.push_back(s.name());
+    return names;
+}
+
+/// Why a set at a written time is not whole: its .vtp, or else its .pvtp and every piece it
+/// names.
 std::string setIncompleteBecause(const fs::path& dir, const std::string& set) {
     std::error_code ec;
     const fs::path pvtp = dir / (set + ".pvtp");
@@ -71,6 +63,33 @@ std::string setIncompleteBecause(const fs::path& dir, const std::string& set) {
     return "";
 }
 } // namespace
+
+fs::path seriesFilePath(const fs::path& caseDir) {
+    const fs::path abs = fs::absolute(caseDir).lexically_normal();
+    std::string name = abs.filename().string();
+    if (name.empty()) name = abs.parent_path().filename().string();
+    return caseDir / (name + ".pvd");
+}
+
+bool parseTimeSelection(const std::string& text, TimeSelection& out) {
+    const auto number = [](const std::string& s, double& v) {
+        char* end = nullptr;
+        v = std::strtod(s.c_str(), &end);
+        return !s.empty() && *end == '\0' && std::isfinite(v);
+    };
+    const std::size_t colon = text.find(':');
+    if (colon == std::string::npos) {
+        double t = 0.0;
+        if (!number(text, t)) return false;
+        // A directory's name is the time rounded to timePrecision digits: match it, not more.
+        out.from = t - 1e-12 * std::max(1.0, std::abs(t));
+        out.to = t + 1e-12 * std::max(1.0, std::abs(t));
+        return true;
+    }
+    const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
+    return (a.empty() || number(a, out.from)) && (b.empty() || number(b, out.to)) &&
+           !(a.empty() && b.empty());
+}
 
 std::vector<std::pair<double, std::string>>
 listTimeDirectories(const fs::path& caseDir, const std::vector<std::string>& sets,
@@ -130,7 +149,7 @@ std::size_t removeStaleTemporaryFiles(const fs::path& caseDir) {
 
 TimeLoop::TimeLoop(Simulation& sim, std::ostream& log)
     : sim_(sim), log_(log), control_(sim.config().control), caseDir_(sim.config().caseDir),
-      series_(seriesFileOf(caseDir_), setNames(sim)), startTime_(control_.startTime) {
+      series_(seriesFilePath(caseDir_), setNames(sim)), startTime_(control_.startTime) {
     // What a run killed in mid-write left (io/AtomicFile.hpp): never a file anything lists.
     // The master removes them, before any process writes.
     if (sim_.communicator().master())
@@ -228,7 +247,8 @@ std::size_t TimeLoop::postProcess(const TimeSelection& selection) {
     functions_.clear();
     for (const FunctionObjectConfig& c : control_.functions)
         functions_.push_back(makeFunctionObject(
-            c, caseDir_ / "postProcessing" / c.name / times.front().second, log_));
+            c, caseDir_ / "postProcessing" / c.name / times.front().second, log_,
+            sim_.communicator()));
     for (const auto& [nameTime, name] : times) {
         const double time = restoreTimeDirectory(name, nameTime);
         log_ << "Time = " << name << "\n";
@@ -280,6 +300,8 @@ void TimeLoop::write(double time) {
                 for (int r = 0; r < comm.size(); ++r)
                     pieces.push_back("../" + processorDirectory(r) + "/" + name + "/" + s.name() +
                                      ".vtp");
+                // An older .vtp of this time (reconstructPar's) would shadow the new pieces.
+                fs::remove(dir / (s.name() + ".vtp"), ec);
                 writePvtp(dir / (s.name() + ".pvtp"), pieces);
             }
             series_.add(time, name, ".pvtp");
@@ -317,7 +339,8 @@ void TimeLoop::createFunctionObjects() {
     const std::string start = timeName(startTime_, control_.timePrecision);
     for (const FunctionObjectConfig& c : control_.functions)
         functions_.push_back(
-            makeFunctionObject(c, caseDir_ / "postProcessing" / c.name / start, log_));
+            makeFunctionObject(c, caseDir_ / "postProcessing" / c.name / start, log_,
+                               sim_.communicator()));
 }
 
 void TimeLoop::executeFunctionObjects(std::size_t step, double time, bool fieldsWritten) {

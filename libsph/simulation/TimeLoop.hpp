@@ -32,12 +32,25 @@ listTimeDirectories(const std::filesystem::path& caseDir, const std::vector<std:
 /// <time>/<set>.vtp.tmp); returns how many.
 std::size_t removeStaleTemporaryFiles(const std::filesystem::path& caseDir);
 
-/// Which written times -postProcess runs over: [from, to], or the latest only.
+/// Why a written .vtp or .pvtp is not whole, or "" when it looks whole: it exists, is not empty
+/// and ends with VTK's closing tag (what a cut-off or emptied file lacks). Reads 32 bytes.
+std::string incompleteBecause(const std::filesystem::path& file);
+
+/// The series file of a case, <case>/<case name>.pvd (after the case directory, "." and a
+/// trailing "/" resolved).
+std::filesystem::path seriesFilePath(const std::filesystem::path& caseDir);
+
+/// Which written times -postProcess (and reconstructPar) runs over: [from, to], or the latest
+/// only.
 struct TimeSelection {
     double from = -std::numeric_limits<double>::infinity();
     double to = std::numeric_limits<double>::infinity();
     bool latestOnly = false;
 };
+
+/// A -time option's text: "t" (that time), "a:b", "a:" (from a), ":b" (up to b); false when it
+/// is none of these.
+bool parseTimeSelection(const std::string& text, TimeSelection& out);
 
 class TimeLoop {
 public:

@@ -1,0 +1,419 @@
+#include "simulation/DecomposeReconstruct.hpp"
+
+#include "core/Error.hpp"
+#include "core/TimeName.hpp"
+#include "io/PvtpFile.hpp"
+#include "io/SeriesFile.hpp"
+#include "io/VtkParticleIO.hpp"
+#include "parallel/Decomposition.hpp"
+#include "simulation/Simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <numeric>
+#include <sstream>
+
+namespace sph {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> setNames(const CaseConfig& config) {
+    std::vector<std::string> names;
+    for (const ParticleSetSpec& s : config.sets) names.push_back(s.name);
+    return names;
+}
+
+/// The numbered directories of a case, ascending: (time, name), as listTimeDirectories reads
+/// names, but every one, whole or not (reconstructPar says what is wrong with a broken one
+/// rather than pass over it).
+std::vector<std::pair<double, std::string>> numberedDirectories(const fs::path& caseDir) {
+    std::vector<std::pair<double, std::string>> times;
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(caseDir, ec)) {
+        if (!entry.is_directory(ec)) continue;
+        const std::string name = entry.path().filename().string();
+        char* end = nullptr;
+        const double t = std::strtod(name.c_str(), &end);
+        if (!name.empty() && *end == '\0' && std::isfinite(t)) times.emplace_back(t, name);
+    }
+    std::sort(times.begin(), times.end());
+    return times;
+}
+
+
+bool isThere(const fs::path& p) {
+    std::error_code ec;
+    return fs::exists(p, ec);
+}
+
+/// Whether `a` was written after `b` (false when either cannot be read).
+bool newer(const fs::path& a, const fs::path& b) {
+    std::error_code ea, eb;
+    const auto ta = fs::last_write_time(a, ea), tb = fs::last_write_time(b, eb);
+    return !ea && !eb && ta > tb;
+}
+
+void createDirectories(const fs::path& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) throw WriteError(dir.string(), ec.message());
+}
+
+/// A set's particles at a time, merged from its pieces, with the time and step they carry.
+struct MergedSet {
+    explicit MergedSet(const std::string& set, ParticleKind kind)
+        : name(set), particles(set, kind) {}
+    std::string name;
+    ParticleSet particles;
+    std::size_t pieces = 0;
+    bool hasTime = false;
+    double time = 0.0, deltaT = 0.0;
+};
+
+MergedSet mergePieces(const fs::path& pvtp, const std::string& name, ParticleKind kind) {
+    MergedSet out(name, kind);
+    VtpParticles all;
+    for (const fs::path& piece : pvtpPieces(pvtp)) {
+        const fs::path shown = piece.lexically_normal();
+        VtpParticles p = readVtp(shown, std::numeric_limits<double>::infinity(), true);
+        if (p.velocity.size() != p.points.size() || p.pressure.size() != p.points.size() ||
+            p.density.size() != p.points.size() || p.mass.size() != p.points.size() ||
+            p.id.size() != p.points.size())
+            throw InputError(shown.string(), 0, "",
+                             "the piece lacks velocity, pressure, density, mass or id");
+        const auto append = [](auto& to, const auto& from) {
+            to.insert(to.end(), from.begin(), from.end());
+        };
+        append(all.points, p.points);
+        append(all.velocity, p.velocity);
+        append(all.pressure, p.pressure);
+        append(all.density, p.density);
+        append(all.mass, p.mass);
+        append(all.id, p.id);
+        if (p.hasTime) {
+            out.hasTime = true;
+            out.time = p.time;
+        }
+        if (p.deltaT > 0.0) out.deltaT = p.deltaT;
+        ++out.pieces;
+    }
+    // A serial run's file of no points is one no reader takes (readVtp): the same error here
+    // as for a restart from these pieces.
+    if (all.points.empty()) throw InputError(pvtp.string(), 0, "", "its pieces hold no points");
+    // Id order, as a serial run's sets start; ids in two pieces mean pieces of two runs.
+    std::vector<std::size_t> order(all.id.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](auto a, auto b) { return all.id[a] < all.id[b]; });
+    for (std::size_t k = 1; k < order.size(); ++k)
+        if (all.id[order[k]] == all.id[order[k - 1]])
+            throw InputError(pvtp.string(), 0, "",
+                             "particle id " + std::to_string(all.id[order[k]]) +
+                                 " is in two of its pieces (pieces of different runs?)");
+    ParticleSet& s = out.particles;
+    s.reserve(order.size());
+    for (const std::size_t i : order) {
+        s.add(all.points[i], all.velocity[i], all.mass[i], all.density[i], all.id[i]);
+        s.p.back() = all.pressure[i];
+    }
+    return out;
+}
+
+/// A time directory's sets to merge: each set's .pvtp, when the time needs reconstructing (a
+/// set's .vtp is missing or older than its .pvtp); empty when it is already reconstructed.
+std::vector<std::pair<std::size_t, fs::path>> setsToMerge(const fs::path& dir,
+                                                          const CaseConfig& config) {
+    std::vector<std::pair<std::size_t, fs::path>> sets;
+    bool stale = false;
+    for (std::size_t k = 0; k < config.sets.size(); ++k) {
+        const std::string& name = config.sets[k].name;
+        const fs::path pvtp = dir / (name + ".pvtp"), vtp = dir / (name + ".vtp");
+        if (!isThere(pvtp)) {
+            if (!isThere(vtp))
+                throw InputError(pvtp.string(), 0, "",
+                                 "missing: the time directory has neither " + name + ".vtp nor " +
+                                     name + ".pvtp");
+            continue;
+        }
+        sets.emplace_back(k, pvtp);
+        // A .vtp newer than the .pvtp is reconstructPar's, or a later serial run's: keep it.
+        if (!isThere(vtp) || !newer(vtp, pvtp)) stale = true;
+    }
+    if (!stale) sets.clear();
+    return sets;
+}
+
+std::string subdomainsText(const DecompositionConfig& d) {
+    std::ostringstream s;
+    s << d.numberOfSubdomains << " subdomains, "
+      << decompositionMethodNames()[static_cast<int>(d.method)] << " n [" << d.n[0] << " " << d.n[1]
+      << " " << d.n[2] << "]";
+    return s.str();
+}
+
+} // namespace
+
+void requireCaseDirectory(const fs::path& caseDir) {
+    // A directory without system/controlDict.yaml is not a case (OpenFOAM's "cannot find file
+    // system/controlDict"): say so, not which of its files is missing.
+    std::error_code ec;
+    if (!fs::exists(caseDir / "system" / "controlDict.yaml", ec))
+        throw InputError(fs::absolute(caseDir).lexically_normal().string(), 0, "",
+                         "not a case directory: there is no system/controlDict.yaml (run in a "
+                         "case, or name one with -case; tutorials/ holds some)");
+}
+
+
+
+std::size_t reconstructPar(const fs::path& caseDir, const TimeSelection& selection,
+                           std::ostream& log) {
+    const CaseConfig config = readCase(caseDir);
+    const std::vector<std::string> names = setNames(config);
+
+    // The parallel times: those with a .pvtp of some set (OpenFOAM: the times of processor0).
+    std::vector<std::pair<double, std::string>> times;
+    for (const auto& t : numberedDirectories(caseDir))
+        if (std::any_of(names.begin(), names.end(),
+                        [&](const auto& s) { return isThere(caseDir / t.second / (s + ".pvtp")); }))
+            times.push_back(t);
+    if (selection.latestOnly && !times.empty()) times.erase(times.begin(), times.end() - 1);
+    std::erase_if(
+        times, [&](const auto& t) { return t.first < selection.from || t.first > selection.to; });
+    if (times.empty()) {
+        log << "--> reconstructPar: no parallel time directory selected (none has a .pvtp)\n";
+        return 0;
+    }
+
+    // Every piece of every selected time checked first: a missing or broken one stops the
+    // tool before it writes anything.
+    struct Work {
+        double time;
+        std::string name;
+        std::vector<std::pair<std::size_t, fs::path>> sets;
+    };
+    std::vector<Work> work;
+    for (const auto& [time, name] : times) {
+        Work w{time, name, setsToMerge(caseDir / name, config)};
+        for (const auto& [k, pvtp] : w.sets)
+            for (const fs::path& piece : pvtpPieces(pvtp))
+                if (const std::string why = incompleteBecause(piece); !why.empty())
+                    throw InputError(piece.lexically_normal().string(), 0, "",
+                                     why + " (named by " + pvtp.string() + ")");
+        work.push_back(std::move(w));
+    }
+
+    const VtpEncoding encoding{config.control.writeFormat, config.control.writeCompression};
+    std::size_t reconstructed = 0;
+    for (const Work& w : work) {
+        log << "Time = " << w.name << "\n";
+        if (w.sets.empty()) {
+            log << "    already reconstructed: its .vtp files are newer than its .pvtp files\n\n";
+            continue;
+        }
+        // The whole time in memory, then written: a broken piece found while reading leaves
+        // this time as it was.
+        std::vector<MergedSet> merged;
+        for (const auto& [k, pvtp] : w.sets)
+            merged.push_back(mergePieces(pvtp, config.sets[k].name, config.sets[k].kind));
+        std::vector<fs::path> written;
+        try {
+            for (const MergedSet& m : merged) {
+                const fs::path file = caseDir / w.name / (m.name + ".vtp");
+                writeVtp(m.particles, file, m.hasTime ? m.time : w.time, encoding, m.deltaT);
+                written.push_back(file);
+            }
+        } catch (const WriteError&) {
+            // Not some sets of a time serial and others parallel: the series and the restart
+            // take a time's sets from the same run.
+            std::error_code ec;
+            for (const fs::path& f : written) fs::remove(f, ec);
+            throw;
+        }
+        for (const MergedSet& m : merged)
+            log << "    " << m.name << ": " << m.particles.size() << " particles from " << m.pieces
+                << " pieces\n";
+        log << "\n";
+        ++reconstructed;
+    }
+
+    if (reconstructed > 0) {
+        // The series names each time's .vtp where it has one (SeriesFile::reset).
+        SeriesFile series(seriesFilePath(caseDir), names);
+        series.reset(listTimeDirectories(caseDir, names));
+        log << "Series file: " << series.path().string() << "\n";
+    }
+    log << reconstructed << " time director" << (reconstructed == 1 ? "y" : "ies")
+        << " reconstructed; the processor directories are left as they are\n";
+    return reconstructed;
+}
+
+std::string decomposePar(const CaseConfig& config, const DecomposeSelection& selection,
+                         std::ostream& log) {
+    const fs::path& caseDir = config.caseDir;
+    if (!config.decomposition)
+        throw InputError((caseDir / "system" / "decomposeParDict.yaml").string(), 0, "",
+                         "decomposePar needs this file: numberOfSubdomains and method "
+                         "(docs/caseFormat.md)");
+    const DecompositionConfig& dict = *config.decomposition;
+    const std::vector<std::string> names = setNames(config);
+
+    // The written times whose every set is a serial .vtp (a parallel time is split already).
+    const auto written = listTimeDirectories(caseDir, names);
+    std::vector<std::pair<double, std::string>> serial;
+    for (const auto& t : written)
+        if (std::all_of(names.begin(), names.end(),
+                        [&](const auto& s) { return isThere(caseDir / t.second / (s + ".vtp")); }))
+            serial.push_back(t);
+
+    const double startTime = config.control.startTime;
+    const auto near = [](double a, double b) {
+        return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(b));
+    };
+    std::optional<std::pair<double, std::string>> chosen; // unset: the initial particles
+    if (selection.time) {
+        const double t = *selection.time;
+        for (const auto& s : serial)
+            if (near(s.first, t)) chosen = s;
+        // At startTime with no serial time there: the initial particles, which is also what
+        // a parallel run wrote at its start (so a case decomposes again for another N).
+        if (!chosen && !near(startTime, t)) {
+            const bool parallel = std::any_of(written.begin(), written.end(),
+                                              [&](const auto& w) { return near(w.first, t); });
+            std::string list;
+            for (const auto& s : serial) list += (list.empty() ? "" : ", ") + s.second;
+            throw InputError(
+                caseDir.string(), 0, "",
+                "-time " + timeName(t, config.control.timePrecision) +
+                    ": no serial time directory at that time" +
+                    (parallel ? " (it is a parallel run's: reconstructPar merges it)" : "") +
+                    "; serial times: " + (list.empty() ? "none" : list) + ", startTime " +
+                    timeName(startTime, config.control.timePrecision));
+        }
+    } else if (!serial.empty()) {
+        chosen = serial.back();
+    }
+
+    // The particles of the chosen time, every set whole on this one process.
+    std::vector<ParticleSet> sets;
+    double time = startTime, deltaT = config.control.deltaT;
+    std::string name;
+    if (chosen) {
+        name = chosen->second;
+        time = chosen->first;
+        for (const ParticleSetSpec& spec : config.sets) {
+            const VtpParticles in = readTimeDirectorySet(caseDir / name, spec.name);
+            const fs::path file = caseDir / name / (spec.name + ".vtp");
+            const std::size_t n = in.points.size();
+            if (in.velocity.size() != n || in.pressure.size() != n || in.density.size() != n ||
+                in.mass.size() != n || in.id.size() != n)
+                throw InputError(file.string(), 0, "",
+                                 "the file lacks velocity, pressure, density, mass or id");
+            if (in.hasTime) time = in.time; // the directory's name is rounded
+            if (in.deltaT > 0.0) deltaT = in.deltaT;
+            ParticleSet& s = sets.emplace_back(spec.name, spec.kind);
+            s.reserve(n);
+            for (std::size_t i = 0; i < n; ++i) {
+                s.add(in.points[i], in.velocity[i], in.mass[i], in.density[i], in.id[i]);
+                s.p.back() = in.pressure[i];
+            }
+        }
+    } else {
+        // What a run starting from startTime starts from: the case's particles with their
+        // hydrostatic start, and the walls where their motion has them at startTime.
+        Simulation sim(config);
+        if (startTime != sim.time()) sim.start(startTime);
+        sets = sim.sets();
+        time = sim.time();
+        deltaT = sim.previousDeltaT();
+        name = timeName(time, config.control.timePrecision);
+    }
+
+    const Decomposition d = decomposeParticles(dict, sets);
+    const int n = d.size();
+    log << "Decomposing " << (chosen ? "time " + name : "the initial particles (time " + name + ")")
+        << " into " << subdomainsText(dict) << ", balancing the work (a fluid particle "
+        << fluidWorkUnits << ", a wall particle " << wallWorkUnits << ")\n\n";
+
+    // Each subdomain's piece of each set, its particles in the set's order.
+    std::vector<std::vector<int>> owner(sets.size());
+    for (std::size_t k = 0; k < sets.size(); ++k)
+        for (std::size_t i = 0; i < sets[k].owned(); ++i)
+            owner[k].push_back(d.subdomainOf(sets[k].position(i)));
+    const VtpEncoding encoding{config.control.writeFormat, config.control.writeCompression};
+    std::vector<std::vector<std::size_t>> counts(n, std::vector<std::size_t>(sets.size(), 0));
+    std::vector<std::int64_t> workOf(n, 0);
+    // An earlier decomposition's .pvtp goes first: while the pieces are replaced it would name
+    // a mix of old and new ones (particles twice, others not at all), should this stop halfway.
+    for (const ParticleSet& s : sets) {
+        std::error_code ec;
+        const fs::path old = caseDir / name / (s.name() + ".pvtp");
+        if (fs::remove(old, ec); ec) throw WriteError(old.string(), ec.message());
+    }
+    for (int r = 0; r < n; ++r) {
+        const fs::path dir = caseDir / processorDirectory(r) / name;
+        createDirectories(dir);
+        for (std::size_t k = 0; k < sets.size(); ++k) {
+            const ParticleSet& s = sets[k];
+            ParticleSet piece(s.name(), s.kind());
+            for (std::size_t i = 0; i < s.owned(); ++i)
+                if (owner[k][i] == r) {
+                    piece.add(s.position(i), s.velocity(i), s.mass[i], s.rho[i], s.id[i]);
+                    piece.p.back() = s.p[i];
+                }
+            writeVtp(piece, dir / (s.name() + ".vtp"), time, encoding, deltaT);
+            counts[r][k] = piece.size();
+            workOf[r] += static_cast<std::int64_t>(piece.size()) *
+                         (s.isWall() ? wallWorkUnits : fluidWorkUnits);
+        }
+    }
+    // The .pvtp last, once every piece it names is whole (as a parallel run writes a time).
+    createDirectories(caseDir / name);
+    for (const ParticleSet& s : sets) {
+        std::vector<std::string> pieces;
+        for (int r = 0; r < n; ++r)
+            pieces.push_back("../" + processorDirectory(r) + "/" + name + "/" + s.name() + ".vtp");
+        writePvtp(caseDir / name / (s.name() + ".pvtp"), pieces);
+    }
+
+    // The table: each subdomain's particles of each set and its work.
+    const int width = 12;
+    log << std::setw(width) << "subdomain";
+    for (const ParticleSet& s : sets) log << " " << std::setw(width) << s.name();
+    log << " " << std::setw(width) << "work"
+        << "\n";
+    for (int r = 0; r < n; ++r) {
+        log << std::setw(width) << processorDirectory(r);
+        for (const std::size_t c : counts[r]) log << " " << std::setw(width) << c;
+        log << " " << std::setw(width) << workOf[r] << "\n";
+    }
+    const std::int64_t total = std::accumulate(workOf.begin(), workOf.end(), std::int64_t{0});
+    const double mean = static_cast<double>(total) / n;
+    const std::int64_t largest = *std::max_element(workOf.begin(), workOf.end());
+    log << std::setw(width) << "total";
+    for (const ParticleSet& s : sets) log << " " << std::setw(width) << s.owned();
+    log << " " << std::setw(width) << total << "\n\n"
+        << "Work imbalance (largest/mean): " << std::setprecision(4)
+        << (mean > 0.0 ? static_cast<double>(largest) / mean : 1.0) << std::setprecision(6) << "\n";
+
+    // What would make a parallel run start from something else.
+    if (config.control.startFrom != StartFrom::latestTime)
+        log << "--> Note: controlDict.yaml has startFrom startTime: a parallel run starts from "
+               "0/particles.yaml, not from this time; set startFrom: latestTime\n";
+    std::string later;
+    for (const auto& w : written)
+        if (w.first > time && w.second != name) later += (later.empty() ? "" : ", ") + w.second;
+    if (!later.empty())
+        log << "--> Note: the case has later time directories (" << later
+            << "): a run with startFrom latestTime starts from the latest of them\n";
+    log << "Wrote " << name << "/<set>.pvtp and " << n << " pieces of each set, "
+        << processorDirectory(0) << "/" << name << "/ to " << processorDirectory(n - 1) << "/"
+        << name << "/\n";
+    return name;
+}
+
+} // namespace sph

@@ -1,0 +1,256 @@
+// The OpenFOAM workflow around a parallel run (simulation/DecomposeReconstruct.hpp): reconstructPar
+// merges a parallel run's time directories into the serial run's files, bit for bit, and
+// decomposePar splits a serial case so that a parallel run started from the pieces is bitwise
+// the uninterrupted serial run; their errors name the file and write nothing.
+
+#include "ParallelFixture.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <gtest/gtest.h>
+#include <limits>
+#include <sys/wait.h>
+
+namespace sph {
+namespace {
+
+namespace fs = std::filesystem;
+using test::bitwiseEqualFields;
+using test::readText;
+using test::runParallel;
+using test::runSolver;
+using test::writeDecomposeParDict;
+
+const std::vector<std::string> setNames = {"water", "walls"};
+const std::vector<std::string> timeNames = {"0", "0.025", "0.05"};
+
+/// A copy of the dam break to 0.05 s, writing every 0.025 s: time directories 0, 0.025, 0.05.
+fs::path shortDamBreak(const std::string& tag) {
+    const fs::path dir =
+        test::copyCaseForThisTest(fs::path(SPH_SOURCE_DIR) / "tutorials" / "damBreak", tag);
+    test::replaceInFile(dir / "system/controlDict.yaml", "\nendTime: [^ \n]+", "\nendTime: 0.05");
+    test::replaceInFile(dir / "system/controlDict.yaml", "\nwriteInterval: [^ \n]+",
+                        "\nwriteInterval: 0.025");
+    return dir;
+}
+
+void setStartFromLatestTime(const fs::path& dir) {
+    test::replaceInFile(dir / "system/controlDict.yaml", "\nstartFrom: [^ \n]+",
+                        "\nstartFrom: latestTime");
+}
+
+/// The exit status of a command std::system ran (-1 when it did not exit).
+int exitStatus(int status) {
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string seriesOf(const fs::path& dir) {
+    return readText(dir / (dir.filename().string() + ".pvd"));
+}
+
+bool contains(const std::string& text, const std::string& what) {
+    return text.find(what) != std::string::npos;
+}
+
+/// Whether a time directory holds a serial .vtp of any set.
+bool hasVtp(const fs::path& timeDir) {
+    for (const std::string& s : setNames)
+        if (fs::exists(timeDir / (s + ".vtp"))) return true;
+    return false;
+}
+
+/// A set's particles from the pieces its .pvtp names, by id, whatever .vtp lies beside it
+/// (readById prefers the .vtp).
+test::FieldsById piecesById(const fs::path& pvtp) {
+    std::vector<std::pair<std::int64_t, std::vector<double>>> all;
+    for (const fs::path& piece : pvtpPieces(pvtp)) {
+        const VtpParticles in = readVtp(piece, std::numeric_limits<double>::infinity(), true);
+        for (std::size_t i = 0; i < in.id.size(); ++i)
+            all.push_back({in.id[i],
+                           {in.points[i].x(), in.points[i].y(), in.points[i].z(),
+                            in.velocity[i].x(), in.velocity[i].y(), in.velocity[i].z(),
+                            in.density[i], in.pressure[i], in.mass[i]}});
+    }
+    std::sort(all.begin(), all.end());
+    test::FieldsById out;
+    for (const auto& [id, values] : all) {
+        out.id.push_back(id);
+        out.values.insert(out.values.end(), values.begin(), values.end());
+    }
+    return out;
+}
+
+bool sameBits(double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+TEST(ParallelWorkflow, ReconstructParMergesAParallelRunIntoTheSerialRunsFiles) {
+    const fs::path serial = shortDamBreak("serial");
+    const fs::path two = shortDamBreak("p2");
+    writeDecomposeParDict(two, 2, "simple", "[2, 1, 1]");
+    ASSERT_EQ(runSolver(SPH_SOLVER, serial, serial / "log"), 0) << readText(serial / "log");
+    ASSERT_EQ(runParallel(2, two, two / "log"), 0) << readText(two / "log");
+    ASSERT_EQ(runSolver(SPH_RECONSTRUCTPAR, two, two / "reconstruct.log"), 0)
+        << readText(two / "reconstruct.log");
+
+    for (const std::string& time : timeNames)
+        for (const std::string& set : setNames) {
+            SCOPED_TRACE(time + "/" + set);
+            const fs::path file = two / time / (set + ".vtp");
+            ASSERT_TRUE(fs::is_regular_file(file)) << readText(two / "reconstruct.log");
+            // readById reads the .vtp where there is one: the merged file, not the pieces.
+            EXPECT_TRUE(bitwiseEqualFields(serial / time, two / time, set));
+            const VtpParticles merged = readVtp(file);
+            const VtpParticles reference = readVtp(serial / time / (set + ".vtp"));
+            EXPECT_TRUE(std::is_sorted(merged.id.begin(), merged.id.end()));
+            // The exact time and the last step, which a serial restart goes on from.
+            ASSERT_TRUE(merged.hasTime);
+            EXPECT_TRUE(sameBits(merged.time, reference.time)) << merged.time;
+            EXPECT_TRUE(sameBits(merged.deltaT, reference.deltaT)) << merged.deltaT;
+            // The processor directories are left as they are, and the .pvtp beside the .vtp.
+            EXPECT_TRUE(fs::is_regular_file(two / "processor1" / time / (set + ".vtp")));
+            EXPECT_TRUE(fs::is_regular_file(two / time / (set + ".pvtp")));
+        }
+    // The series names the .vtp files, so every ParaView opens the run.
+    const std::string series = seriesOf(two);
+    for (const std::string& time : timeNames)
+        EXPECT_TRUE(contains(series, "file=\"" + time + "/water.vtp\"")) << series;
+    EXPECT_FALSE(contains(series, ".pvtp")) << series;
+    ASSERT_EQ(runSolver(SPH_SOLVER, two, two / "times", " -listTimes"), 0);
+    EXPECT_EQ(readText(two / "times"), "0\n0.025\n0.05\n");
+
+    // A serial run restarts from the merged files as from its own: on to 0.075 s, both alike.
+    for (const fs::path& dir : {serial, two}) {
+        setStartFromLatestTime(dir);
+        test::replaceInFile(dir / "system/controlDict.yaml", "\nendTime: [^ \n]+",
+                            "\nendTime: 0.075");
+        ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "restart.log"), 0)
+            << readText(dir / "restart.log");
+        EXPECT_TRUE(contains(readText(dir / "restart.log"), "restarting from time 0.05"));
+    }
+    for (const std::string& set : setNames)
+        EXPECT_TRUE(bitwiseEqualFields(serial / "0.075", two / "0.075", set));
+    for (const fs::path& dir : {serial, two}) fs::remove_all(dir);
+}
+
+TEST(ParallelWorkflow, ReconstructParLatestTimeMergesOnlyTheLatestTime) {
+    const fs::path two = shortDamBreak("p2");
+    writeDecomposeParDict(two, 2, "simple", "[2, 1, 1]");
+    ASSERT_EQ(runParallel(2, two, two / "log"), 0) << readText(two / "log");
+    ASSERT_EQ(runSolver(SPH_RECONSTRUCTPAR, two, two / "latest.log", " -latestTime"), 0)
+        << readText(two / "latest.log");
+    EXPECT_TRUE(fs::is_regular_file(two / "0.05" / "water.vtp"));
+    EXPECT_TRUE(fs::is_regular_file(two / "0.05" / "walls.vtp"));
+    EXPECT_FALSE(hasVtp(two / "0"));
+    EXPECT_FALSE(hasVtp(two / "0.025"));
+    // The series: each time's .vtp where it has one, else its .pvtp.
+    std::string series = seriesOf(two);
+    EXPECT_TRUE(contains(series, "file=\"0.05/water.vtp\"")) << series;
+    EXPECT_TRUE(contains(series, "file=\"0.025/water.pvtp\"")) << series;
+    EXPECT_TRUE(contains(series, "file=\"0/walls.pvtp\"")) << series;
+
+    // -time picks one; then all, passing over what is already reconstructed.
+    ASSERT_EQ(runSolver(SPH_RECONSTRUCTPAR, two, two / "time.log", " -time 0.025"), 0)
+        << readText(two / "time.log");
+    EXPECT_TRUE(hasVtp(two / "0.025"));
+    EXPECT_FALSE(hasVtp(two / "0"));
+    ASSERT_EQ(runSolver(SPH_RECONSTRUCTPAR, two, two / "all.log"), 0) << readText(two / "all.log");
+    EXPECT_TRUE(fs::is_regular_file(two / "0" / "walls.vtp"));
+    const std::string log = readText(two / "all.log");
+    EXPECT_TRUE(contains(log, "1 time directory reconstructed")) << log;
+    EXPECT_TRUE(contains(log, "already reconstructed")) << log;
+    series = seriesOf(two);
+    EXPECT_FALSE(contains(series, ".pvtp")) << series;
+    fs::remove_all(two);
+}
+
+TEST(ParallelWorkflow, DecomposeParThenAParallelRunIsBitwiseTheSerialRun) {
+    const fs::path serial = shortDamBreak("serial");
+    const fs::path four = shortDamBreak("p4");
+    writeDecomposeParDict(four, 4, "hierarchical", "[2, 2, 1]");
+    setStartFromLatestTime(four);
+    ASSERT_EQ(runSolver(SPH_SOLVER, serial, serial / "log"), 0) << readText(serial / "log");
+
+    // A fresh case: the initial particles (hydrostatic start included) at startTime.
+    ASSERT_EQ(runSolver(SPH_DECOMPOSEPAR, four, four / "decompose.log"), 0)
+        << readText(four / "decompose.log");
+    const std::string table = readText(four / "decompose.log");
+    EXPECT_TRUE(contains(table, "processor3")) << table;
+    EXPECT_TRUE(contains(table, "Work imbalance (largest/mean): ")) << table;
+    for (const std::string& set : setNames) {
+        EXPECT_EQ(pvtpPieces(four / "0" / (set + ".pvtp")).size(), 4u);
+        // Every particle in one piece, as the serial run wrote it at time 0.
+        EXPECT_TRUE(bitwiseEqualFields(serial / "0", four / "0", set));
+    }
+
+    ASSERT_EQ(runParallel(4, four, four / "log"), 0) << readText(four / "log");
+    const std::string log = readText(four / "log");
+    EXPECT_TRUE(contains(log, "restarting from time 0")) << log;
+    EXPECT_TRUE(contains(log, "Parallel run: 4 processes")) << log;
+    for (const std::string time : {"0.025", "0.05"})
+        for (const std::string& set : setNames)
+            EXPECT_TRUE(bitwiseEqualFields(serial / time, four / time, set)) << time;
+
+    // A written serial time: -latestTime splits it, its pieces holding its particles.
+    writeDecomposeParDict(serial, 2, "simple", "[2, 1, 1]");
+    ASSERT_EQ(runSolver(SPH_DECOMPOSEPAR, serial, serial / "decompose.log", " -latestTime"), 0)
+        << readText(serial / "decompose.log");
+    EXPECT_TRUE(contains(readText(serial / "decompose.log"), "Decomposing time 0.05"));
+    for (const std::string& set : setNames) {
+        const fs::path pvtp = serial / "0.05" / (set + ".pvtp");
+        ASSERT_TRUE(fs::is_regular_file(pvtp));
+        const test::FieldsById pieces = piecesById(pvtp);
+        const test::FieldsById whole = test::readById(serial / "0.05", set);
+        EXPECT_EQ(pieces.id, whole.id);
+        EXPECT_EQ(0, std::memcmp(pieces.values.data(), whole.values.data(),
+                                 whole.values.size() * sizeof(double)));
+    }
+    EXPECT_FALSE(fs::exists(serial / "0.025" / "water.pvtp"));
+    // A time that is not written.
+    EXPECT_EQ(exitStatus(runSolver(SPH_DECOMPOSEPAR, serial, serial / "bad.log", " -time 0.3")), 1);
+    EXPECT_TRUE(contains(readText(serial / "bad.log"), "-time 0.3"))
+        << readText(serial / "bad.log");
+    for (const fs::path& dir : {serial, four}) fs::remove_all(dir);
+}
+
+TEST(ParallelWorkflow, ReconstructParNamesAMissingOrCutPieceAndWritesNothing) {
+    // Pieces from decomposePar (no run needed): time 0, 2 subdomains.
+    const fs::path dir = shortDamBreak("pieces");
+    writeDecomposeParDict(dir, 2, "simple", "[2, 1, 1]");
+    ASSERT_EQ(runSolver(SPH_DECOMPOSEPAR, dir, dir / "decompose.log"), 0)
+        << readText(dir / "decompose.log");
+    ASSERT_TRUE(fs::is_regular_file(dir / "0" / "water.pvtp"));
+
+    fs::remove(dir / "processor1" / "0" / "water.vtp");
+    EXPECT_EQ(exitStatus(runSolver(SPH_RECONSTRUCTPAR, dir, dir / "missing.log")), 1);
+    std::string log = readText(dir / "missing.log");
+    EXPECT_TRUE(contains(log, (dir / "processor1" / "0" / "water.vtp").string())) << log;
+    EXPECT_TRUE(contains(log, "water.vtp is missing")) << log;
+    EXPECT_FALSE(hasVtp(dir / "0")); // not even walls, whose pieces are whole
+    EXPECT_FALSE(fs::exists(dir / (dir.filename().string() + ".pvd")));
+
+    // A piece cut short, as a full disk leaves one.
+    ASSERT_EQ(runSolver(SPH_DECOMPOSEPAR, dir, dir / "decompose.log"), 0);
+    const fs::path cut = dir / "processor0" / "0" / "walls.vtp";
+    fs::resize_file(cut, fs::file_size(cut) / 2);
+    EXPECT_EQ(exitStatus(runSolver(SPH_RECONSTRUCTPAR, dir, dir / "cut.log")), 1);
+    log = readText(dir / "cut.log");
+    EXPECT_TRUE(contains(log, cut.string())) << log;
+    EXPECT_TRUE(contains(log, "cut short")) << log;
+    EXPECT_FALSE(hasVtp(dir / "0"));
+    fs::remove_all(dir);
+}
+
+TEST(ParallelWorkflow, DecomposeParWithoutDecomposeParDictNamesIt) {
+    const fs::path dir = shortDamBreak("noDict");
+    ASSERT_FALSE(fs::exists(dir / "system" / "decomposeParDict.yaml"));
+    EXPECT_EQ(exitStatus(runSolver(SPH_DECOMPOSEPAR, dir, dir / "log")), 1);
+    const std::string log = readText(dir / "log");
+    EXPECT_TRUE(contains(log, (dir / "system" / "decomposeParDict.yaml").string())) << log;
+    EXPECT_FALSE(fs::exists(dir / "processor0"));
+    EXPECT_FALSE(fs::exists(dir / "0" / "water.pvtp"));
+    fs::remove_all(dir);
+}
+
+} // namespace
+} // namespace sph
