@@ -5,8 +5,12 @@
 // allowed to differ: the tolerance is zero.
 
 #include "ParallelFixture.hpp"
+#include "parallel/Decomposition.hpp"
+#include "simulation/Simulation.hpp"
 
+#include <cstdio>
 #include <gtest/gtest.h>
+#include <set>
 #include <sys/wait.h>
 
 namespace sph {
@@ -155,6 +159,76 @@ TEST(Parallel, BadDecompositionsAreClearErrorsThatWriteNothing) {
           {"decomposeParDict.yaml:4", "maxImbalanse"});
     fails("numberOfSubdomains: 2\nmethod: simple\ncoeffs: {n: [2, 1, 1]}\nmaxImbalance: -1\n", 2,
           {"decomposeParDict.yaml", "maxImbalance", "at least 0"});
+    fs::remove_all(dir);
+}
+
+TEST(Parallel, FunctionObjectsGiveTheSerialAnswerAndAProbeOnACutIsSampledOnce) {
+    // The dam break's function objects, and a probe and a line of points exactly on the plane
+    // between the two subdomains (found as the run finds it, from the initial particles): the
+    // process above the plane owns the point and samples it, once. Probes, sets, gauges and
+    // the front are kernel sums at a point, or maxima: byte for byte the serial files.
+    // Integrals and forces add up each process's particles, then the processes' sums: the
+    // serial sums in another order, so equal to round-off (1e-12 relative; they are written
+    // to 8 digits, where they came out identical).
+    const fs::path serial = shortCopy("damBreak", "serial", 0.05, 0.025);
+    const fs::path two = shortCopy("damBreak", "p2", 0.05, 0.025);
+    writeDecomposeParDict(two, 2, "simple", "[2, 1, 1]");
+    const CaseConfig config = readCase(two);
+    const Simulation start(config);
+    const double cut = decomposeParticles(*config.decomposition, start.sets()).box(0).hi.x();
+    char x[64];
+    std::snprintf(x, sizeof x, "%.17g", cut);
+    for (const fs::path& dir : {serial, two})
+        std::ofstream(dir / "system/controlDict.yaml", std::ios::app)
+            << "  onTheCut:\n    type: probes\n    writeControl: timeStep\n    writeInterval: 5\n"
+            << "    fields: [p, U]\n    probeLocations: [[" << x << ", 0.02], [" << x
+            << ", 0.1]]\n"
+            << "  acrossTheCut:\n    type: sets\n    writeControl: writeTime\n"
+            << "    fields: [p, U]\n    sets:\n      floor:\n        type: lineUniform\n"
+            << "        start: [0, 0.01]\n        end: [0.584, 0.01]\n        nPoints: 41\n"
+            << "        axis: x\n"
+            << "  wallForces:\n    type: forces\n    writeControl: timeStep\n"
+            << "    writeInterval: 5\n    patches: [walls]\n    CofR: [0, 0]\n";
+    ASSERT_EQ(runSolver(SPH_SOLVER, serial, serial / "log"), 0) << readText(serial / "log");
+    ASSERT_EQ(runParallel(2, two, two / "log"), 0) << readText(two / "log");
+    const std::set<std::string> files = test::filesUnder(serial / "postProcessing");
+    EXPECT_EQ(test::filesUnder(two / "postProcessing"), files);
+    EXPECT_GE(files.size(), 8u);
+    for (const std::string& f : files) {
+        SCOPED_TRACE(f);
+        const std::string a = readText(serial / "postProcessing" / f);
+        const std::string b = readText(two / "postProcessing" / f);
+        if (f.starts_with("integrals") || f.starts_with("wallForces")) {
+            const auto x = test::readColumns(serial / "postProcessing" / f);
+            const auto y = test::readColumns(two / "postProcessing" / f);
+            ASSERT_EQ(x.size(), y.size());
+            for (std::size_t r = 0; r < x.size(); ++r)
+                for (std::size_t c = 0; c < x[r].size(); ++c)
+                    EXPECT_NEAR(y[r][c], x[r][c], 1e-12 * std::max(1.0, std::abs(x[r][c])));
+        } else {
+            EXPECT_EQ(b, a);
+        }
+    }
+    // The probe on the cut has a value (it was sampled) and the log has no warning for it.
+    const auto p = test::readColumns(two / "postProcessing/onTheCut/0/p");
+    ASSERT_FALSE(p.empty());
+    EXPECT_GT(p.back()[1], 100.0) << "2 cm above the floor, under the falling column";
+    EXPECT_EQ(readText(two / "log").find("onTheCut"), readText(serial / "log").find("onTheCut"));
+    for (const fs::path& dir : {serial, two}) fs::remove_all(dir);
+}
+
+TEST(Parallel, PostProcessRunsTheFunctionObjectsOverAParallelRunsTimes) {
+    // sphFoam -postProcess -parallel reads each time's pieces and samples as the run did.
+    const fs::path dir = shortCopy("damBreak", "p2", 0.05, 0.025);
+    writeDecomposeParDict(dir, 2, "simple", "[2, 1, 1]");
+    ASSERT_EQ(runParallel(2, dir, dir / "log"), 0) << readText(dir / "log");
+    fs::remove_all(dir / "postProcessing");
+    ASSERT_EQ(runParallel(2, dir, dir / "log.post", " -postProcess"), 0)
+        << readText(dir / "log.post");
+    EXPECT_NE(readText(dir / "log.post").find("3 time directories post-processed"),
+              std::string::npos)
+        << readText(dir / "log.post");
+    EXPECT_EQ(test::readColumns(dir / "postProcessing/gauges/0/height").size(), 3u);
     fs::remove_all(dir);
 }
 
