@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""Weak and strong scaling of sphFoam's parallel run to 64-1024 processes, from what
+bench/AllrunParallel measures on one machine (bench/README.md, "Parallel runs").
+
+Time of a step on a process that owns n particles, with g(n) n ghosts:
+
+    T = n / R                                  the step's work (R: particle-steps/s a process)
+      + g n t_ghost                            packing, unpacking and binning the ghosts
+      + g n b / beta                           their bytes through the network
+      + rounds peers alpha                     the halo's messages (non-blocking, per peer)
+      + reductions 2 alpha log2(P)             the step's reductions (recursive doubling)
+
+Measured here: R (1 process, per thread, times the threads' efficiency), t_ghost and b (bytes
+per ghost per step) from the 2-process run. Counted in the code (parallel/Halo.cpp,
+simulation/Simulation.cpp): 7 message rounds a step (migration: sizes and particles; ghosts:
+sizes and particles; refreshes of density and pressure, of the wall state, of the kicked
+velocity) and 7 reductions (migration's check, the blow-up check, the removed particles, two for
+the statistics, one for a stop request, one for the function objects' flush). Assumed, for a
+cluster: alpha (latency), beta (network bandwidth a process gets), the peers of an interior box
+(26 in 3D), and ghosts of a cubic subdomain, g(n) = (1 + 2 r / n^(1/3))^3 - 1 for a support of
+r spacings (all six faces shared: the worst case; slabs of a long tank share two).
+"""
+import argparse
+import math
+
+
+def step_time(n, P, a):
+    g = (1.0 + 2.0 * a.ratio / n ** (1.0 / 3.0)) ** 3 - 1.0 if P > 1 else 0.0
+    compute = n / a.rate
+    ghosts = g * n * a.t_ghost
+    network = g * n * a.bytes_per_ghost / a.beta if P > 1 else 0.0
+    latency = a.rounds * min(a.peers, P - 1) * a.alpha if P > 1 else 0.0
+    reductions = a.reductions * 2.0 * a.alpha * math.log2(P) if P > 1 else 0.0
+    return compute + ghosts + network + latency + reductions, g
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--rate", type=float, default=8.0e6,
+                   help="particle-steps/s of one process (default: 8 threads at the measured "
+                        "1.2 M/s a thread, 85 %% threading efficiency)")
+    p.add_argument("--t-ghost", type=float, default=2.0e-7, help="s per ghost per step")
+    p.add_argument("--bytes-per-ghost", type=float, default=260.0)
+    p.add_argument("--ratio", type=float, default=3.0, help="support radius in spacings")
+    p.add_argument("--alpha", type=float, default=2.0e-6, help="latency [s]")
+    p.add_argument("--beta", type=float, default=3.0e9,
+                   help="bytes/s a process gets (HDR InfiniBand, 25 GB/s a node, 8 processes)")
+    p.add_argument("--peers", type=int, default=26)
+    p.add_argument("--rounds", type=int, default=7)
+    p.add_argument("--reductions", type=int, default=7)
+    a = p.parse_args()
+    procs = [1, 64, 128, 256, 512, 1024]
+    print("Weak scaling: n particles a process; efficiency T(1)/T(P)")
+    print("| n a process | " + " | ".join("P = %d" % P for P in procs[1:]) + " | ghosts/owned |")
+    print("|---|" + "---|" * len(procs))
+    for n in [1e5, 1e6, 4e6]:
+        t1, _ = step_time(n, 1, a)
+        row, g = [], 0.0
+        for P in procs[1:]:
+            t, g = step_time(n, P, a)
+            row.append("%.2f" % (t1 / t))
+        print("| %.0e | %s | %.2f |" % (n, " | ".join(row), g))
+    print("\nStrong scaling: N particles in all; speed-up T(1)/T(P) and efficiency")
+    print("| N | " + " | ".join("P = %d" % P for P in procs[1:]) + " |")
+    print("|---|" + "---|" * (len(procs) - 1))
+    for N in [1e7, 1e8, 1e9]:
+        t1, _ = step_time(N, 1, a)
+        row = []
+        for P in procs[1:]:
+            t, _ = step_time(N / P, P, a)
+            row.append("%.0f (%.0f %%)" % (t1 / t, 100.0 * t1 / t / P))
+        print("| %.0e | %s |" % (N, " | ".join(row)))
+
+
+if __name__ == "__main__":
+    main()
