@@ -37,11 +37,11 @@ def step_time(n, P, a):
 def main():
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--rate", type=float, default=8.0e6,
+    p.add_argument("--rate", type=float, default=4.4e6,
                    help="particle-steps/s of one process (default: 8 threads at the measured "
-                        "1.2 M/s a thread, 85 %% threading efficiency)")
-    p.add_argument("--t-ghost", type=float, default=2.0e-7, help="s per ghost per step")
-    p.add_argument("--bytes-per-ghost", type=float, default=260.0)
+                        "0.65 M/s a thread, 85 %% threading efficiency)")
+    p.add_argument("--t-ghost", type=float, default=4.0e-7, help="s per ghost per step")
+    p.add_argument("--bytes-per-ghost", type=float, default=210.0)
     p.add_argument("--ratio", type=float, default=3.0, help="support radius in spacings")
     p.add_argument("--alpha", type=float, default=2.0e-6, help="latency [s]")
     p.add_argument("--beta", type=float, default=3.0e9,
