@@ -232,5 +232,40 @@ TEST(Parallel, PostProcessRunsTheFunctionObjectsOverAParallelRunsTimes) {
     fs::remove_all(dir);
 }
 
+/// Every model of the schemes across the cuts: the seed's setup (density summation, the cubic
+/// spline, artificial viscosity, p >= 0) with leapfrog, and the recommended one with Morris's
+/// viscosity and Fickian shifting (whose div r and shifting velocity read the ghosts').
+class ParallelSchemes : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ParallelSchemes, OnThreeProcessesAreBitwiseTheSerialRun) {
+    const fs::path serial = shortCopy("damBreak", "serial", 0.06, 0.06);
+    const fs::path three = shortCopy("damBreak", "p3", 0.06, 0.06);
+    const bool seed = std::string(GetParam()).find("summation") != std::string::npos;
+    for (const fs::path& dir : {serial, three}) {
+        std::ofstream(dir / "system/sphSchemes.yaml") << GetParam();
+        if (!seed) continue; // as test::copyCaseWithSeedSetup: 3 dp, water starting at rest density
+        test::replaceInFile(dir / "constant/particleProperties.yaml",
+                            "supportRadiusRatio: [0-9.]+", "supportRadiusRatio: 3");
+        test::replaceInFile(dir / "0/particles.yaml", "\n *initialPressure: hydrostatic[^\n]*", "");
+    }
+    writeDecomposeParDict(three, 3, "hierarchical", "[3, 1, 1]");
+    ASSERT_EQ(runSolver(SPH_SOLVER, serial, serial / "log"), 0) << readText(serial / "log");
+    ASSERT_EQ(runParallel(3, three, three / "log"), 0) << readText(three / "log");
+    for (const std::string set : {"water", "walls"})
+        EXPECT_TRUE(bitwiseEqualFields(serial / "0.06", three / "0.06", set));
+    for (const fs::path& dir : {serial, three}) fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Models, ParallelSchemes,
+    ::testing::Values("kernel: cubicSpline\nintegrator: leapfrog\n"
+                      "viscosity: {model: artificial, alpha: 0.02}\n"
+                      "density: {model: summation}\n",
+                      "kernel: wendlandC2\nintegrator: symplecticEuler\n"
+                      "viscosity: {model: morris}\n"
+                      "density: {model: continuity, diffusion: fourtakas, delta: 0.1}\n"
+                      "shifting: {model: fickian}\n"),
+    [](const auto& info) { return info.index == 0 ? "seedSetupLeapfrog" : "morrisShifting"; });
+
 } // namespace
 } // namespace sph
