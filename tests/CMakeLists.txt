@@ -93,6 +93,7 @@ endif()
 if(SPH_MPI AND MPIEXEC_EXECUTABLE)
   add_executable(parallelTests
     testParallel.cpp
+    testParallelFaults.cpp
     testParallelWorkflow.cpp
   )
   target_link_libraries(parallelTests PRIVATE sph GTest::gtest_main)

@@ -1,0 +1,141 @@
+// Faults in a parallel run behave as in a serial one (docs/reliability.md): a blow-up on any
+// process stops every process with one message, naming the particle, and keeps every time
+// written before; a full disk on any process stops them all with exit status 4, leaving only
+// whole time directories; SIGTERM writes a last time directory and stops every process at
+// the same step. Nothing is left waiting in a collective, nothing half-written is listed.
+
+#include "ParallelFixture.hpp"
+#include "simulation/TimeLoop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <regex>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <thread>
+
+namespace sph {
+namespace {
+
+namespace fs = std::filesystem;
+using test::readText;
+using test::runParallel;
+using test::writeDecomposeParDict;
+
+fs::path damBreakOnTwo(const std::string& tag, const std::string& endTime,
+                       const std::string& writeInterval) {
+    const fs::path dir =
+        test::copyCaseForThisTest(fs::path(SPH_SOURCE_DIR) / "tutorials" / "damBreak", tag);
+    test::replaceInFile(dir / "system/controlDict.yaml", "\nendTime: [^ \n]+",
+                        "\nendTime: " + endTime);
+    test::replaceInFile(dir / "system/controlDict.yaml", "\nwriteInterval: [^ \n]+",
+                        "\nwriteInterval: " + writeInterval);
+    writeDecomposeParDict(dir, 2, "simple", "[2, 1, 1]");
+    return dir;
+}
+
+/// The times the series lists, each of which must be whole (its .pvtp and every piece).
+std::vector<std::string> listedTimes(const fs::path& dir) {
+    const std::string series = readText(dir / (dir.filename().string() + ".pvd"));
+    std::vector<std::string> times;
+    const std::regex entry("file=\"([^/\"]+)/water\\.pvtp\"");
+    for (auto it = std::sregex_iterator(series.begin(), series.end(), entry);
+         it != std::sregex_iterator(); ++it)
+        times.push_back((*it)[1]);
+    return times;
+}
+
+void expectWhole(const fs::path& dir, const std::vector<std::string>& times) {
+    std::vector<std::string> whole;
+    for (const auto& [t, name] : listTimeDirectories(dir, {"water", "walls"}))
+        whole.push_back(name);
+    for (const std::string& t : times)
+        EXPECT_NE(std::find(whole.begin(), whole.end(), t), whole.end()) << t << " is listed";
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+}
+
+TEST(ParallelFaults, ABlowUpStopsEveryProcessWithOneMessage) {
+    // c0 = 3 m/s (the tutorial's 25 / 8): the falling column compresses beyond 30 %.
+    const fs::path dir = damBreakOnTwo("blowup", "0.5", "0.01");
+    test::replaceInFile(dir / "constant/physicalProperties.yaml", "c0: 25", "c0: 3");
+    const int status = runParallel(2, dir, dir / "log");
+    const std::string log = readText(dir / "log");
+    EXPECT_EQ(WEXITSTATUS(status), 2) << log;
+    EXPECT_EQ(count(log, "FOAM FATAL ERROR"), 1u) << log;
+    EXPECT_TRUE(std::regex_search(
+        log, std::regex(R"(the density error exceeded maxDensityError = 0.3 at time [0-9.e+-]+ s )"
+                        R"(\(step [0-9]+\): particle [0-9]+ near \([^)]*\) is compressed by)")))
+        << log;
+    const auto times = listedTimes(dir);
+    EXPECT_GE(times.size(), 2u);
+    expectWhole(dir, times);
+    fs::remove_all(dir);
+}
+
+TEST(ParallelFaults, AFullDiskStopsEveryProcessAndKeepsEveryCompleteTime) {
+    // A file-size limit (as testDataSafety's) on every process: time 0's pieces (20 kB) fit,
+    // 0.01's (100 kB) not.
+    const fs::path dir = damBreakOnTwo("fulldisk", "0.03", "0.01");
+    // mpirun gives its processes the default signal handlers: each ignores SIGXFSZ itself.
+    const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " SPH_MPIEXEC
+                            " --oversubscribe -np 2 bash -c 'ulimit -f 100; trap \"\" XFSZ; exec "
+                            SPH_SOLVER " -parallel -case " +
+                            dir.string() + "' > " + (dir / "log").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    const std::string log = readText(dir / "log");
+    EXPECT_EQ(WEXITSTATUS(status), 4) << log;
+    EXPECT_EQ(count(log, "FOAM FATAL ERROR"), 1u) << log;
+    EXPECT_TRUE(std::regex_search(log, std::regex(R"(cannot write .*processor[01]/0\.01/)")))
+        << log;
+    EXPECT_EQ(listedTimes(dir), std::vector<std::string>{"0"});
+    expectWhole(dir, {"0"});
+    // Space freed: the run restarts from 0 and reaches the end.
+    test::replaceInFile(dir / "system/controlDict.yaml", "startFrom: startTime",
+                        "startFrom: latestTime");
+    ASSERT_EQ(runParallel(2, dir, dir / "log2"), 0) << readText(dir / "log2");
+    EXPECT_EQ(listedTimes(dir), (std::vector<std::string>{"0", "0.01", "0.02", "0.03"}));
+    fs::remove_all(dir);
+}
+
+TEST(ParallelFaults, SigtermWritesAndStopsEveryProcessAtOneStep) {
+    const fs::path dir = damBreakOnTwo("sigterm", "1", "0.05");
+    const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 exec " +
+                            std::string(SPH_MPIEXEC) + " --oversubscribe -np 2 " SPH_SOLVER
+                            " -parallel -case " + dir.string() + " > " +
+                            (dir / "log").string() + " 2>&1";
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    // Once the run has written its first time after 0, stop it as a batch system would.
+    for (int i = 0; i < 600 && !fs::exists(dir / "0.05" / "water.pvtp"); ++i)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    kill(pid, SIGTERM); // mpirun passes it to every process
+    int status = 0;
+    waitpid(pid, &status, 0);
+    const std::string log = readText(dir / "log");
+    EXPECT_NE(log.find("SIGTERM received, time directory written"), std::string::npos) << log;
+    EXPECT_NE(log.find("\nEnd\n"), std::string::npos) << log;
+    const auto times = listedTimes(dir);
+    ASSERT_GE(times.size(), 3u) << log; // 0, 0.05 and the stop's own
+    expectWhole(dir, times);
+    // The last time restarts.
+    test::replaceInFile(dir / "system/controlDict.yaml", "startFrom: startTime",
+                        "startFrom: latestTime");
+    test::replaceInFile(dir / "system/controlDict.yaml", "\nendTime: [^ \n]+", "\nendTime: 0.3");
+    ASSERT_EQ(runParallel(2, dir, dir / "log2"), 0) << readText(dir / "log2");
+    EXPECT_NE(readText(dir / "log2").find("restarting from time " + times.back()),
+              std::string::npos);
+    fs::remove_all(dir);
+}
+
+} // namespace
+} // namespace sph
