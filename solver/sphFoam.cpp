@@ -136,9 +136,8 @@ protected:
 
 int main(int argc, char** argv) {
     // MPI starts for -parallel only: a serial run never pays for it.
-    const sph::MpiSession mpi(argc, argv,
-                              std::find(argv + 1, argv + argc, std::string("-parallel")) !=
-                                  argv + argc);
+    const sph::MpiSession mpi(
+        argc, argv, std::find(argv + 1, argv + argc, std::string("-parallel")) != argv + argc);
     std::filesystem::path caseDir = ".";
     bool dryRun = false, postProcess = false, listTimes = false, noFunctionObjects = false;
     bool parallel = false;
@@ -208,11 +207,10 @@ int main(int argc, char** argv) {
                                       "-parallel needs this file: numberOfSubdomains and method "
                                       "(docs/caseFormat.md)");
             if (n != comm.size())
-                throw sph::InputError(dict, 0, "numberOfSubdomains",
-                                      std::to_string(n) + " subdomains for " +
-                                          std::to_string(comm.size()) +
-                                          " processes: run mpirun -np " + std::to_string(n) +
-                                          " sphFoam -parallel");
+                throw sph::InputError(
+                    dict, 0, "numberOfSubdomains",
+                    std::to_string(n) + " subdomains for " + std::to_string(comm.size()) +
+                        " processes: run mpirun -np " + std::to_string(n) + " sphFoam -parallel");
         }
         if (noFunctionObjects) config.control.functions.clear();
         if (postProcess) config.control.startFrom = sph::StartFrom::startTime; // no restart
@@ -271,13 +269,19 @@ int main(int argc, char** argv) {
         return 5;
     } catch (const std::bad_alloc&) {
         // On one process only, perhaps: it says so itself, and ends the others.
-        std::cerr << "\n--> FOAM FATAL ERROR" << (comm.parallel() ? " on process " + std::to_string(comm.rank()) : std::string())
+        std::cerr << "\n--> FOAM FATAL ERROR"
+                  << (comm.parallel() ? " on process " + std::to_string(comm.rank())
+                                      : std::string())
                   << ":\nout of memory: the case needs more memory than "
                      "this machine has (sphFoam -dry-run prints its estimate)\n";
         if (comm.parallel()) sph::MpiSession::abort(3);
         return 3;
     } catch (const std::exception& e) {
-        std::cerr << "\n--> FOAM FATAL ERROR" << (comm.parallel() ? " on process " + std::to_string(comm.rank()) : std::string()) << ":\n" << e.what() << "\n";
+        std::cerr << "\n--> FOAM FATAL ERROR"
+                  << (comm.parallel() ? " on process " + std::to_string(comm.rank())
+                                      : std::string())
+                  << ":\n"
+                  << e.what() << "\n";
         if (comm.parallel()) sph::MpiSession::abort(3);
         return 3;
     }

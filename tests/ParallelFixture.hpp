@@ -20,9 +20,9 @@ inline int runParallel(int n, const std::filesystem::path& caseDir,
                        const std::filesystem::path& log, const std::string& options = "",
                        const std::string& solver = SPH_SOLVER) {
     const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
-                            std::string(SPH_MPIEXEC) + " --oversubscribe -np " +
-                            std::to_string(n) + " " + solver + " -parallel -case " +
-                            caseDir.string() + options + " > " + log.string() + " 2>&1";
+                            std::string(SPH_MPIEXEC) + " --oversubscribe -np " + std::to_string(n) +
+                            " " + solver + " -parallel -case " + caseDir.string() + options +
+                            " > " + log.string() + " 2>&1";
     return std::system(cmd.c_str());
 }
 
@@ -73,8 +73,8 @@ inline ::testing::AssertionResult bitwiseEqualFields(const std::filesystem::path
         if (std::memcmp(&x.values[k], &y.values[k], sizeof(double)) != 0)
             return ::testing::AssertionFailure()
                    << set << ": particle " << x.id[k / 9] << ", field " << k % 9 << ": "
-                   << x.values[k] << " in " << a << ", " << y.values[k] << " in " << b
-                   << " (diff " << x.values[k] - y.values[k] << ")";
+                   << x.values[k] << " in " << a << ", " << y.values[k] << " in " << b << " (diff "
+                   << x.values[k] - y.values[k] << ")";
     return ::testing::AssertionSuccess();
 }
 

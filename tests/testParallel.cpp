@@ -116,7 +116,8 @@ TEST(Parallel, RestartsOnAnotherNumberOfProcesses) {
     fs::remove_all(again);
     fs::copy(parallel, again, fs::copy_options::recursive);
     for (const fs::path& dir : {parallel, again}) {
-        test::replaceInFile(dir / "system/controlDict.yaml", "\nendTime: [^ \n]+", "\nendTime: 0.1");
+        test::replaceInFile(dir / "system/controlDict.yaml", "\nendTime: [^ \n]+",
+                            "\nendTime: 0.1");
         test::replaceInFile(dir / "system/controlDict.yaml", "\nstartFrom: [^ \n]+",
                             "\nstartFrom: latestTime");
     }
@@ -145,7 +146,8 @@ TEST(Parallel, BadDecompositionsAreClearErrorsThatWriteNothing) {
             std::ofstream(dir / "system/decomposeParDict.yaml") << dict;
         EXPECT_EQ(WEXITSTATUS(runParallel(processes, dir, dir / "log")), 1);
         const std::string log = readText(dir / "log");
-        for (const std::string& s : says) EXPECT_NE(log.find(s), std::string::npos) << s << "\n" << log;
+        for (const std::string& s : says)
+            EXPECT_NE(log.find(s), std::string::npos) << s << "\n" << log;
         // Said once, by the master, not by every process.
         const auto first = log.find("FOAM FATAL");
         EXPECT_EQ(log.find("FOAM FATAL", first + 1), std::string::npos) << log;
@@ -181,8 +183,7 @@ TEST(Parallel, FunctionObjectsGiveTheSerialAnswerAndAProbeOnACutIsSampledOnce) {
     for (const fs::path& dir : {serial, two})
         std::ofstream(dir / "system/controlDict.yaml", std::ios::app)
             << "  onTheCut:\n    type: probes\n    writeControl: timeStep\n    writeInterval: 5\n"
-            << "    fields: [p, U]\n    probeLocations: [[" << x << ", 0.02], [" << x
-            << ", 0.1]]\n"
+            << "    fields: [p, U]\n    probeLocations: [[" << x << ", 0.02], [" << x << ", 0.1]]\n"
             << "  acrossTheCut:\n    type: sets\n    writeControl: writeTime\n"
             << "    fields: [p, U]\n    sets:\n      floor:\n        type: lineUniform\n"
             << "        start: [0, 0.01]\n        end: [0.584, 0.01]\n        nPoints: 41\n"
@@ -244,8 +245,8 @@ TEST_P(ParallelSchemes, OnThreeProcessesAreBitwiseTheSerialRun) {
     for (const fs::path& dir : {serial, three}) {
         std::ofstream(dir / "system/sphSchemes.yaml") << GetParam();
         if (!seed) continue; // as test::copyCaseWithSeedSetup: 3 dp, water starting at rest density
-        test::replaceInFile(dir / "constant/particleProperties.yaml",
-                            "supportRadiusRatio: [0-9.]+", "supportRadiusRatio: 3");
+        test::replaceInFile(dir / "constant/particleProperties.yaml", "supportRadiusRatio: [0-9.]+",
+                            "supportRadiusRatio: 3");
         test::replaceInFile(dir / "0/particles.yaml", "\n *initialPressure: hydrostatic[^\n]*", "");
     }
     writeDecomposeParDict(three, 3, "hierarchical", "[3, 1, 1]");

@@ -10,8 +10,8 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
-#include <regex>
 #include <gtest/gtest.h>
+#include <regex>
 #include <sys/wait.h>
 #include <thread>
 
@@ -83,10 +83,11 @@ TEST(ParallelFaults, AFullDiskStopsEveryProcessAndKeepsEveryCompleteTime) {
     // 0.01's (100 kB) not.
     const fs::path dir = damBreakOnTwo("fulldisk", "0.03", "0.01");
     // mpirun gives its processes the default signal handlers: each ignores SIGXFSZ itself.
-    const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " SPH_MPIEXEC
-                            " --oversubscribe -np 2 bash -c 'ulimit -f 100; trap \"\" XFSZ; exec "
-                            SPH_SOLVER " -parallel -case " +
-                            dir.string() + "' > " + (dir / "log").string() + " 2>&1";
+    const std::string cmd =
+        "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " SPH_MPIEXEC
+        " --oversubscribe -np 2 bash -c 'ulimit -f 100; trap \"\" XFSZ; exec " SPH_SOLVER
+        " -parallel -case " +
+        dir.string() + "' > " + (dir / "log").string() + " 2>&1";
     const int status = std::system(cmd.c_str());
     const std::string log = readText(dir / "log");
     EXPECT_EQ(WEXITSTATUS(status), 4) << log;
@@ -106,9 +107,9 @@ TEST(ParallelFaults, AFullDiskStopsEveryProcessAndKeepsEveryCompleteTime) {
 TEST(ParallelFaults, SigtermWritesAndStopsEveryProcessAtOneStep) {
     const fs::path dir = damBreakOnTwo("sigterm", "1", "0.05");
     const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 exec " +
-                            std::string(SPH_MPIEXEC) + " --oversubscribe -np 2 " SPH_SOLVER
-                            " -parallel -case " + dir.string() + " > " +
-                            (dir / "log").string() + " 2>&1";
+                            std::string(SPH_MPIEXEC) +
+                            " --oversubscribe -np 2 " SPH_SOLVER " -parallel -case " +
+                            dir.string() + " > " + (dir / "log").string() + " 2>&1";
     const pid_t pid = fork();
     ASSERT_GE(pid, 0);
     if (pid == 0) {

@@ -11,7 +11,9 @@ namespace sph {
 
 namespace fs = std::filesystem;
 
-std::string processorDirectory(int rank) { return "processor" + std::to_string(rank); }
+std::string processorDirectory(int rank) {
+    return "processor" + std::to_string(rank);
+}
 
 void writePvtp(const fs::path& file, const std::vector<std::string>& pieces) {
     // The arrays of writeVtp, by name and type: ParaView checks each piece against them.
@@ -80,8 +82,7 @@ VtpParticles readTimeDirectorySet(const fs::path& dir, const std::string& set, d
         }
         if (p.deltaT > 0.0) all.deltaT = p.deltaT;
     }
-    if (all.points.empty())
-        throw InputError(parallel.string(), 0, "", "its pieces hold no points");
+    if (all.points.empty()) throw InputError(parallel.string(), 0, "", "its pieces hold no points");
     return all;
 }
 

@@ -74,7 +74,8 @@ void SeriesFile::rewrite() const {
         for (std::size_t k = 0; k < setNames_.size(); ++k) {
             const std::string set = xmlEscaped(setNames_[k]);
             out += "    <DataSet timestep=\"" + std::string(t) + "\" part=\"" + std::to_string(k) +
-                   "\" name=\"" + set + "\" file=\"" + xmlEscaped(name) + "/" + set + extension + "\"/>\n";
+                   "\" name=\"" + set + "\" file=\"" + xmlEscaped(name) + "/" + set + extension +
+                   "\"/>\n";
         }
     }
     out += "  </Collection>\n</VTKFile>\n";

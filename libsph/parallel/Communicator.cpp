@@ -36,7 +36,9 @@ MpiSession::MpiSession(int& argc, char**& argv, bool start) {
 MpiSession::~MpiSession() {
     if (mpiRunning()) MPI_Finalize();
 }
-bool MpiSession::available() { return true; }
+bool MpiSession::available() {
+    return true;
+}
 void MpiSession::abort(int code) {
     if (mpiRunning()) MPI_Abort(MPI_COMM_WORLD, code);
 }
@@ -51,16 +53,21 @@ Communicator Communicator::world() {
 }
 
 void Communicator::sum(std::span<std::int64_t> v) const {
-    if (world_) MPI_Allreduce(MPI_IN_PLACE, v.data(), count(v.size()), MPI_INT64_T, MPI_SUM, MPI_COMM_WORLD);
+    if (world_)
+        MPI_Allreduce(MPI_IN_PLACE, v.data(), count(v.size()), MPI_INT64_T, MPI_SUM,
+                      MPI_COMM_WORLD);
 }
 void Communicator::sum(std::span<double> v) const {
-    if (world_) MPI_Allreduce(MPI_IN_PLACE, v.data(), count(v.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    if (world_)
+        MPI_Allreduce(MPI_IN_PLACE, v.data(), count(v.size()), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
 }
 void Communicator::max(std::span<double> v) const {
-    if (world_) MPI_Allreduce(MPI_IN_PLACE, v.data(), count(v.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    if (world_)
+        MPI_Allreduce(MPI_IN_PLACE, v.data(), count(v.size()), MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
 }
 void Communicator::min(std::span<double> v) const {
-    if (world_) MPI_Allreduce(MPI_IN_PLACE, v.data(), count(v.size()), MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+    if (world_)
+        MPI_Allreduce(MPI_IN_PLACE, v.data(), count(v.size()), MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
 }
 
 void Communicator::barrier() const {
@@ -81,8 +88,7 @@ void Communicator::exchange(const std::vector<int>& peers,
         for (std::size_t k = 0; k < n; ++k) {
             sizesOut[k] = send[k].size();
             MPI_Irecv(&sizesIn[k], 1, MPI_UINT64_T, peers[k], 1, MPI_COMM_WORLD, &requests[k]);
-            MPI_Isend(&sizesOut[k], 1, MPI_UINT64_T, peers[k], 1, MPI_COMM_WORLD,
-                      &requests[n + k]);
+            MPI_Isend(&sizesOut[k], 1, MPI_UINT64_T, peers[k], 1, MPI_COMM_WORLD, &requests[n + k]);
         }
         MPI_Waitall(static_cast<int>(2 * n), requests.data(), MPI_STATUSES_IGNORE);
         for (std::size_t k = 0; k < n; ++k) received[k].resize(sizesIn[k]);
@@ -133,9 +139,13 @@ std::optional<std::string> Communicator::firstError(const std::optional<std::str
 
 MpiSession::MpiSession(int&, char**&, bool) {}
 MpiSession::~MpiSession() = default;
-bool MpiSession::available() { return false; }
+bool MpiSession::available() {
+    return false;
+}
 void MpiSession::abort(int) {}
-Communicator Communicator::world() { return {}; }
+Communicator Communicator::world() {
+    return {};
+}
 void Communicator::sum(std::span<std::int64_t>) const {}
 void Communicator::sum(std::span<double>) const {}
 void Communicator::max(std::span<double>) const {}

@@ -33,7 +33,9 @@ Halo::Halo(const Communicator& comm, const Decomposition& decomposition, double 
     }
 }
 
-bool Halo::owns(const Vec3& x) const { return !comm_.parallel() || inside(mine_, x); }
+bool Halo::owns(const Vec3& x) const {
+    return !comm_.parallel() || inside(mine_, x);
+}
 
 void Halo::exchange(const std::vector<int>& peers, bool sizesKnown) {
     for (const auto& o : out_) traffic_.bytesSent += 8.0 * static_cast<double>(o.size());
@@ -128,8 +130,8 @@ void Halo::build(std::vector<ParticleSet>& sets) {
 }
 
 template <class FieldOf>
-void Halo::refreshWith(const std::vector<ParticleSet>& sets, ParticleKind kind,
-                       std::size_t nFields, FieldOf&& field) {
+void Halo::refreshWith(const std::vector<ParticleSet>& sets, ParticleKind kind, std::size_t nFields,
+                       FieldOf&& field) {
     if (!comm_.parallel()) return;
     out_.assign(peers_.size(), {});
     for (std::size_t k = 0; k < peers_.size(); ++k)
@@ -170,9 +172,10 @@ void Halo::refreshWith(const std::vector<ParticleSet>& sets, ParticleKind kind,
 
 void Halo::refresh(std::vector<ParticleSet>& sets, ParticleKind kind,
                    std::initializer_list<Field> fields) {
-    refreshWith(sets, kind, fields.size(), [&](std::size_t s, std::size_t f) -> std::vector<double>& {
-        return sets[s].*(fields.begin()[f]);
-    });
+    refreshWith(sets, kind, fields.size(),
+                [&](std::size_t s, std::size_t f) -> std::vector<double>& {
+                    return sets[s].*(fields.begin()[f]);
+                });
 }
 
 void Halo::refresh(const std::vector<ParticleSet>& sets, ParticleKind kind,

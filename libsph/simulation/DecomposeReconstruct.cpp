@@ -46,7 +46,6 @@ std::vector<std::pair<double, std::string>> numberedDirectories(const fs::path& 
     return times;
 }
 
-
 bool isThere(const fs::path& p) {
     std::error_code ec;
     return fs::exists(p, ec);
@@ -167,8 +166,6 @@ void requireCaseDirectory(const fs::path& caseDir) {
                          "not a case directory: there is no system/controlDict.yaml (run in a "
                          "case, or name one with -case; tutorials/ holds some)");
 }
-
-
 
 std::size_t reconstructPar(const fs::path& caseDir, const TimeSelection& selection,
                            std::ostream& log) {

@@ -34,8 +34,9 @@ private:
 } // namespace
 
 Simulation::Simulation(const CaseConfig& config, const Communicator& comm)
-    : config_(config), comm_(comm), dim_(config.particles.dimension), h_(config.particles.supportRadius),
-      kernel_(makeKernel(config.schemes.kernel, dim_, h_)), eos_(config.physics.eos),
+    : config_(config), comm_(comm), dim_(config.particles.dimension),
+      h_(config.particles.supportRadius), kernel_(makeKernel(config.schemes.kernel, dim_, h_)),
+      eos_(config.physics.eos),
       viscosity_(config.schemes.viscosity, dim_, config.physics.nu, eos_.soundSpeed(), h_),
       integrator_(makeIntegrator(config.schemes.integrator)),
       previousDeltaT_(config.control.deltaT) {
@@ -111,7 +112,8 @@ void Simulation::dropGhosts() {
 double Simulation::imbalance() const {
     std::int64_t work = 0;
     for (const ParticleSet& s : sets_)
-        work += static_cast<std::int64_t>(s.owned()) * (s.isWall() ? wallWorkUnits : fluidWorkUnits);
+        work +=
+            static_cast<std::int64_t>(s.owned()) * (s.isWall() ? wallWorkUnits : fluidWorkUnits);
     const double total = comm_.sum(static_cast<double>(work));
     const double largest = comm_.max(static_cast<double>(work));
     return total > 0.0 ? largest * comm_.size() / total : 1.0;
@@ -396,7 +398,8 @@ void Simulation::shiftingVelocities() {
 
 void Simulation::densityRates() {
     if (config_.schemes.density.model != DensityModel::continuity) return;
-    halo_.refresh(sets_, ParticleKind::fluid, {&ParticleSet::vx, &ParticleSet::vy, &ParticleSet::vz});
+    halo_.refresh(sets_, ParticleKind::fluid,
+                  {&ParticleSet::vx, &ParticleSet::vy, &ParticleSet::vz});
     const PhaseTimer timer(times_.density);
     for (std::size_t q = 0; q < sets_.size(); ++q)
         if (!sets_[q].isWall() && !sets_[q].empty())
@@ -537,8 +540,8 @@ std::size_t Simulation::removeEscaped(StepReport& report) {
         removed = static_cast<std::size_t>(comm_.sum(static_cast<std::int64_t>(removed)));
         if (removed > 0) { // the log names one: the last of the highest rank that removed any
             const Vec3& x = report.lastRemovedPosition;
-            const std::vector<double> all = comm_.allGather(
-                {static_cast<double>(report.lastRemovedId), x.x(), x.y(), x.z()});
+            const std::vector<double> all =
+                comm_.allGather({static_cast<double>(report.lastRemovedId), x.x(), x.y(), x.z()});
             for (std::size_t r = 0; r < all.size(); r += 4)
                 if (all[r] >= 0.0) {
                     report.lastRemovedId = static_cast<std::int64_t>(all[r]);

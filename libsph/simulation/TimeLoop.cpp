@@ -246,9 +246,9 @@ std::size_t TimeLoop::postProcess(const TimeSelection& selection) {
     // postProcessing/<name>/<first selected time>/ as during a run from that time.
     functions_.clear();
     for (const FunctionObjectConfig& c : control_.functions)
-        functions_.push_back(makeFunctionObject(
-            c, caseDir_ / "postProcessing" / c.name / times.front().second, log_,
-            sim_.communicator()));
+        functions_.push_back(
+            makeFunctionObject(c, caseDir_ / "postProcessing" / c.name / times.front().second, log_,
+                               sim_.communicator()));
     for (const auto& [nameTime, name] : times) {
         const double time = restoreTimeDirectory(name, nameTime);
         log_ << "Time = " << name << "\n";
@@ -338,9 +338,8 @@ void TimeLoop::purgeOldWrites(const std::string& written) {
 void TimeLoop::createFunctionObjects() {
     const std::string start = timeName(startTime_, control_.timePrecision);
     for (const FunctionObjectConfig& c : control_.functions)
-        functions_.push_back(
-            makeFunctionObject(c, caseDir_ / "postProcessing" / c.name / start, log_,
-                               sim_.communicator()));
+        functions_.push_back(makeFunctionObject(c, caseDir_ / "postProcessing" / c.name / start,
+                                                log_, sim_.communicator()));
 }
 
 void TimeLoop::executeFunctionObjects(std::size_t step, double time, bool fieldsWritten) {
@@ -418,8 +417,8 @@ RunSummary TimeLoop::run() {
 
         if (report.imbalanceBefore > 0.0)
             log_ << "--> load balancing at time " << time << ": work imbalance "
-                 << report.imbalanceBefore << " above 1 + maxImbalance, repartitioned: "
-                 << report.imbalanceAfter << "\n";
+                 << report.imbalanceBefore
+                 << " above 1 + maxImbalance, repartitioned: " << report.imbalanceAfter << "\n";
 
         // Stop requests: a signal or stopAt (re-read when controlDict.yaml changes). In
         // parallel, the master reads controlDict.yaml and every process hears of any signal:
@@ -463,8 +462,7 @@ RunSummary TimeLoop::run() {
                  << "Fluid particles: " << now.nParticles << "\n";
             if (comm.parallel())
                 log_ << "Work imbalance (largest/mean): " << sim_.imbalance() << "\n";
-            log_
-                 << "Writing time directory " << timeName(time, control_.timePrecision) << "\n"
+            log_ << "Writing time directory " << timeName(time, control_.timePrecision) << "\n"
                  << "ExecutionTime = " << std::fixed << std::setprecision(2) << executionTime()
                  << " s  ClockTime = " << std::setprecision(0) << clockTime() - clock0 << " s\n\n"
                  << std::defaultfloat << std::setprecision(6);
