@@ -26,6 +26,19 @@ inline int runParallel(int n, const std::filesystem::path& caseDir,
     return std::system(cmd.c_str());
 }
 
+/// A copy of a tutorial (copyCaseForThisTest) that runs to `endTime`, writing every
+/// `writeInterval`.
+inline std::filesystem::path shortCopy(const std::string& tutorial, const std::string& tag,
+                                       const std::string& endTime,
+                                       const std::string& writeInterval) {
+    const std::filesystem::path dir =
+        copyCaseForThisTest(std::filesystem::path(SPH_SOURCE_DIR) / "tutorials" / tutorial, tag);
+    replaceInFile(dir / "system/controlDict.yaml", "\nendTime: [^ \n]+", "\nendTime: " + endTime);
+    replaceInFile(dir / "system/controlDict.yaml", "\nwriteInterval: [^ \n]+",
+                  "\nwriteInterval: " + writeInterval);
+    return dir;
+}
+
 /// system/decomposeParDict.yaml for `n` subdomains cut as `cuts` ([nx, ny, nz]) by `method`,
 /// with `extra` lines (load balancing).
 inline void writeDecomposeParDict(const std::filesystem::path& caseDir, int n,

@@ -23,16 +23,10 @@ using test::runParallel;
 using test::runSolver;
 using test::writeDecomposeParDict;
 
-/// A copy of a tutorial that runs to `endTime`, writing every `writeInterval`.
+/// test::shortCopy with times as numbers.
 fs::path shortCopy(const std::string& tutorial, const std::string& tag, double endTime,
                    double writeInterval) {
-    const fs::path dir =
-        test::copyCaseForThisTest(fs::path(SPH_SOURCE_DIR) / "tutorials" / tutorial, tag);
-    test::replaceInFile(dir / "system/controlDict.yaml", "\nendTime: [^ \n]+",
-                        "\nendTime: " + std::to_string(endTime));
-    test::replaceInFile(dir / "system/controlDict.yaml", "\nwriteInterval: [^ \n]+",
-                        "\nwriteInterval: " + std::to_string(writeInterval));
-    return dir;
+    return test::shortCopy(tutorial, tag, std::to_string(endTime), std::to_string(writeInterval));
 }
 
 std::size_t count(const fs::path& timeDir, const std::string& set) {

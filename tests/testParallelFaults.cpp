@@ -25,12 +25,7 @@ using test::writeDecomposeParDict;
 
 fs::path damBreakOnTwo(const std::string& tag, const std::string& endTime,
                        const std::string& writeInterval) {
-    const fs::path dir =
-        test::copyCaseForThisTest(fs::path(SPH_SOURCE_DIR) / "tutorials" / "damBreak", tag);
-    test::replaceInFile(dir / "system/controlDict.yaml", "\nendTime: [^ \n]+",
-                        "\nendTime: " + endTime);
-    test::replaceInFile(dir / "system/controlDict.yaml", "\nwriteInterval: [^ \n]+",
-                        "\nwriteInterval: " + writeInterval);
+    const fs::path dir = test::shortCopy("damBreak", tag, endTime, writeInterval);
     writeDecomposeParDict(dir, 2, "simple", "[2, 1, 1]");
     return dir;
 }

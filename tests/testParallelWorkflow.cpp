@@ -26,12 +26,7 @@ const std::vector<std::string> timeNames = {"0", "0.025", "0.05"};
 
 /// A copy of the dam break to 0.05 s, writing every 0.025 s: time directories 0, 0.025, 0.05.
 fs::path shortDamBreak(const std::string& tag) {
-    const fs::path dir =
-        test::copyCaseForThisTest(fs::path(SPH_SOURCE_DIR) / "tutorials" / "damBreak", tag);
-    test::replaceInFile(dir / "system/controlDict.yaml", "\nendTime: [^ \n]+", "\nendTime: 0.05");
-    test::replaceInFile(dir / "system/controlDict.yaml", "\nwriteInterval: [^ \n]+",
-                        "\nwriteInterval: 0.025");
-    return dir;
+    return test::shortCopy("damBreak", tag, "0.05", "0.025");
 }
 
 void setStartFromLatestTime(const fs::path& dir) {

@@ -55,18 +55,16 @@ std::vector<fs::path> pvtpPieces(const fs::path& file) {
     return pieces;
 }
 
-VtpParticles readTimeDirectorySet(const fs::path& dir, const std::string& set, double maxPoints) {
-    const fs::path serial = dir / (set + ".vtp");
-    std::error_code ec;
-    if (fs::exists(serial, ec) || !fs::exists(dir / (set + ".pvtp"), ec))
-        return readVtp(serial, maxPoints);
-    const fs::path parallel = dir / (set + ".pvtp");
+VtpParticles readPvtp(const fs::path& file, double maxPoints) {
     VtpParticles all;
-    for (const fs::path& piece : pvtpPieces(parallel)) {
+    for (const fs::path& pieceFile : pvtpPieces(file)) {
+        const fs::path piece = pieceFile.lexically_normal();
         VtpParticles p = readVtp(piece, maxPoints - static_cast<double>(all.points.size()), true);
-        if (p.velocity.size() != p.points.size() || p.density.size() != p.points.size() ||
-            p.mass.size() != p.points.size() || p.id.size() != p.points.size())
-            throw InputError(piece.string(), 0, "", "the file lacks velocity, density, mass or id");
+        const std::size_t n = p.points.size();
+        if (p.velocity.size() != n || p.pressure.size() != n || p.density.size() != n ||
+            p.mass.size() != n || p.id.size() != n)
+            throw InputError(piece.string(), 0, "",
+                             "the piece lacks velocity, pressure, density, mass or id");
         const auto append = [](auto& to, const auto& from) {
             to.insert(to.end(), from.begin(), from.end());
         };
@@ -82,8 +80,17 @@ VtpParticles readTimeDirectorySet(const fs::path& dir, const std::string& set, d
         }
         if (p.deltaT > 0.0) all.deltaT = p.deltaT;
     }
-    if (all.points.empty()) throw InputError(parallel.string(), 0, "", "its pieces hold no points");
+    // As for a serial file of no points, which no reader takes (readVtp).
+    if (all.points.empty()) throw InputError(file.string(), 0, "", "its pieces hold no points");
     return all;
+}
+
+VtpParticles readTimeDirectorySet(const fs::path& dir, const std::string& set, double maxPoints) {
+    const fs::path serial = dir / (set + ".vtp");
+    std::error_code ec;
+    if (fs::exists(serial, ec) || !fs::exists(dir / (set + ".pvtp"), ec))
+        return readVtp(serial, maxPoints);
+    return readPvtp(dir / (set + ".pvtp"), maxPoints);
 }
 
 } // namespace sph

@@ -24,6 +24,12 @@ void writePvtp(const std::filesystem::path& file, const std::vector<std::string>
 /// file when it is not one sphFoam can read.
 std::vector<std::filesystem::path> pvtpPieces(const std::filesystem::path& file);
 
+/// Every piece of a .pvtp, in piece order, with the time and last step they carry; InputError
+/// naming the piece that cannot be read or lacks a field, or the .pvtp when its pieces hold no
+/// points at all. `maxPoints` bounds them together.
+VtpParticles readPvtp(const std::filesystem::path& file,
+                      double maxPoints = std::numeric_limits<double>::infinity());
+
 /// A set's particles at a written time: <dir>/<set>.vtp (a serial run's, or reconstructPar's),
 /// or else every piece of <dir>/<set>.pvtp (a parallel run's, of any number of processes), in
 /// piece order. InputError naming the file that cannot be read.

@@ -77,34 +77,11 @@ struct MergedSet {
 
 MergedSet mergePieces(const fs::path& pvtp, const std::string& name, ParticleKind kind) {
     MergedSet out(name, kind);
-    VtpParticles all;
-    for (const fs::path& piece : pvtpPieces(pvtp)) {
-        const fs::path shown = piece.lexically_normal();
-        VtpParticles p = readVtp(shown, std::numeric_limits<double>::infinity(), true);
-        if (p.velocity.size() != p.points.size() || p.pressure.size() != p.points.size() ||
-            p.density.size() != p.points.size() || p.mass.size() != p.points.size() ||
-            p.id.size() != p.points.size())
-            throw InputError(shown.string(), 0, "",
-                             "the piece lacks velocity, pressure, density, mass or id");
-        const auto append = [](auto& to, const auto& from) {
-            to.insert(to.end(), from.begin(), from.end());
-        };
-        append(all.points, p.points);
-        append(all.velocity, p.velocity);
-        append(all.pressure, p.pressure);
-        append(all.density, p.density);
-        append(all.mass, p.mass);
-        append(all.id, p.id);
-        if (p.hasTime) {
-            out.hasTime = true;
-            out.time = p.time;
-        }
-        if (p.deltaT > 0.0) out.deltaT = p.deltaT;
-        ++out.pieces;
-    }
-    // A serial run's file of no points is one no reader takes (readVtp): the same error here
-    // as for a restart from these pieces.
-    if (all.points.empty()) throw InputError(pvtp.string(), 0, "", "its pieces hold no points");
+    const VtpParticles all = readPvtp(pvtp);
+    out.pieces = pvtpPieces(pvtp).size();
+    out.hasTime = all.hasTime;
+    out.time = all.time;
+    out.deltaT = all.deltaT;
     // Id order, as a serial run's sets start; ids in two pieces mean pieces of two runs.
     std::vector<std::size_t> order(all.id.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
