@@ -123,18 +123,21 @@ void Simulation::exchangeParticles(bool sortOwned, StepReport* report) {
     const PhaseTimer timer(times_.halo);
     dropGhosts();
     const DecompositionConfig& d = *config_.decomposition;
+    double before = 0.0;
     if (report && d.maxImbalance > 0.0 && steps_ % d.redistributionInterval == 0) {
         // Dynamic load balancing: new cuts from the particles where they are now, found
         // together by every process; migrate() then sends each particle to its new owner.
-        const double before = imbalance();
-        if (before > 1.0 + d.maxImbalance) {
+        before = imbalance();
+        if (before > 1.0 + d.maxImbalance)
             halo_ = Halo(comm_, decomposeParticles(d, sets_, comm_), h_);
-            halo_.migrate(sets_);
-            report->imbalanceBefore = before;
-            report->imbalanceAfter = imbalance();
-        }
+        else
+            before = 0.0;
     }
     halo_.migrate(sets_);
+    if (before > 0.0) {
+        report->imbalanceBefore = before;
+        report->imbalanceAfter = imbalance();
+    }
     if (sortOwned)
         for (std::size_t s = 0; s < sets_.size(); ++s) {
             cells_[s].sortAndBuild(sets_[s], h_, dim_); // rebinned below, ghosts and all
