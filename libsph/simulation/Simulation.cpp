@@ -83,6 +83,7 @@ Simulation::Simulation(const CaseConfig& config, const Communicator& comm)
     interactions_.resize(sets_.size());
     divR_.resize(sets_.size());
     divROf_.resize(sets_.size());
+    countFluid();
     if (comm_.parallel()) {
         if (!config_.decomposition || config_.decomposition->numberOfSubdomains != comm_.size())
             throw std::invalid_argument(
@@ -103,6 +104,12 @@ void Simulation::distribute() {
         for (std::size_t i = 0; i < s.size(); ++i) escaped_[i] = !halo_.owns(s.position(i));
         s.removeFlagged(escaped_);
     }
+}
+
+void Simulation::countFluid() {
+    fluidBase_ = removed_;
+    for (const ParticleSet& s : sets_)
+        if (!s.isWall()) fluidBase_ += s.owned();
 }
 
 void Simulation::dropGhosts() {
@@ -324,6 +331,7 @@ void Simulation::restart(std::vector<ParticleSet> sets, double t, double previou
         sets_[s] = std::move(sets[s]);
     }
     previousDeltaT_ = previousDeltaT;
+    countFluid();
     if (comm_.parallel()) distribute(); // every process read the whole time
     start(t);
 }
@@ -510,11 +518,10 @@ FluidStatistics Simulation::computeStatistics() const {
         st.deficit = std::max(st.deficit, deficit);
         st.compression = std::max(st.compression, compression);
     }
-    if (comm_.parallel()) { // the maxima are exact in any order: the serial run's
+    if (comm_.parallel()) { // one reduction; the maxima are exact in any order: the serial run's
         std::array<double, 4> m = {st.vMax, st.aMax, st.deficit, st.compression};
         comm_.max(m);
-        st = {static_cast<std::size_t>(comm_.sum(static_cast<std::int64_t>(st.nParticles))), m[0],
-              m[1], m[3], m[2]};
+        st = {fluidBase_ - removed_, m[0], m[1], m[3], m[2]};
     }
     return st;
 }

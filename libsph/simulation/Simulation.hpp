@@ -150,6 +150,8 @@ private:
     /// Parallel runs: each process keeps the particles of its subdomain, of a decomposition of
     /// the sets as they are now, which every process holds whole (the start, a restart).
     void distribute();
+    /// The fluid particles now, counted while every process holds them all (before distribute).
+    void countFluid();
     /// Parallel runs: repartition when the imbalance is above decomposeParDict's maxImbalance
     /// (every redistributionInterval steps), send the particles that left each subdomain to
     /// their owners, and make the ghosts anew; `sortOwned` reorders the owned particles by cell
@@ -207,6 +209,9 @@ private:
     double previousDeltaT_;
     std::size_t steps_ = 0;
     std::size_t removed_ = 0;
+    // The fluid particles of every process: this, less removed_ (its change by the steps'
+    // removals, already summed over the processes), so the statistics need no reduction of it.
+    std::size_t fluidBase_ = 0;
     PhaseTimes times_;
     Vec3 domainMin_, domainMax_;
     std::vector<char> escaped_;
