@@ -14,8 +14,8 @@ Measured here: R (1 process, per thread, times the threads' efficiency), t_ghost
 per ghost per step) from the 2-process run. Counted in the code (parallel/Halo.cpp,
 simulation/Simulation.cpp): 7 message rounds a step (migration: sizes and particles; ghosts:
 sizes and particles; refreshes of density and pressure, of the wall state, of the kicked
-velocity) and 7 reductions (migration's check, the blow-up check, the removed particles, two for
-the statistics, one for a stop request, one for the function objects' flush). Assumed, for a
+velocity) and 6 reductions (migration's check, the blow-up check, the removed particles, the
+statistics, a stop request, the function objects' flush when they sample). Assumed, for a
 cluster: alpha (latency), beta (network bandwidth a process gets), the peers of an interior box
 (26 in 3D), and ghosts of a cubic subdomain, g(n) = (1 + 2 r / n^(1/3))^3 - 1 for a support of
 r spacings (all six faces shared: the worst case; slabs of a long tank share two).
@@ -48,7 +48,7 @@ def main():
                    help="bytes/s a process gets (HDR InfiniBand, 25 GB/s a node, 8 processes)")
     p.add_argument("--peers", type=int, default=26)
     p.add_argument("--rounds", type=int, default=7)
-    p.add_argument("--reductions", type=int, default=7)
+    p.add_argument("--reductions", type=int, default=6)
     a = p.parse_args()
     procs = [1, 64, 128, 256, 512, 1024]
     print("Weak scaling: n particles a process; efficiency T(1)/T(P)")
