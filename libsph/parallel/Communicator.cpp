@@ -102,14 +102,6 @@ void Communicator::exchange(const std::vector<int>& peers,
     MPI_Waitall(static_cast<int>(2 * n), requests.data(), MPI_STATUSES_IGNORE);
 }
 
-void Communicator::broadcast(std::vector<double>& values, int root) const {
-    if (!world_) return;
-    std::uint64_t n = values.size();
-    MPI_Bcast(&n, 1, MPI_UINT64_T, root, MPI_COMM_WORLD);
-    values.resize(n);
-    MPI_Bcast(values.data(), count(n), MPI_DOUBLE, root, MPI_COMM_WORLD);
-}
-
 std::vector<double> Communicator::allGather(const std::vector<double>& values) const {
     if (!world_) return values;
     std::vector<int> sizes(static_cast<std::size_t>(size_)), offsets(sizes.size() + 1, 0);
@@ -155,7 +147,6 @@ void Communicator::exchange(const std::vector<int>& peers, const std::vector<std
                             std::vector<std::vector<double>>& received, bool) const {
     received.resize(peers.size());
 }
-void Communicator::broadcast(std::vector<double>&, int) const {}
 std::vector<double> Communicator::allGather(const std::vector<double>& values) const {
     return values;
 }

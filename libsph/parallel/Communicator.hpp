@@ -58,8 +58,6 @@ public:
     /// of what comes (a halo refresh), which saves the round that sends the sizes.
     void exchange(const std::vector<int>& peers, const std::vector<std::vector<double>>& send,
                   std::vector<std::vector<double>>& received, bool sizesKnown = false) const;
-    /// Root's `values` on every process.
-    void broadcast(std::vector<double>& values, int root = 0) const;
     /// Every process's `values`, rank after rank, on every process.
     std::vector<double> allGather(const std::vector<double>& values) const;
 

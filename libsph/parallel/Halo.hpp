@@ -34,8 +34,6 @@ public:
     Halo(const Communicator& comm, const Decomposition& decomposition, double supportRadius);
 
     const Decomposition& decomposition() const { return decomposition_; }
-    /// The processes whose subdomains lie within the support radius of this one's.
-    const std::vector<int>& peers() const { return peers_; }
     /// Whether a point lies in this process's subdomain (always, in a serial run): each point
     /// of space lies in exactly one.
     bool owns(const Vec3& x) const;
@@ -59,7 +57,6 @@ public:
                  std::vector<std::vector<double>>& perSet);
 
     const HaloTraffic& traffic() const { return traffic_; }
-    void resetTraffic() { traffic_ = {}; }
 
 private:
     /// Send out_[k] to peers[k], receive in_[k] (of its size already, when `sizesKnown`);
@@ -75,8 +72,8 @@ private:
     Decomposition decomposition_;
     double radius_ = 0.0;
     Box mine_{};
-    std::vector<int> peers_, everyone_;
-    std::vector<Box> peerReach_; // each peer's box grown by the support radius
+    std::vector<int> peers_, everyone_; // the subdomains within the support radius; all others
+    std::vector<Box> peerReach_;        // each peer's box grown by the support radius
     std::vector<std::vector<std::vector<std::uint32_t>>> send_; // [set][peer]: owned indices
     std::vector<std::vector<std::size_t>> ghostsFrom_;          // [set][peer]: how many
     std::vector<std::vector<double>> out_, in_;                 // per peer, reused
