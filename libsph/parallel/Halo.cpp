@@ -37,6 +37,11 @@ bool Halo::owns(const Vec3& x) const {
     return !comm_.parallel() || inside(mine_, x);
 }
 
+void Halo::clearOut(std::size_t peers) {
+    out_.resize(peers);
+    for (auto& o : out_) o.clear(); // keeping their storage: a step allocates nothing
+}
+
 void Halo::exchange(const std::vector<int>& peers, bool sizesKnown) {
     for (const auto& o : out_) traffic_.bytesSent += 8.0 * static_cast<double>(o.size());
     comm_.exchange(peers, out_, in_, sizesKnown);
@@ -45,7 +50,9 @@ void Halo::exchange(const std::vector<int>& peers, bool sizesKnown) {
 void Halo::migrate(std::vector<ParticleSet>& sets) {
     if (!comm_.parallel()) return;
     // Where each leaving particle goes: a peer, unless one reduction says some go further.
-    std::vector<std::vector<std::pair<std::uint32_t, int>>> leaving(sets.size());
+    std::vector<std::vector<std::pair<std::uint32_t, int>>>& leaving = leaving_;
+    leaving.resize(sets.size());
+    for (auto& l : leaving) l.clear();
     bool far = false;
     for (std::size_t s = 0; s < sets.size(); ++s) {
         const ParticleSet& set = sets[s];
@@ -58,11 +65,13 @@ void Halo::migrate(std::vector<ParticleSet>& sets) {
         }
     }
     const std::vector<int>& to = comm_.max(far ? 1.0 : 0.0) > 0.0 ? everyone_ : peers_;
-    std::vector<char> flagged;
+    std::vector<char>& flagged = flagged_;
     // Pack set after set: per peer, the set's count and then its particles.
-    out_.assign(to.size(), {});
+    clearOut(to.size());
+    std::vector<std::vector<std::uint32_t>>& lists = lists_;
+    lists.resize(to.size());
     for (std::size_t s = 0; s < sets.size(); ++s) {
-        std::vector<std::vector<std::uint32_t>> lists(to.size());
+        for (auto& l : lists) l.clear();
         for (const auto& [i, rank] : leaving[s])
             lists[static_cast<std::size_t>(std::lower_bound(to.begin(), to.end(), rank) -
                                            to.begin())]
@@ -95,7 +104,7 @@ void Halo::build(std::vector<ParticleSet>& sets) {
     if (!comm_.parallel()) return;
     send_.resize(sets.size());
     ghostsFrom_.resize(sets.size());
-    out_.assign(peers_.size(), {});
+    clearOut(peers_.size());
     for (std::size_t s = 0; s < sets.size(); ++s) {
         const ParticleSet& set = sets[s];
         send_[s].resize(peers_.size());
@@ -133,7 +142,7 @@ template <class FieldOf>
 void Halo::refreshWith(const std::vector<ParticleSet>& sets, ParticleKind kind, std::size_t nFields,
                        FieldOf&& field) {
     if (!comm_.parallel()) return;
-    out_.assign(peers_.size(), {});
+    clearOut(peers_.size());
     for (std::size_t k = 0; k < peers_.size(); ++k)
         for (std::size_t s = 0; s < sets.size(); ++s) {
             if (sets[s].kind() != kind) continue;

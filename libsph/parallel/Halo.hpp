@@ -59,6 +59,8 @@ public:
     const HaloTraffic& traffic() const { return traffic_; }
 
 private:
+    /// out_ as `peers` empty buffers, their storage kept from the last exchange.
+    void clearOut(std::size_t peers);
     /// Send out_[k] to peers[k], receive in_[k] (of its size already, when `sizesKnown`);
     /// counts the bytes.
     void exchange(const std::vector<int>& peers, bool sizesKnown = false);
@@ -77,6 +79,11 @@ private:
     std::vector<std::vector<std::vector<std::uint32_t>>> send_; // [set][peer]: owned indices
     std::vector<std::vector<std::size_t>> ghostsFrom_;          // [set][peer]: how many
     std::vector<std::vector<double>> out_, in_;                 // per peer, reused
+    // migrate()'s scratch, reused: per set, the leaving particles and their owners; per
+    // destination, their indices; the flags of removeFlagged.
+    std::vector<std::vector<std::pair<std::uint32_t, int>>> leaving_;
+    std::vector<std::vector<std::uint32_t>> lists_;
+    std::vector<char> flagged_;
     HaloTraffic traffic_;
 };
 
