@@ -80,8 +80,9 @@ void BM_DensitySweep(benchmark::State& state) {
     Fixture f(static_cast<int>(state.range(0)));
     const Kernel kernel = makeKernel("cubicSpline", 3, h);
     const auto with = f.with();
+    PairScratch scratch(h);
     for (auto _ : state) {
-        sumDensity(f.water, with, kernel);
+        sumDensity(f.water, with, kernel, scratch);
         benchmark::DoNotOptimize(f.water.rho.data());
     }
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(f.water.size()));
@@ -95,10 +96,11 @@ void BM_ForceSweep(benchmark::State& state) {
     const EquationOfState eos(eosConfig);
     const ViscosityModel viscosity(ViscosityConfig{}, 3, 1e-6, eos.soundSpeed(), h);
     const auto with = f.with();
-    sumDensity(f.water, with, kernel);
+    PairScratch scratch(h);
+    sumDensity(f.water, with, kernel, scratch);
     applyEquationOfState(f.water, eos);
     for (auto _ : state) {
-        computeAcceleration(f.water, with, kernel, viscosity, Vec3(0, 0, -9.81));
+        computeAcceleration(f.water, with, kernel, viscosity, Vec3(0, 0, -9.81), scratch);
         benchmark::DoNotOptimize(f.water.ax.data());
     }
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(f.water.size()));

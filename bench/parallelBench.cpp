@@ -12,6 +12,7 @@
 // owned particles). Run on purpose; CI does not.
 
 #include "SphericDamBreak.hpp"
+#include "core/ThreadWaitPolicy.hpp"
 #include "parallel/Communicator.hpp"
 #include "simulation/Simulation.hpp"
 
@@ -26,6 +27,7 @@
 using namespace sph;
 
 int main(int argc, char** argv) {
+    useShortSpinWait(argv); // as sphFoam: libgomp reads its settings as the program loads
     const MpiSession mpi(argc, argv);
     const Communicator comm = Communicator::world();
     double dp = 0.025;

@@ -11,10 +11,12 @@
 // (the fastest of three), its size and bytes per particle. --continuity finds the density by
 // continuity with Fourtakas et al.'s diffusion (delta 0.1) instead of the seed's summation;
 // --kernel, --ratio (the support radius in spacings, 2 by default) and --viscosity (with the
-// water's nu) choose the rest of the schemes.
+// water's nu) choose the rest of the schemes; --recommended is the recommended 3D setup
+// (--continuity --kernel wendlandC2 --ratio 3 --viscosity morris).
 // Run on purpose; CI does not.
 
 #include "SphericDamBreak.hpp"
+#include "core/ThreadWaitPolicy.hpp"
 #include "io/VtkParticleIO.hpp"
 #include "simulation/Simulation.hpp"
 #include "time/TimeStep.hpp"
@@ -92,6 +94,7 @@ double peakMemoryBytes() {
 } // namespace
 
 int main(int argc, char** argv) {
+    useShortSpinWait(argv); // as sphFoam: libgomp reads its settings as the program loads
     std::vector<double> spacings;
     int steps = 50;
     bool writeFormats = false;
@@ -106,6 +109,11 @@ int main(int argc, char** argv) {
             writeFormats = true;
         } else if (a == "--continuity") {
             setup.continuity = true;
+        } else if (a == "--recommended") { // docs/validation.md's recommended 3D setup
+            setup.continuity = true;
+            setup.kernel = "wendlandC2";
+            setup.viscosity = "morris";
+            setup.ratio = 3.0;
         } else if (a == "--kernel" && i + 1 < argc) {
             setup.kernel = argv[++i];
         } else if (a == "--viscosity" && i + 1 < argc) {
@@ -114,7 +122,8 @@ int main(int argc, char** argv) {
             setup.ratio = std::atof(argv[++i]);
         } else {
             std::fprintf(stderr, "usage: sphBench [--spacing dp ...] [--steps N] [--write-formats] "
-                                 "[--continuity] [--kernel NAME] [--ratio R] [--viscosity NAME]\n");
+                                 "[--continuity] [--kernel NAME] [--ratio R] [--viscosity NAME] "
+                                 "[--recommended]\n");
             return 1;
         }
     }

@@ -2,6 +2,7 @@ add_library(sph
   case/CaseReader.cpp
   case/ParticleSetsReader.cpp
   core/Dictionary.cpp
+  core/ThreadWaitPolicy.cpp
   core/TimeName.cpp
   functionObjects/DamBreakFront.cpp
   functionObjects/Forces.cpp

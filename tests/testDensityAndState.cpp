@@ -49,10 +49,11 @@ TEST_P(LatticeDensity, InteriorParticleHasRestDensity) {
     NeighbourLists lists;
     lists.build(s, {&cells}, h);
     const Kernel kernel = makeKernel(name, dim, h);
+    PairScratch scratch(h);
     sumDensity(s,
                {Interaction{s, Neighbourhood(s, s, lists, 0), s.mass.data(), nullptr, nullptr,
                             nullptr, true}},
-               kernel);
+               kernel, scratch);
     const auto it = std::find(s.id.begin(), s.id.end(), centre);
     ASSERT_NE(it, s.id.end());
     EXPECT_NEAR(s.rho[it - s.id.begin()] / rho0, 1.0, tolerance);
@@ -142,12 +143,13 @@ struct Lattice {
     }
     double rate(const std::string& kernel, double h, const DensityConfig& d, const Vec3& g) {
         const Kernel k = makeKernel(kernel, 2, h);
+        PairScratch scratch(h);
         EquationOfStateConfig e;
         e.stiffness = EquationOfState::stiffnessFor("tait", 1000.0, 20.0, 7.0);
         continuityRate(s,
                        {Interaction{s, Neighbourhood(s, s, lists, 0), s.mass.data(), s.vx.data(),
                                     s.vy.data(), s.vz.data(), true}},
-                       k, d, EquationOfState(e), 0.5 * h, g);
+                       k, d, EquationOfState(e), 0.5 * h, g, scratch);
         return s.drho[centre];
     }
 };
@@ -186,9 +188,11 @@ TEST(DensityDiffusion, FourtakasLeavesTheHydrostaticDensityAlone) {
     const auto top = static_cast<std::size_t>(
         std::find(l.s.id.begin(), l.s.id.end(), (n - 1) * n + n / 2) - l.s.id.begin());
     l.rate("wendlandC2", h, fourtakas, Vec3(0, -g, 0));
-    // Round-off of density differences of 1e-3 kg/m^3 against 1000: 1e-9 of the rate scale.
-    EXPECT_NEAR(l.s.drho[l.centre], 0.0, 1e-9);
-    EXPECT_NEAR(l.s.drho[top], 0.0, 1e-9);
+    // Round-off: the pair arithmetic is single precision (physics/PairFields.hpp), with the
+    // densities as rho - rho0 (here up to 5 kg/m^3, kept to 3e-7): the rate is left at some
+    // 1e-7 of Molteni's 65 kg/m^3/s below, and 1e-4 is 1.5e-6 of it.
+    EXPECT_NEAR(l.s.drho[l.centre], 0.0, 1e-4);
+    EXPECT_NEAR(l.s.drho[top], 0.0, 1e-4);
     l.rate("wendlandC2", h, molteni, Vec3(0, -g, 0));
     // In the interior a linear field has no Laplacian (what is left comes from the volumes
     // m_j / rho_j varying with depth); at the cut edge Molteni's term moves density.

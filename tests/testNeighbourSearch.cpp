@@ -1,10 +1,14 @@
-// The cell-list neighbour search returns exactly the brute-force neighbour sets, on random
-// points, in 2D and 3D, between two different sets, with points far outside the initial box.
+// The cell-list neighbour search returns the brute-force neighbour sets, on random points, in
+// 2D and 3D, between two different sets, with points far outside the initial box. Distances
+// are compared in single precision (NeighbourList.cpp): a pair within 1e-6 of the radius
+// may fall either side of it (its kernel terms are some 1e-18 of a neighbour's), every other
+// pair as in double precision.
 
 #include "neighbors/CellList.hpp"
 #include "neighbors/NeighbourList.hpp"
 #include "simulation/Simulation.hpp"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <map>
 #include <random>
@@ -38,6 +42,17 @@ PairSet bruteForce(const ParticleSet& q, const ParticleSet& t, double h) {
             if ((q.position(i) - t.position(j)).squaredNorm() < h * h)
                 pairs.insert({q.id[i], t.id[j]});
     return pairs;
+}
+
+/// The lists match the brute force's pairs within h, except pairs within 1e-6 h of h, which
+/// may be in or out.
+void expectNeighbours(const PairSet& found, const ParticleSet& q, const ParticleSet& t, double h) {
+    const PairSet surely = bruteForce(q, t, h * (1.0 - 1e-6));
+    const PairSet maybe = bruteForce(q, t, h * (1.0 + 1e-6));
+    EXPECT_TRUE(std::includes(found.begin(), found.end(), surely.begin(), surely.end()))
+        << "a pair within the radius is missing";
+    EXPECT_TRUE(std::includes(maybe.begin(), maybe.end(), found.begin(), found.end()))
+        << "a pair beyond the radius is listed";
 }
 
 enum class GridKind {
@@ -82,9 +97,8 @@ TEST_P(NeighbourSearch, MatchesBruteForceWithinOneSet) {
     const int dim = GetParam();
     ParticleSet a = randomSet("a", 3000, dim, 7);
     const double h = dim == 3 ? 0.13 : 0.061;
-    const PairSet expected = bruteForce(a, a, h);
-    ASSERT_GT(expected.size(), 3 * a.size()) << "the test should have real neighbours";
-    EXPECT_EQ(cellList(a, a, h, dim), expected);
+    ASSERT_GT(bruteForce(a, a, h).size(), 3 * a.size()) << "the test should have real neighbours";
+    expectNeighbours(cellList(a, a, h, dim), a, a, h);
 }
 
 TEST_P(NeighbourSearch, MatchesBruteForceBetweenSets) {
@@ -92,8 +106,7 @@ TEST_P(NeighbourSearch, MatchesBruteForceBetweenSets) {
     ParticleSet a = randomSet("a", 2000, dim, 11);
     ParticleSet b = randomSet("b", 1500, dim, 13);
     const double h = 0.083;
-    const PairSet expected = bruteForce(a, b, h);
-    EXPECT_EQ(cellList(a, b, h, dim), expected);
+    expectNeighbours(cellList(a, b, h, dim), a, b, h);
 }
 
 TEST_P(NeighbourSearch, ExactWhenTheGridCoversOnlyTheBulk) {
@@ -103,10 +116,8 @@ TEST_P(NeighbourSearch, ExactWhenTheGridCoversOnlyTheBulk) {
     ParticleSet a = randomSet("a", 2000, dim, 29);
     ParticleSet b = randomSet("b", 1500, dim, 31);
     const double h = 0.083;
-    const PairSet expected = bruteForce(a, b, h);
-    EXPECT_EQ(cellList(a, b, h, dim, GridKind::bulk), expected);
-    const PairSet expectedSelf = bruteForce(a, a, h);
-    EXPECT_EQ(cellList(a, a, h, dim, GridKind::bulk), expectedSelf);
+    expectNeighbours(cellList(a, b, h, dim, GridKind::bulk), a, b, h);
+    expectNeighbours(cellList(a, a, h, dim, GridKind::bulk), a, a, h);
 }
 
 TEST_P(NeighbourSearch, SortingKeepsEveryParticleAndItsFields) {

@@ -42,8 +42,9 @@ struct Pair {
         if (!wall.empty())
             with.push_back({wall, Neighbourhood(fluid, wall, lists, 1), wall.gm.data(),
                             wall.gx.data(), wall.gy.data(), wall.gz.data(), wallViscous});
-        computeAcceleration(fluid, with, makeKernel("cubicSpline", 2, h), model(name),
-                            Vec3::Zero());
+        PairScratch scratch(h);
+        computeAcceleration(fluid, with, makeKernel("cubicSpline", 2, h), model(name), Vec3::Zero(),
+                            scratch);
     }
     Vec3 a(std::size_t i) const { return {fluid.ax[i], fluid.ay[i], fluid.az[i]}; }
 };
@@ -71,14 +72,16 @@ TEST(MorrisViscosity, PairActsAlongRelativeVelocityAndConservesMomentum) {
     const Vec3 expected = morrisPair(0.08, 1010.0, 990.0, xi - xj, vi - vj);
     std::cout << "morris pair: a_i = (" << p.a(0).x() << ", " << p.a(0).y()
               << ") m/s^2, written out (" << expected.x() << ", " << expected.y() << ")\n";
-    EXPECT_NEAR((p.a(0) - expected).norm(), 0.0, 1e-12 * expected.norm());
+    // The sweep's pair arithmetic is single precision (physics/PairFields.hpp): agreement
+    // and the identities below hold to float round-off, a few 1e-7 relative (eps = 1.2e-7).
+    EXPECT_NEAR((p.a(0) - expected).norm(), 0.0, 1e-6 * expected.norm());
     // along v_ij (F < 0: against it), not along x_ij
     const Vec3 vij = vi - vj;
-    EXPECT_NEAR(p.a(0).cross(vij).norm(), 0.0, 1e-12 * p.a(0).norm() * vij.norm());
+    EXPECT_NEAR(p.a(0).cross(vij).norm(), 0.0, 1e-6 * p.a(0).norm() * vij.norm());
     EXPECT_LT(p.a(0).dot(vij), 0.0);
     EXPECT_GT(p.a(0).cross(xi - xj).norm(), 0.5 * p.a(0).norm() * (xi - xj).norm());
     // m_i a_i = -m_j a_j: the pair term is symmetric in i and j
-    EXPECT_NEAR((0.12 * p.a(0) + 0.08 * p.a(1)).norm(), 0.0, 1e-14 * 0.12 * p.a(0).norm());
+    EXPECT_NEAR((0.12 * p.a(0) + 0.08 * p.a(1)).norm(), 0.0, 1e-6 * 0.12 * p.a(0).norm());
 }
 
 // The seed's K_ij = 2 (d + 2) nu / rho_j is not symmetric in i and j: the pair's momentum is
@@ -91,8 +94,9 @@ TEST(LaplacianViscosity, PairActsAlongSeparation) {
     p.accelerate("laplacian");
     const Vec3 xij = xi - xj;
     EXPECT_GT(p.a(0).norm(), 0.0);
-    EXPECT_NEAR(p.a(0).cross(xij).norm(), 0.0, 1e-12 * p.a(0).norm() * xij.norm());
-    EXPECT_NEAR((0.12 * p.a(0) + 0.08 * p.a(1)).norm(), 0.0, 1e-14 * 0.12 * p.a(0).norm());
+    // to float round-off: the pair arithmetic is single precision (physics/PairFields.hpp)
+    EXPECT_NEAR(p.a(0).cross(xij).norm(), 0.0, 1e-6 * p.a(0).norm() * xij.norm());
+    EXPECT_NEAR((0.12 * p.a(0) + 0.08 * p.a(1)).norm(), 0.0, 1e-6 * 0.12 * p.a(0).norm());
 }
 
 TEST(MorrisViscosity, NoSlipWallEntersWithItsGhostVelocitySlipWallNot) {
@@ -107,7 +111,8 @@ TEST(MorrisViscosity, NoSlipWallEntersWithItsGhostVelocitySlipWallNot) {
     p.accelerate("morris");
     const Vec3 expected =
         morrisPair(p.wall.gm[0], 1000.0, 1005.0, xi - xw, vi - Vec3(1.7, -0.2, 0.0));
-    EXPECT_NEAR((p.a(0) - expected).norm(), 0.0, 1e-12 * expected.norm());
+    // to float round-off: the pair arithmetic is single precision (physics/PairFields.hpp)
+    EXPECT_NEAR((p.a(0) - expected).norm(), 0.0, 1e-6 * expected.norm());
 
     p.accelerate("morris", false); // a slip wall: no viscous term, and no pressure here
     EXPECT_EQ(p.a(0).norm(), 0.0);
@@ -134,7 +139,9 @@ TEST(ViscosityModels, EffectiveViscosityOfAShearProfileOnALattice) {
         const double ratio = a.x() / (2.0 * nu);
         std::cout << name << ": nu_eff / nu = " << ratio << " on the lattice (h = 3 dp)\n";
         EXPECT_NEAR(ratio, expected, 0.002) << name;
-        EXPECT_NEAR(a.y(), 0.0, 1e-12) << name;
+        // float round-off of the pair sums (single precision, physics/PairFields.hpp) against
+        // a.x of about 2e-6: 1e-10 is 5e-5 of it
+        EXPECT_NEAR(a.y(), 0.0, 1e-10) << name;
     }
 }
 

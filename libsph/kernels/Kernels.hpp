@@ -25,19 +25,19 @@ public:
 
     // Written without branches (max and select), so that pair loops vectorise:
     // W = sigma (2 max(0, 1 - q)^3 - 8 max(0, 1/2 - q)^3) is the piecewise form above.
-    double W(double r) const {
-        const double q = r * invH_;
-        const double a = std::max(0.0, 1.0 - q), b = std::max(0.0, 0.5 - q);
-        return sigma_ * (2.0 * a * a * a - 8.0 * b * b * b);
+    template <class T = double> T W(T r) const {
+        const T q = r * T(invH_);
+        const T a = std::max(T(0), T(1) - q), b = std::max(T(0), T(0.5) - q);
+        return T(sigma_) * (T(2) * a * a * a - T(8) * b * b * b);
     }
     /// (1/r) dW/dr = sigma/h^2 * (1/q) dW/dq, the 1/q cancelled by hand on the inner piece so
     /// that r = 0 is safe: 6 (3q - 2) for q <= 1/2, -6 (1 - q)^2 / q up to q = 1, then 0.
-    double F(double r) const {
-        const double q = r * invH_;
-        const double a = std::max(0.0, 1.0 - q);
-        const double inner = 6.0 * (3.0 * q - 2.0);
-        const double outer = -6.0 * a * a / std::max(q, 0.25);
-        return c_ * (q <= 0.5 ? inner : outer);
+    template <class T = double> T F(T r) const {
+        const T q = r * T(invH_);
+        const T a = std::max(T(0), T(1) - q);
+        const T inner = T(6) * (T(3) * q - T(2));
+        const T outer = T(-6) * a * a / std::max(q, T(0.25));
+        return T(c_) * (q <= T(0.5) ? inner : outer);
     }
 
 private:
@@ -57,18 +57,18 @@ public:
     double supportRadius() const { return h_; }
 
     // Written without branches on r (u = max(0, 1 - q)), so that pair loops vectorise.
-    double W(double r) const {
-        const double q = r * invH_;
-        const double u = std::max(0.0, 1.0 - q);
-        const double u3 = u * u * u;
-        return sigma_ * u3 * (dim_ == 1 ? 1.0 + 3.0 * q : u * (1.0 + 4.0 * q));
+    template <class T = double> T W(T r) const {
+        const T q = r * T(invH_);
+        const T u = std::max(T(0), T(1) - q);
+        const T u3 = u * u * u;
+        return T(sigma_) * u3 * (dim_ == 1 ? T(1) + T(3) * q : u * (T(1) + T(4) * q));
     }
     /// (1/r) dW/dr: -20 (1 - q)^3 sigma/h^2 in 2D/3D, -12 (1 - q)^2 sigma/h^2 in 1D.
-    double F(double r) const {
-        const double q = r * invH_;
-        const double u = std::max(0.0, 1.0 - q);
-        const double c = sigma_ * invH_ * invH_;
-        return dim_ == 1 ? -12.0 * c * u * u : -20.0 * c * u * u * u;
+    template <class T = double> T F(T r) const {
+        const T q = r * T(invH_);
+        const T u = std::max(T(0), T(1) - q);
+        const T c = T(sigma_ * invH_ * invH_);
+        return dim_ == 1 ? T(-12) * c * u * u : T(-20) * c * u * u * u;
     }
 
 private:

@@ -69,6 +69,13 @@ public:
             for (std::int64_t cy = y0; cy <= y1; ++cy)
                 rows(index(x0, cy, cz), index(x1, cy, cz) + 1);
     }
+    /// The lower corner of cell c: its absolute index times the cell size, so the same point
+    /// whatever box the grid covers.
+    std::array<double, 3> cornerOf(const std::array<std::int64_t, 3>& c) const {
+        std::array<double, 3> corner{0.0, 0.0, 0.0};
+        for (int k = 0; k < dim_; ++k) corner[k] = static_cast<double>(first_[k] + c[k]) * size_;
+        return corner;
+    }
     /// The cells a search within `radius` must reach on each side.
     std::int64_t reachFor(double radius) const {
         return static_cast<std::int64_t>(std::ceil(radius * invSize_));

@@ -21,31 +21,55 @@ inline std::uint32_t* roomFor(std::vector<std::uint32_t>& out, std::uint32_t use
 }
 
 /// Append to `out` the index of each candidate k < n closer than sqrt(r2) to (xi, yi, zi), in
-/// order, and return how many. `out` has room for n. With AVX-512, eight candidates at a time
-/// (compare, then compress-store the kept indices); otherwise one at a time without a branch
-/// (each is written, and kept only when it is a neighbour). Both give the same list.
+/// order, and return how many. `out` has room for n. Positions are single precision, relative
+/// to the corner of the query particle's cell (Candidates::gather), so within a few radii of
+/// it: a distance squared keeps about 1e-6 of the radius squared, only a pair within 1e-6 of
+/// the radius can be decided otherwise than in double precision, and such a pair's kernel
+/// terms are some 1e-18 of a neighbour's (W and F vanish at the radius as (1 - q)^3 or faster).
+/// With AVX-512, sixteen candidates at a time (compare, then compress-store the kept indices);
+/// otherwise one at a time without a branch (each is written, and kept only when it is a
+/// neighbour).
+inline std::uint32_t keepWithin(float xi, float yi, float zi, float r2, const float* cx,
+                                const float* cy, const float* cz, const std::uint32_t* index,
+                                std::size_t n, std::uint32_t* out) {
+    std::uint32_t used = 0;
+#if defined(__AVX512F__)
+    // Every candidate through the same vector arithmetic, the last few under a mask: a scalar
+    // loop for them would round otherwise (the compiler fuses its multiply-adds), and a pair
+    // near the radius would then be kept or not depending on where in the buffer it falls,
+    // which a parallel run's ghosts change.
+    const __m512 x = _mm512_set1_ps(xi), y = _mm512_set1_ps(yi), z = _mm512_set1_ps(zi);
+    const __m512 limit = _mm512_set1_ps(r2);
+    for (std::size_t k = 0; k < n; k += 16) {
+        const __mmask16 valid =
+            n - k >= 16 ? __mmask16(0xffff) : static_cast<__mmask16>((1u << (n - k)) - 1u);
+        const __m512 dx = _mm512_sub_ps(x, _mm512_maskz_loadu_ps(valid, cx + k));
+        const __m512 dy = _mm512_sub_ps(y, _mm512_maskz_loadu_ps(valid, cy + k));
+        const __m512 dz = _mm512_sub_ps(z, _mm512_maskz_loadu_ps(valid, cz + k));
+        const __m512 d2 = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)),
+                                        _mm512_mul_ps(dz, dz));
+        const __mmask16 keep = _mm512_mask_cmp_ps_mask(valid, d2, limit, _CMP_LT_OQ);
+        _mm512_mask_compressstoreu_epi32(out + used, keep,
+                                         _mm512_maskz_loadu_epi32(valid, index + k));
+        used += static_cast<std::uint32_t>(__builtin_popcount(keep));
+    }
+#else
+    for (std::size_t k = 0; k < n; ++k) {
+        const float dx = xi - cx[k], dy = yi - cy[k], dz = zi - cz[k];
+        out[used] = index[k];
+        used += (dx * dx + dy * dy + dz * dz < r2) ? 1u : 0u;
+    }
+#endif
+    return used;
+}
+
+/// The same in double precision, from absolute positions: for the cells where single
+/// precision would not do (Candidates::precise).
 inline std::uint32_t keepWithin(double xi, double yi, double zi, double r2, const double* cx,
                                 const double* cy, const double* cz, const std::uint32_t* index,
                                 std::size_t n, std::uint32_t* out) {
     std::uint32_t used = 0;
-    std::size_t k = 0;
-#if defined(__AVX512F__) && defined(__AVX512VL__)
-    const __m512d x = _mm512_set1_pd(xi), y = _mm512_set1_pd(yi), z = _mm512_set1_pd(zi);
-    const __m512d limit = _mm512_set1_pd(r2);
-    for (; k + 8 <= n; k += 8) {
-        const __m512d dx = _mm512_sub_pd(x, _mm512_loadu_pd(cx + k));
-        const __m512d dy = _mm512_sub_pd(y, _mm512_loadu_pd(cy + k));
-        const __m512d dz = _mm512_sub_pd(z, _mm512_loadu_pd(cz + k));
-        // The same operations, in the same order, as the scalar loop below.
-        const __m512d d2 = _mm512_add_pd(
-            _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)), _mm512_mul_pd(dz, dz));
-        const __mmask8 keep = _mm512_cmp_pd_mask(d2, limit, _CMP_LT_OQ);
-        _mm256_mask_compressstoreu_epi32(
-            out + used, keep, _mm256_loadu_si256(reinterpret_cast<const __m256i*>(index + k)));
-        used += static_cast<std::uint32_t>(__builtin_popcount(keep));
-    }
-#endif
-    for (; k < n; ++k) {
+    for (std::size_t k = 0; k < n; ++k) {
         const double dx = xi - cx[k], dy = yi - cy[k], dz = zi - cz[k];
         out[used] = index[k];
         used += (dx * dx + dy * dy + dz * dz < r2) ? 1u : 0u;
@@ -65,6 +89,8 @@ void NeighbourLists::build(const ParticleSet& query, const std::vector<const Cel
         if (l.blocks.size() < nBlocks) l.blocks.resize(nBlocks);
     }
     const double r2 = radius * radius;
+    const float r2f = static_cast<float>(r2);
+    const double nearCorner = 4.0 * radius; // single precision keeps 1e-6 of r2 within it
     const CellGrid* grid = nullptr;
     for (const CellList* t : targets)
         if (t->size() > 0) grid = &t->grid();
@@ -94,12 +120,26 @@ void NeighbourLists::build(const ParticleSet& query, const std::vector<const Cel
                 lastCell = cell;
                 cand.gather(targets, *grid, c, reach);
             }
+            const double rx = xi - cand.corner[0], ry = yi - cand.corner[1],
+                         rz = zi - cand.corner[2];
+            // Single precision for a query within a few radii of its cell's corner (a candidate
+            // farther out than that is farther than the radius from it, in either precision);
+            // in double for a query clamped into an edge cell from far away, or in cells
+            // coarsened far beyond the radius.
+            const bool precise = std::max({std::abs(rx), std::abs(ry), std::abs(rz)}) <= nearCorner;
             for (std::size_t t = 0; t < nTargets; ++t) {
                 std::uint32_t used = i == iBegin ? 0u : lists_[t].end[i - 1];
                 const std::size_t kb = cand.targetBegin[t], ke = cand.targetBegin[t + 1];
                 std::uint32_t* o =
                     roomFor(lists_[t].blocks[b], used, static_cast<std::uint32_t>(ke - kb));
-                used += keepWithin(xi, yi, zi, r2, cand.x.data() + kb, cand.y.data() + kb,
+                if (precise)
+                    used += keepWithin(static_cast<float>(rx), static_cast<float>(ry),
+                                       static_cast<float>(rz), r2f, cand.fx.data() + kb,
+                                       cand.fy.data() + kb, cand.fz.data() + kb,
+                                       cand.index.data() + kb, ke - kb, o + used);
+                else
+                    used +=
+                        keepWithin(xi, yi, zi, r2, cand.x.data() + kb, cand.y.data() + kb,
                                    cand.z.data() + kb, cand.index.data() + kb, ke - kb, o + used);
                 lists_[t].end[i] = used;
             }
@@ -111,6 +151,7 @@ void NeighbourLists::Candidates::gather(const std::vector<const CellList*>& targ
                                         const CellGrid& grid, const std::array<std::int64_t, 3>& c,
                                         std::int64_t reach) {
     targetBegin.clear();
+    corner = grid.cornerOf(c);
     // Count first, size the buffers once (within their capacity after the first cells), then
     // copy row by row without a capacity check per candidate.
     std::size_t total = 0;
@@ -122,9 +163,8 @@ void NeighbourLists::Candidates::gather(const std::vector<const CellList*>& targ
             c, reach, [&](std::uint32_t c0, std::uint32_t c1) { total += start[c1] - start[c0]; });
     }
     targetBegin.push_back(total);
-    x.resize(total);
-    y.resize(total);
-    z.resize(total);
+    for (std::vector<double>* v : {&x, &y, &z}) v->resize(total);
+    for (std::vector<float>* v : {&fx, &fy, &fz}) v->resize(total);
     index.resize(total);
     std::size_t m = 0;
     for (const CellList* t : targets) {
@@ -136,6 +176,9 @@ void NeighbourLists::Candidates::gather(const std::vector<const CellList*>& targ
                 x[m] = p[k].x;
                 y[m] = p[k].y;
                 z[m] = p[k].z;
+                fx[m] = static_cast<float>(p[k].x - corner[0]);
+                fy[m] = static_cast<float>(p[k].y - corner[1]);
+                fz[m] = static_cast<float>(p[k].z - corner[2]);
                 index[m] = p[k].index;
             }
         });

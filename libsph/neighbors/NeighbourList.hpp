@@ -4,7 +4,8 @@
 // reused by every pair loop of that evaluation (density, walls, forces).
 //
 // The particles of one cell share their candidates (the particles of the cells around it, in
-// every target set: they share the grid), gathered once and scanned for each of them.
+// every target set: they share the grid), gathered once and scanned for each of them, in
+// single precision relative to the cell's corner.
 // The lists are kept in blocks of consecutive query particles, each block in storage of its
 // own that grows to fit and is reused from one search to the next, so the time loop does not
 // allocate once the lists have reached their size, and blocks are filled in parallel without
@@ -56,7 +57,9 @@ private:
     /// it has reached the largest cell's size). A cache line of its own: the threads' buffers
     /// are side by side, and their vectors' ends change with every candidate.
     struct alignas(64) Candidates {
+        std::array<double, 3> corner{}; // the cell's lower corner: fx, fy, fz relative to it
         std::vector<double> x, y, z;
+        std::vector<float> fx, fy, fz;
         std::vector<std::uint32_t> index;
         std::vector<std::size_t> targetBegin; // per target, then the end
         void gather(const std::vector<const CellList*>& targets, const CellGrid& grid,

@@ -18,7 +18,10 @@ Box grown(const Box& b, double by) {
 } // namespace
 
 Halo::Halo(const Communicator& comm, const Decomposition& decomposition, double supportRadius)
-    : comm_(comm), decomposition_(decomposition), radius_(supportRadius),
+    // A little beyond the support radius: the neighbour lists compare distances in single
+    // precision (NeighbourList.cpp), so a particle up to 1e-6 of the radius beyond it may be
+    // listed, and it must then be here as it is in a serial run.
+    : comm_(comm), decomposition_(decomposition), radius_(supportRadius * (1.0 + 1e-5)),
       mine_(decomposition.box(comm.rank())) {
     // Peers: the subdomains within the support radius of this one (a symmetric relation).
     const Box reach = grown(mine_, radius_);

@@ -2,11 +2,17 @@
 // The per-particle sweeps of one WCSPH evaluation on a fluid set: density summation, the
 // equation of state, and the momentum equation (pressure, viscosity, gravity). Each sweep is
 // a gather: particle i sums over its own neighbours in a fixed order, in parallel over i.
+//
+// The pair arithmetic is in single precision (PairFields.hpp): each sweep first copies what it
+// gathers of every target set into float arrays, positions relative to an origin near the
+// particles and densities as rho - rho0, so that the O(N x neighbours) gathers move half the
+// bytes with twice the vector lanes; per particle, the sums come back to double.
 
 #include "kernels/Kernels.hpp"
 #include "physics/DensityModel.hpp"
 #include "physics/EquationOfState.hpp"
 #include "physics/Interaction.hpp"
+#include "physics/PairFields.hpp"
 #include "physics/Viscosity.hpp"
 
 #include <vector>
@@ -14,14 +20,15 @@
 namespace sph {
 
 /// rho_i = sum over every target set of sum_j m_j W_ij (eq. 2.3).
-void sumDensity(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel);
+void sumDensity(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel,
+                PairScratch& scratch);
 
 /// drho_i = d rho_i/dt by continuity, sum_j m_j v_ij . grad_i W_ij over every target set (a
 /// wall with its own velocity), plus the density diffusion over the fluid sets
 /// (DensityModel.hpp). `h` is the smoothing length h_s.
 void continuityRate(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel,
                     const DensityConfig& density, const EquationOfState& eos, double h,
-                    const Vec3& g);
+                    const Vec3& g, PairScratch& scratch);
 
 /// p_i = p(rho_i) (eq. 2.6).
 void applyEquationOfState(ParticleSet& fluid, const EquationOfState& eos);
@@ -29,6 +36,7 @@ void applyEquationOfState(ParticleSet& fluid, const EquationOfState& eos);
 /// a_i = g + a_pressure (eq. 2.7) + a_viscous (the model's pair term, Viscosity.hpp), summed
 /// over every target set.
 void computeAcceleration(ParticleSet& fluid, const std::vector<Interaction>& with,
-                         const Kernel& kernel, const ViscosityModel& viscosity, const Vec3& g);
+                         const Kernel& kernel, const ViscosityModel& viscosity, const Vec3& g,
+                         PairScratch& scratch);
 
 } // namespace sph

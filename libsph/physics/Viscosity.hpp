@@ -13,6 +13,7 @@
 // Morris's term, m_j (mu_i + mu_j) / (rho_i rho_j) (x_ij . grad_i W_ij) / (r^2 + eps2) v_ij with
 // mu = rho nu, is the last, as x_ij . grad_i W_ij = F_ij r^2.
 
+#include <algorithm>
 #include <string>
 #include <variant>
 
@@ -32,10 +33,11 @@ ViscosityConfig readViscosity(Dictionary& viscosity);
 /// One pair's viscous term as factors of m_j F_ij: a_i += m_j F_ij (alongX x_ij + alongV v_ij).
 /// A model's functor declares which parts it has (hasAlongX, hasAlongV): the pair loop, compiled
 /// once per model, computes only those.
-struct ViscousPair {
-    double alongX = 0.0;
-    double alongV = 0.0;
+template <class T> struct ViscousPairOf {
+    T alongX = 0;
+    T alongV = 0;
 };
+using ViscousPair = ViscousPairOf<double>;
 
 /// artificial: X_ij = alpha c0 h_s / rho_ij (v_ij . x_ij) / (r^2 + eps2) if v_ij . x_ij < 0.
 struct ArtificialViscosity {
@@ -43,11 +45,11 @@ struct ArtificialViscosity {
     static constexpr bool hasAlongX = true, hasAlongV = false;
     double coeff; ///< alpha c0 h_s
     double eps2;  ///< 0.01 h^2
-    ViscousPair operator()(double vDotX, double r2, double rhoI, double rhoJ) const {
-        // Computed for every pair, then selected: a division under a condition is not
-        // vectorised.
-        const double approaching = 2.0 * coeff * vDotX / ((rhoI + rhoJ) * (r2 + eps2));
-        return {vDotX < 0.0 ? approaching : 0.0, 0.0};
+    template <class T> ViscousPairOf<T> operator()(T vDotX, T r2, T rhoI, T rhoJ) const {
+        // min(v_ij . x_ij, 0) selects approaching pairs without a condition (a division
+        // under one is not vectorised).
+        const T approaching = std::min(vDotX, T(0));
+        return {T(2) * T(coeff) * approaching / ((rhoI + rhoJ) * (r2 + T(eps2))), T(0)};
     }
     /// alpha c0 h_s / (2 (d + 2)), the laplacian's nu that has the same coefficient.
     double effectiveNu(int dim) const { return coeff / (2.0 * (dim + 2)); }
@@ -59,8 +61,8 @@ struct LaplacianViscosity {
     static constexpr bool hasAlongX = true, hasAlongV = false;
     double coeff; ///< 2 (d + 2) nu
     double eps2;  ///< 0.01 h^2
-    ViscousPair operator()(double vDotX, double r2, double /*rhoI*/, double rhoJ) const {
-        return {coeff / rhoJ * vDotX / (r2 + eps2), 0.0};
+    template <class T> ViscousPairOf<T> operator()(T vDotX, T r2, T /*rhoI*/, T rhoJ) const {
+        return {T(coeff) / rhoJ * vDotX / (r2 + T(eps2)), T(0)};
     }
     /// nu (as coeff / (2 (d + 2)), which is how it has always been computed).
     double effectiveNu(int dim) const { return coeff / (2.0 * (dim + 2)); }
@@ -72,8 +74,8 @@ struct MorrisViscosity {
     static constexpr bool hasAlongX = false, hasAlongV = true;
     double nu;   ///< kinematic viscosity
     double eps2; ///< 0.01 h^2
-    ViscousPair operator()(double /*vDotX*/, double r2, double rhoI, double rhoJ) const {
-        return {0.0, nu * (rhoI + rhoJ) * r2 / (rhoI * rhoJ * (r2 + eps2))}; // one division
+    template <class T> ViscousPairOf<T> operator()(T /*vDotX*/, T r2, T rhoI, T rhoJ) const {
+        return {T(0), T(nu) * (rhoI + rhoJ) * r2 / (rhoI * rhoJ * (r2 + T(eps2)))}; // one division
     }
     double effectiveNu(int /*dim*/) const { return nu; }
 };

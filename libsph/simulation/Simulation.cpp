@@ -39,7 +39,7 @@ Simulation::Simulation(const CaseConfig& config, const Communicator& comm)
       eos_(config.physics.eos),
       viscosity_(config.schemes.viscosity, dim_, config.physics.nu, eos_.soundSpeed(), h_),
       integrator_(makeIntegrator(config.schemes.integrator)),
-      previousDeltaT_(config.control.deltaT) {
+      pairScratch_(config.particles.supportRadius), previousDeltaT_(config.control.deltaT) {
     const double mass = eos_.rho0() / latticeKernelSum(kernel_, config.particles.spacing, dim_);
     std::int64_t nextId = 0;
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
@@ -366,7 +366,7 @@ void Simulation::evaluate(Rebin rebin, StepReport* report) {
         const bool summation = config_.schemes.density.model == DensityModel::summation;
         for (std::size_t q = 0; q < sets_.size(); ++q) {
             if (sets_[q].isWall() || sets_[q].empty()) continue;
-            if (summation) sumDensity(sets_[q], interactions_[q], kernel_);
+            if (summation) sumDensity(sets_[q], interactions_[q], kernel_, pairScratch_);
             applyEquationOfState(sets_[q], eos_);
         }
         halo_.refresh(sets_, ParticleKind::fluid, {&ParticleSet::rho, &ParticleSet::p});
@@ -383,7 +383,8 @@ void Simulation::evaluate(Rebin rebin, StepReport* report) {
     const PhaseTimer timer(times_.forces);
     for (std::size_t q = 0; q < sets_.size(); ++q)
         if (!sets_[q].isWall() && !sets_[q].empty())
-            computeAcceleration(sets_[q], interactions_[q], kernel_, viscosity_, config_.physics.g);
+            computeAcceleration(sets_[q], interactions_[q], kernel_, viscosity_, config_.physics.g,
+                                pairScratch_);
     shiftingVelocities();
 }
 
@@ -415,7 +416,7 @@ void Simulation::densityRates() {
     for (std::size_t q = 0; q < sets_.size(); ++q)
         if (!sets_[q].isWall() && !sets_[q].empty())
             continuityRate(sets_[q], interactions_[q], kernel_, config_.schemes.density, eos_,
-                           config_.particles.smoothingLength(), config_.physics.g);
+                           config_.particles.smoothingLength(), config_.physics.g, pairScratch_);
 }
 
 // One step from t_n to t_n+1 = t_n + dt. On entry every field belongs to (x_n, v_n) at t_n

@@ -13,6 +13,7 @@
 #include "parallel/Halo.hpp"
 #include "physics/EquationOfState.hpp"
 #include "physics/Interaction.hpp"
+#include "physics/PairFields.hpp"
 #include "physics/Viscosity.hpp"
 #include "time/Integrator.hpp"
 #include "time/TimeStep.hpp"
@@ -195,6 +196,7 @@ private:
     // What each set sees of the others, remade after every search; kept so that the time loop
     // reuses their storage instead of allocating.
     std::vector<std::vector<Interaction>> interactions_;
+    PairScratch pairScratch_; // the sweeps' single-precision copies (physics/PairFields.hpp)
     struct MovingWall {
         std::size_t set;
         RigidMotion motion;
