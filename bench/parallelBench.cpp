@@ -12,7 +12,7 @@
 // owned particles). Run on purpose; CI does not.
 
 #include "SphericDamBreak.hpp"
-#include "core/ThreadWaitPolicy.hpp"
+#include "threads/WaitPolicy.hpp"
 #include "parallel/Communicator.hpp"
 #include "simulation/Simulation.hpp"
 

@@ -16,9 +16,10 @@
 // Run on purpose; CI does not.
 
 #include "SphericDamBreak.hpp"
-#include "core/ThreadWaitPolicy.hpp"
 #include "io/VtkParticleIO.hpp"
 #include "simulation/Simulation.hpp"
+#include "threads/ThreadGovernor.hpp"
+#include "threads/WaitPolicy.hpp"
 #include "time/TimeStep.hpp"
 
 #include <algorithm>
@@ -139,7 +140,9 @@ int main(int argc, char** argv) {
         const auto start = std::chrono::steady_clock::now();
         // The solver's own time control (no write time to land on, no end time).
         const double inf = std::numeric_limits<double>::infinity();
-        for (int s = 0; s < steps; ++s) sim.advance(inf, inf);
+        // The threads as sphFoam chooses them (threads/ThreadGovernor.hpp).
+        ThreadGovernor threads = ThreadGovernor::fromEnvironment();
+        for (int s = 0; s < steps; ++s) threads.timed([&] { return sim.advance(inf, inf); });
         const double dt = sim.previousDeltaT();
         const double seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -2,7 +2,8 @@ add_library(sph
   case/CaseReader.cpp
   case/ParticleSetsReader.cpp
   core/Dictionary.cpp
-  core/ThreadWaitPolicy.cpp
+  threads/ThreadGovernor.cpp
+  threads/WaitPolicy.cpp
   core/TimeName.cpp
   functionObjects/DamBreakFront.cpp
   functionObjects/Forces.cpp

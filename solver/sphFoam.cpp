@@ -5,7 +5,7 @@
 
 #include "case/CaseConfig.hpp"
 #include "core/Error.hpp"
-#include "core/ThreadWaitPolicy.hpp"
+#include "threads/WaitPolicy.hpp"
 #include "io/CaseLock.hpp"
 #include "io/Log.hpp"
 #include "io/StopSignals.hpp"

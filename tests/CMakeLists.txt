@@ -18,6 +18,7 @@ add_executable(unitTests
   testTutorialGeometry.cpp
   testDecomposition.cpp
   testFunctionObjectsParallel.cpp
+  testThreadGovernor.cpp
 )
 target_link_libraries(unitTests PRIVATE sph GTest::gtest_main EXPAT::EXPAT)
 target_compile_definitions(unitTests PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

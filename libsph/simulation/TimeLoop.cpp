@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <omp.h>
 #include <optional>
 
 namespace sph {
@@ -403,7 +404,8 @@ RunSummary TimeLoop::run() {
         const double landOn = control_.writeControl == WriteControl::adjustableRunTime
                                   ? nextWriteTime_
                                   : std::numeric_limits<double>::infinity();
-        const StepReport report = sim_.advance(landOn, control_.endTime);
+        const StepReport report =
+            threads_.timed([&] { return sim_.advance(landOn, control_.endTime); });
         const double dt = report.deltaT;
         time = sim_.time();
         ++step;
@@ -459,7 +461,8 @@ RunSummary TimeLoop::run() {
                  << "  |U| max: " << now.vMax << " m/s\n"
                  << "Compression max (rho/rho0 - 1): " << now.compression
                  << "  free-surface density deficit max (1 - rho/rho0): " << now.deficit << "\n"
-                 << "Fluid particles: " << now.nParticles << "\n";
+                 << "Fluid particles: " << now.nParticles << "\n"
+                 << "Threads: " << omp_get_max_threads() << "\n";
             if (comm.parallel())
                 log_ << "Work imbalance (largest/mean): " << sim_.imbalance() << "\n";
             log_ << "Writing time directory " << timeName(time, control_.timePrecision) << "\n"

@@ -5,6 +5,7 @@
 #include "core/Error.hpp"
 #include "io/SeriesFile.hpp"
 #include "simulation/Simulation.hpp"
+#include "threads/ThreadGovernor.hpp"
 
 #include <filesystem>
 #include <limits>
@@ -93,6 +94,8 @@ private:
     double nextWriteTime_ = 0.0;
     std::size_t stepsSinceWrite_ = 0;
     std::vector<std::unique_ptr<FunctionObject>> functions_;
+    // The threads of the steps, timed (a serial run; a parallel one keeps OMP_NUM_THREADS).
+    ThreadGovernor threads_ = ThreadGovernor::fromEnvironment(!sim_.communicator().parallel());
 };
 
 } // namespace sph

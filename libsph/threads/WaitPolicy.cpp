@@ -1,4 +1,4 @@
-#include "core/ThreadWaitPolicy.hpp"
+#include "threads/WaitPolicy.hpp"
 
 #include <cstdlib>
 #include <unistd.h>
