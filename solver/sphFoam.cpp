@@ -5,7 +5,6 @@
 
 #include "case/CaseConfig.hpp"
 #include "core/Error.hpp"
-#include "threads/WaitPolicy.hpp"
 #include "io/CaseLock.hpp"
 #include "io/Log.hpp"
 #include "io/StopSignals.hpp"
@@ -14,6 +13,7 @@
 #include "particles/MemoryEstimate.hpp"
 #include "simulation/DecomposeReconstruct.hpp"
 #include "simulation/TimeLoop.hpp"
+#include "threads/WaitPolicy.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,6 +25,7 @@
 #include <numeric>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -122,7 +123,6 @@ void printDryRun(const sph::Simulation& sim, std::ostream& out) {
     out << "\n  estimated wall time: "
         << steps * static_cast<double>(sim.count(sph::ParticleKind::fluid)) / rate << " s on "
         << sph::threadCount() << " thread(s)\n";
-    if (c.decomposition) printDecomposition(c, out);
 }
 
 } // namespace
@@ -226,9 +226,14 @@ int main(int argc, char** argv) {
         std::cout << std::unitbuf; // every line reaches log.sphFoam at once: tail -f follows it
         sph::printBanner(log, argv[0], caseDir);
         for (const std::string& w : config.warnings) log << "--> Warning: " << w << "\n";
-        sph::Simulation sim(config, comm);
+        // The split of the case's particles, before the simulation takes them over (it keeps
+        // no copy of the case's positions).
+        std::ostringstream split;
+        if (dryRun && config.decomposition) printDecomposition(config, split);
+        sph::Simulation sim(std::move(config), comm);
         if (dryRun) {
             printDryRun(sim, log);
+            log << split.str();
             return 0;
         }
         // One run per case, and a writable case directory: the master holds the lock, and

@@ -9,11 +9,13 @@
 namespace sph {
 
 namespace {
-/// Make room for `more` entries after `used`: 25 % spare so that lists settle quickly.
+/// Make room for `more` entries after `used`, with 1/16 to spare so that lists settle after a
+/// few searches (the lists are most of a run's memory: 400 bytes a fluid particle in 3D).
 inline std::uint32_t* roomFor(std::vector<std::uint32_t>& out, std::uint32_t used,
                               std::uint32_t more) {
     if (out.size() < std::size_t{used} + more) {
-        const std::size_t size = (std::size_t{used} + more) * 5 / 4 + 64;
+        const std::size_t need = std::size_t{used} + more;
+        const std::size_t size = need + need / 16 + 64;
         out.reserve(size); // exactly this much, not the doubling resize would pick
         out.resize(size);
     }

@@ -33,18 +33,18 @@ private:
 };
 } // namespace
 
-Simulation::Simulation(const CaseConfig& config, const Communicator& comm)
-    : config_(config), comm_(comm), dim_(config.particles.dimension),
-      h_(config.particles.supportRadius), kernel_(makeKernel(config.schemes.kernel, dim_, h_)),
-      eos_(config.physics.eos),
-      viscosity_(config.schemes.viscosity, dim_, config.physics.nu, eos_.soundSpeed(), h_),
-      integrator_(makeIntegrator(config.schemes.integrator)),
-      pairScratch_(config.particles.supportRadius), previousDeltaT_(config.control.deltaT) {
-    const double mass = eos_.rho0() / latticeKernelSum(kernel_, config.particles.spacing, dim_);
+Simulation::Simulation(CaseConfig config, const Communicator& comm)
+    : config_(std::move(config)), comm_(comm), dim_(config_.particles.dimension),
+      h_(config_.particles.supportRadius), kernel_(makeKernel(config_.schemes.kernel, dim_, h_)),
+      eos_(config_.physics.eos),
+      viscosity_(config_.schemes.viscosity, dim_, config_.physics.nu, eos_.soundSpeed(), h_),
+      integrator_(makeIntegrator(config_.schemes.integrator)),
+      pairScratch_(config_.particles.supportRadius), previousDeltaT_(config_.control.deltaT) {
+    const double mass = eos_.rho0() / latticeKernelSum(kernel_, config_.particles.spacing, dim_);
     std::int64_t nextId = 0;
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
     Vec3 hi = -lo;
-    for (const ParticleSetSpec& spec : config.sets) {
+    for (const ParticleSetSpec& spec : config_.sets) {
         ParticleSet& s = sets_.emplace_back(spec.name, spec.kind);
         s.reserve(spec.positions.size());
         for (const Vec3& x : spec.positions) {
@@ -52,16 +52,19 @@ Simulation::Simulation(const CaseConfig& config, const Communicator& comm)
             lo = lo.cwiseMin(x);
             hi = hi.cwiseMax(x);
         }
-        if (spec.hydrostatic) startHydrostatic(s, config.particles.spacing);
+        if (spec.hydrostatic) startHydrostatic(s, config_.particles.spacing);
         conditions_.push_back(spec.condition);
         if (spec.motion && !spec.positions.empty())
             movingWalls_.push_back({sets_.size() - 1, RigidMotion(*spec.motion),
                                     nextId - static_cast<std::int64_t>(spec.positions.size()),
                                     spec.positions});
     }
+    // The sets hold the particles now: the specification's copy of their positions would cost
+    // 24 bytes a particle for the whole run.
+    for (ParticleSetSpec& spec : config_.sets) std::vector<Vec3>().swap(spec.positions);
     const Vec3 grow = 0.5 * (hi - lo);
-    domainMin_ = config.particles.domainMin.value_or(lo - grow);
-    domainMax_ = config.particles.domainMax.value_or(hi + grow);
+    domainMin_ = config_.particles.domainMin.value_or(lo - grow);
+    domainMax_ = config_.particles.domainMax.value_or(hi + grow);
     for (int k = dim_; k < 3; ++k) {
         domainMin_[k] = -1.0;
         domainMax_[k] = 1.0;

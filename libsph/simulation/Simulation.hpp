@@ -67,7 +67,7 @@ public:
     /// Particle sets are made from the case's specifications (ids numbered in set order), and
     /// started at t = 0. With a parallel communicator, the case must have a decomposeParDict
     /// for as many subdomains as processes; each process keeps the particles of its own.
-    explicit Simulation(const CaseConfig& config, const Communicator& comm = {});
+    explicit Simulation(CaseConfig config, const Communicator& comm = {});
 
     const CaseConfig& config() const { return config_; }
     const Communicator& communicator() const { return comm_; }
