@@ -36,6 +36,9 @@ add_library(sph
   particles/MemoryEstimate.cpp
   particles/ParticleSet.cpp
   physics/DensityModel.cpp
+  physics/density/Continuity.cpp
+  physics/density/DensityScheme.cpp
+  physics/density/Summation.cpp
   physics/EquationOfState.cpp
   physics/FluidEquations.cpp
   physics/ParticleShifting.cpp

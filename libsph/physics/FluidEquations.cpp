@@ -54,18 +54,26 @@ void sumDensity(ParticleSet& fluid, const std::vector<Interaction>& with, const 
         kernel);
 }
 
-void continuityRate(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel,
-                    const DensityConfig& density, const EquationOfState& eos, double h,
-                    const Vec3& g, PairScratch& scratch) {
-    const double c0 = eos.soundSpeed(), rho0 = eos.rho0();
-    const float coeff = static_cast<float>(
+ContinuityCoefficients::ContinuityCoefficients(const DensityConfig& density,
+                                               const EquationOfState& eos, double h, const Vec3& g)
+    : rho0(eos.rho0()) {
+    const double c0 = eos.soundSpeed();
+    diffusion = static_cast<float>(
         density.diffusion == DensityDiffusion::none ? 0.0 : 2.0 * density.delta * h * c0);
-    const float eps2 = static_cast<float>(0.01 * h * h);
+    eps2 = static_cast<float>(0.01 * h * h);
     // fourtakas: psi_ij less the hydrostatic density difference rho0 g . x_ij / c0^2
     const Vec3 hydro = density.diffusion == DensityDiffusion::fourtakas ? Vec3(rho0 / (c0 * c0) * g)
                                                                         : Vec3::Zero();
-    const float hx = static_cast<float>(hydro.x()), hy = static_cast<float>(hydro.y()),
-                hz = static_cast<float>(hydro.z());
+    hydroX = static_cast<float>(hydro.x());
+    hydroY = static_cast<float>(hydro.y());
+    hydroZ = static_cast<float>(hydro.z());
+}
+
+void continuityRate(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel,
+                    const ContinuityCoefficients& coefficients, PairScratch& scratch) {
+    const float coeff = coefficients.diffusion, eps2 = coefficients.eps2;
+    const float hx = coefficients.hydroX, hy = coefficients.hydroY, hz = coefficients.hydroZ;
+    const double rho0 = coefficients.rho0;
     std::vector<PairFields>& copies = scratch.forTargets(with.size());
     enum { mass, dRho, volume, ux, uy, uz }; // the copies' fields
     std::visit(

@@ -23,12 +23,29 @@ namespace sph {
 void sumDensity(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel,
                 PairScratch& scratch);
 
+/// The constants of the continuity sweep, derived once from the density model's configuration:
+/// the diffusion's 2 delta h_s c0 (0 without diffusion) and eps2 = 0.01 h_s^2, Fourtakas's
+/// hydrostatic density gradient rho0 g / c0^2 (zero otherwise), and rho0.
+struct ContinuityCoefficients {
+    ContinuityCoefficients(const DensityConfig& density, const EquationOfState& eos, double h,
+                           const Vec3& g);
+    float diffusion, eps2;
+    float hydroX, hydroY, hydroZ;
+    double rho0;
+};
+
 /// drho_i = d rho_i/dt by continuity, sum_j m_j v_ij . grad_i W_ij over every target set (a
 /// wall with its own velocity), plus the density diffusion over the fluid sets
-/// (DensityModel.hpp). `h` is the smoothing length h_s.
+/// (DensityModel.hpp).
 void continuityRate(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel,
-                    const DensityConfig& density, const EquationOfState& eos, double h,
-                    const Vec3& g, PairScratch& scratch);
+                    const ContinuityCoefficients& coefficients, PairScratch& scratch);
+/// The same, the coefficients from the configuration; `h` is the smoothing length h_s.
+inline void continuityRate(ParticleSet& fluid, const std::vector<Interaction>& with,
+                           const Kernel& kernel, const DensityConfig& density,
+                           const EquationOfState& eos, double h, const Vec3& g,
+                           PairScratch& scratch) {
+    continuityRate(fluid, with, kernel, ContinuityCoefficients(density, eos, h, g), scratch);
+}
 
 /// p_i = p(rho_i) (eq. 2.6).
 void applyEquationOfState(ParticleSet& fluid, const EquationOfState& eos);

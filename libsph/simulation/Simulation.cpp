@@ -39,7 +39,11 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
       eos_(config_.physics.eos),
       viscosity_(config_.schemes.viscosity, dim_, config_.physics.nu, eos_.soundSpeed(), h_),
       integrator_(makeIntegrator(config_.schemes.integrator)),
-      pairScratch_(config_.particles.supportRadius), previousDeltaT_(config_.control.deltaT) {
+      pairScratch_(config_.particles.supportRadius),
+      density_(makeDensityScheme(
+          config_.schemes.density,
+          {kernel_, eos_, config_.particles.smoothingLength(), config_.physics.g})),
+      previousDeltaT_(config_.control.deltaT) {
     const double mass = eos_.rho0() / latticeKernelSum(kernel_, config_.particles.spacing, dim_);
     std::int64_t nextId = 0;
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
@@ -366,10 +370,9 @@ void Simulation::evaluate(Rebin rebin, StepReport* report) {
     searchNeighbours(rebin);
     {
         const PhaseTimer timer(times_.density);
-        const bool summation = config_.schemes.density.model == DensityModel::summation;
         for (std::size_t q = 0; q < sets_.size(); ++q) {
             if (sets_[q].isWall() || sets_[q].empty()) continue;
-            if (summation) sumDensity(sets_[q], interactions_[q], kernel_, pairScratch_);
+            density_->atPositions(sets_[q], interactions_[q], pairScratch_);
             applyEquationOfState(sets_[q], eos_);
         }
         halo_.refresh(sets_, ParticleKind::fluid, {&ParticleSet::rho, &ParticleSet::p});
@@ -412,14 +415,13 @@ void Simulation::shiftingVelocities() {
 }
 
 void Simulation::densityRates() {
-    if (config_.schemes.density.model != DensityModel::continuity) return;
+    if (!density_->hasRate()) return;
     halo_.refresh(sets_, ParticleKind::fluid,
                   {&ParticleSet::vx, &ParticleSet::vy, &ParticleSet::vz});
     const PhaseTimer timer(times_.density);
     for (std::size_t q = 0; q < sets_.size(); ++q)
         if (!sets_[q].isWall() && !sets_[q].empty())
-            continuityRate(sets_[q], interactions_[q], kernel_, config_.schemes.density, eos_,
-                           config_.particles.smoothingLength(), config_.physics.g, pairScratch_);
+            density_->rate(sets_[q], interactions_[q], pairScratch_);
 }
 
 // One step from t_n to t_n+1 = t_n + dt. On entry every field belongs to (x_n, v_n) at t_n

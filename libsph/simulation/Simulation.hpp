@@ -15,9 +15,11 @@
 #include "physics/Interaction.hpp"
 #include "physics/PairFields.hpp"
 #include "physics/Viscosity.hpp"
+#include "physics/density/DensityScheme.hpp"
 #include "time/Integrator.hpp"
 #include "time/TimeStep.hpp"
 
+#include <memory>
 #include <vector>
 
 namespace sph {
@@ -197,6 +199,7 @@ private:
     // reuses their storage instead of allocating.
     std::vector<std::vector<Interaction>> interactions_;
     PairScratch pairScratch_; // the sweeps' single-precision copies (physics/PairFields.hpp)
+    std::unique_ptr<DensityScheme> density_; // summation or continuity (physics/density/)
     struct MovingWall {
         std::size_t set;
         RigidMotion motion;
