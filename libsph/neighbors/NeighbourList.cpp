@@ -65,8 +65,8 @@ inline std::uint32_t keepWithin(float xi, float yi, float zi, float r2, const fl
     return used;
 }
 
-/// The same in double precision, from absolute positions: for the cells where single
-/// precision would not do (Candidates::precise).
+/// The same in double precision, from absolute positions: for a query too far from its cell's
+/// corner for single precision (NeighbourLists::build).
 inline std::uint32_t keepWithin(double xi, double yi, double zi, double r2, const double* cx,
                                 const double* cy, const double* cz, const std::uint32_t* index,
                                 std::size_t n, std::uint32_t* out) {

@@ -4,9 +4,9 @@
 // a gather: particle i sums over its own neighbours in a fixed order, in parallel over i.
 //
 // The pair arithmetic is in single precision (PairFields.hpp): each sweep first copies what it
-// gathers of every target set into float arrays, positions relative to an origin near the
-// particles and densities as rho - rho0, so that the O(N x neighbours) gathers move half the
-// bytes with twice the vector lanes; per particle, the sums come back to double.
+// gathers of every target set into float arrays (positions as a tile and an offset in it,
+// densities as rho - rho0), so that the O(N x neighbours) gathers move half the bytes with
+// twice the vector lanes; per particle, the sums come back to double.
 
 #include "kernels/Kernels.hpp"
 #include "physics/DensityModel.hpp"
