@@ -20,8 +20,8 @@ ThreadGovernor ThreadGovernor::fromEnvironment(bool adapt) {
     return ThreadGovernor(omp_get_max_threads(), adapt && !fixed);
 }
 
-int ThreadGovernor::stepped(double seconds) {
-    if (candidates_.size() == 1) return threads();
+void ThreadGovernor::stepped(double seconds) {
+    if (candidates_.size() == 1) return;
     ++steps_;
     if (!trial_) { // holding the fastest: time them all again after holdSteps
         if (steps_ >= holdSteps) {
@@ -30,18 +30,17 @@ int ThreadGovernor::stepped(double seconds) {
             current_ = 0;
             seconds_.assign(candidates_.size(), 0.0);
         }
-        return threads();
+        return;
     }
     if (steps_ > 1) seconds_[current_] += seconds; // the first step on a count settles it
-    if (steps_ < trialSteps + 1) return threads();
+    if (steps_ < trialSteps + 1) return;
     steps_ = 0;
-    if (++current_ < candidates_.size()) return threads();
-    best_ = 0;
+    if (++current_ < candidates_.size()) return;
+    // The trial is over: hold the fastest.
+    current_ = 0;
     for (std::size_t k = 1; k < candidates_.size(); ++k)
-        if (seconds_[k] < seconds_[best_]) best_ = k;
-    current_ = best_;
+        if (seconds_[k] < seconds_[current_]) current_ = k;
     trial_ = false;
-    return threads();
 }
 
 } // namespace sph

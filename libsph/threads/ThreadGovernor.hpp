@@ -37,9 +37,8 @@ public:
 
     /// The threads for the next step.
     int threads() const { return candidates_[current_]; }
-    /// Account a step that took `seconds` on threads() threads; returns the threads for the
-    /// next one.
-    int stepped(double seconds);
+    /// Account a step that took `seconds` on threads() threads.
+    void stepped(double seconds);
 
     /// Steps timed on each candidate in a trial (after one step to settle), and steps held on
     /// the fastest before the next trial.
@@ -50,7 +49,6 @@ private:
     std::vector<int> candidates_; // maxThreads, maxThreads / 2, ..., 1
     std::vector<double> seconds_; // in this trial: each candidate's time over its steps
     std::size_t current_ = 0;
-    std::size_t best_ = 0;
     int steps_ = 0; // steps on the current candidate (trial) or held
     bool trial_ = true;
 };
