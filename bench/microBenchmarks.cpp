@@ -52,7 +52,7 @@ struct Fixture {
     NeighbourLists lists;
     std::vector<Interaction> with() const {
         return {Interaction{water, Neighbourhood(water, water, lists, 0), water.mass.data(),
-                            water.vx.data(), water.vy.data(), water.vz.data(), true}};
+                            water.vx.data(), water.vy.data(), water.vz.data(), true, &cells}};
     }
 };
 
@@ -80,9 +80,9 @@ void BM_DensitySweep(benchmark::State& state) {
     Fixture f(static_cast<int>(state.range(0)));
     const Kernel kernel = makeKernel("cubicSpline", 3, h);
     const auto with = f.with();
-    PairScratch scratch(h);
+    PairScratch scratch;
     for (auto _ : state) {
-        sumDensity(f.water, with, kernel, scratch);
+        sumDensity(f.water, f.cells, with, kernel, scratch);
         benchmark::DoNotOptimize(f.water.rho.data());
     }
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(f.water.size()));
@@ -96,11 +96,11 @@ void BM_ForceSweep(benchmark::State& state) {
     const EquationOfState eos(eosConfig);
     const ViscosityModel viscosity(ViscosityConfig{}, 3, 1e-6, eos.soundSpeed(), h);
     const auto with = f.with();
-    PairScratch scratch(h);
-    sumDensity(f.water, with, kernel, scratch);
+    PairScratch scratch;
+    sumDensity(f.water, f.cells, with, kernel, scratch);
     applyEquationOfState(f.water, eos);
     for (auto _ : state) {
-        computeAcceleration(f.water, with, kernel, viscosity, Vec3(0, 0, -9.81), scratch);
+        computeAcceleration(f.water, f.cells, with, kernel, viscosity, Vec3(0, 0, -9.81), scratch);
         benchmark::DoNotOptimize(f.water.ax.data());
     }
     state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(f.water.size()));

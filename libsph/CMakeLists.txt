@@ -29,6 +29,7 @@ add_library(sph
   motion/RigidMotion.cpp
   neighbors/CellGrid.cpp
   neighbors/CellList.cpp
+  neighbors/ClusterPairs.cpp
   neighbors/NeighbourList.cpp
   parallel/Communicator.cpp
   parallel/Decomposition.cpp

@@ -28,16 +28,19 @@ double wallPressureUnder(double p, bool clamp) {
             water.add(Vec3(i * dp, j * dp, 0.0), Vec3::Zero(), 1000.0 * dp * dp, eos.density(p),
                       id++);
     for (double& pf : water.p) pf = p;
-    CellList cells;
-    cells.sortAndBuild(water, h, 2);
+    const CellGrid grid(Vec3(-0.1, -0.1, 0.0), Vec3(0.1, 0.1, 0.0), h, 2, 1000);
+    CellList cells, wallCells;
+    cells.build(water, grid);
+    wallCells.build(wall, grid);
     NeighbourLists lists;
-    lists.build(wall, {&cells}, h);
     const Kernel kernel = makeKernel("wendlandC2", 2, h);
+    ClusterPairs clusters;
+    std::vector<const CellList*> fluidCells;
     extrapolateWallState(
-        wall,
+        wall, wallCells,
         {Interaction{water, Neighbourhood(wall, water, lists, 0), water.mass.data(),
-                     water.vx.data(), water.vy.data(), water.vz.data(), true}},
-        kernel, eos, Vec3::Zero());
+                     water.vx.data(), water.vy.data(), water.vz.data(), true, &cells}},
+        kernel, eos, Vec3::Zero(), clusters, fluidCells);
     return wall.p[0];
 }
 

@@ -47,12 +47,11 @@ TEST_P(LatticeDensity, InteriorParticleHasRestDensity) {
     CellList cells;
     cells.sortAndBuild(s, h, dim);
     NeighbourLists lists;
-    lists.build(s, {&cells}, h);
     const Kernel kernel = makeKernel(name, dim, h);
-    PairScratch scratch(h);
-    sumDensity(s,
+    PairScratch scratch;
+    sumDensity(s, cells,
                {Interaction{s, Neighbourhood(s, s, lists, 0), s.mass.data(), nullptr, nullptr,
-                            nullptr, true}},
+                            nullptr, true, &cells}},
                kernel, scratch);
     const auto it = std::find(s.id.begin(), s.id.end(), centre);
     ASSERT_NE(it, s.id.end());
@@ -122,7 +121,7 @@ TEST(EquationOfState, InverseRecoversDensity) {
 
 namespace {
 /// A square lattice of `n` x `n` particles (2D), spacing dp, mass rho0 dp^2, its density and
-/// velocity set by the given fields, and the neighbour lists of the whole set.
+/// velocity set by the given fields, binned.
 struct Lattice {
     ParticleSet s{"fluid", ParticleKind::fluid};
     CellList cells;
@@ -137,18 +136,17 @@ struct Lattice {
                 s.add(x, v(x), 1000.0 * dp * dp, rho(x), id++);
             }
         cells.sortAndBuild(s, h, 2);
-        lists.build(s, {&cells}, h);
         const std::int64_t mid = (n / 2) * n + n / 2;
         centre = static_cast<std::size_t>(std::find(s.id.begin(), s.id.end(), mid) - s.id.begin());
     }
     double rate(const std::string& kernel, double h, const DensityConfig& d, const Vec3& g) {
         const Kernel k = makeKernel(kernel, 2, h);
-        PairScratch scratch(h);
+        PairScratch scratch;
         EquationOfStateConfig e;
         e.stiffness = EquationOfState::stiffnessFor("tait", 1000.0, 20.0, 7.0);
-        continuityRate(s,
+        continuityRate(s, cells,
                        {Interaction{s, Neighbourhood(s, s, lists, 0), s.mass.data(), s.vx.data(),
-                                    s.vy.data(), s.vz.data(), true}},
+                                    s.vy.data(), s.vz.data(), true, &cells}},
                        k, d, EquationOfState(e), 0.5 * h, g, scratch);
         return s.drho[centre];
     }

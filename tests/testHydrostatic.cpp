@@ -43,8 +43,8 @@ TEST(HydrostaticTank, LongRunNoDriftNoLeakEnergyDecays) {
     Simulation sim(config);
     const double dp = config.particles.spacing, rho0 = config.physics.eos.rho0;
     const std::size_t n0 = sim.count(ParticleKind::fluid);
-    double minY = 1e9, outside = -1e9, keEarly = 0.0, keLate = 0.0;
-    int nEarly = 0, nLate = 0;
+    double minY = 1e9, outside = -1e9, keEarly = 0.0, keLate = 0.0, error2 = 0.0, error6 = 0.0;
+    int nEarly = 0, nLate = 0, n2 = 0, n6 = 0;
     auto watch = [&](double t) {
         const ParticleSet& f = sim.sets()[0];
         for (std::size_t i = 0; i < f.size(); ++i) {
@@ -53,16 +53,23 @@ TEST(HydrostaticTank, LongRunNoDriftNoLeakEnergyDecays) {
         }
         if (t > 1.0 && t <= 2.0) keEarly += kineticEnergy(f), ++nEarly;
         if (t > 5.0) keLate += kineticEnergy(f), ++nLate;
+        // The bottom row's pressure averaged over the last 0.5 s before 2 s and before 6 s:
+        // an instant's sample carries the acoustic noise below, of either sign.
+        if (t > 1.5 && t <= 2.0) error2 += bottomPressureError(f, dp, rho0, 9.81, 0.3), ++n2;
+        if (t > 5.5) error6 += bottomPressureError(f, dp, rho0, 9.81, 0.3), ++n6;
     };
     test::Stepper stepper(sim);
     stepper.advanceTo(2.0, watch);
-    const double error2 = bottomPressureError(sim.sets()[0], dp, rho0, 9.81, 0.3);
+    const double instant2 = bottomPressureError(sim.sets()[0], dp, rho0, 9.81, 0.3);
     stepper.advanceTo(6.0, watch);
-    const double error6 = bottomPressureError(sim.sets()[0], dp, rho0, 9.81, 0.3);
+    const double instant6 = bottomPressureError(sim.sets()[0], dp, rho0, 9.81, 0.3);
+    error2 /= n2;
+    error6 /= n6;
     keEarly /= nEarly;
     keLate /= nLate;
-    std::cout << "bottom pressure error: " << 100 * error2 << " % at 2 s, " << 100 * error6
-              << " % at 6 s; mean kinetic energy " << keEarly << " J (1-2 s), " << keLate
+    std::cout << "bottom pressure error: " << 100 * error2 << " % over 1.5-2 s, " << 100 * error6
+              << " % over 5.5-6 s (" << 100 * instant2 << " % at 2 s, " << 100 * instant6
+              << " % at 6 s); mean kinetic energy " << keEarly << " J (1-2 s), " << keLate
               << " J (5-6 s)\n";
     EXPECT_EQ(sim.removed(), 0u);
     EXPECT_EQ(sim.count(ParticleKind::fluid), n0);
@@ -70,7 +77,9 @@ TEST(HydrostaticTank, LongRunNoDriftNoLeakEnergyDecays) {
     EXPECT_LT(outside, 0.0) << "a particle crossed a side wall";
     // Settled at 2 s: tolerance 2 %. WCSPH carries acoustic pressure noise of order rho0 c0 |v|;
     // with a residual v_rms of ~5 mm/s that is ~125 Pa, 4 % of rho0 g H on one particle, and the
-    // mean over the ~30 particles of the bottom row brings it to 1-2 %. A wall that does not
+    // mean over the ~30 particles of the bottom row brings it to 1-2 % at an instant (hence the
+    // means over 0.5 s: in one run the samples at 2 s and 6 s were +1.11 % and -0.94 %, 2.05 %
+    // apart, where the means were -0.36 % and -0.78 %). A wall that does not
     // carry the hydrostatic load (no (g - a_w) term) is off by 10 % or more.
     EXPECT_LT(std::abs(error2), 0.02);
     // No drift: the same tolerance at 6 s, and between 2 s and 6 s.

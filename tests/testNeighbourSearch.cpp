@@ -1,10 +1,13 @@
 // The cell-list neighbour search returns the brute-force neighbour sets, on random points, in
-// 2D and 3D, between two different sets, with points far outside the initial box. Distances
+// 2D and 3D, between two different sets, with points far outside the initial box; the pair
+// sweeps' cluster search (ClusterPairs.hpp) gives every one of them among its candidates, in
+// the cell list's order. Distances
 // are compared in single precision (NeighbourList.cpp): a pair within 1e-6 of the radius
 // may fall either side of it (its kernel terms are some 1e-18 of a neighbour's), every other
 // pair as in double precision.
 
 #include "neighbors/CellList.hpp"
+#include "neighbors/ClusterPairs.hpp"
 #include "neighbors/NeighbourList.hpp"
 #include "simulation/Simulation.hpp"
 
@@ -88,6 +91,51 @@ PairSet cellList(ParticleSet& q, ParticleSet& t, double h, int dim,
             EXPECT_NEAR(r * r, dx * dx + dy * dy + dz * dz, 1e-14);
             EXPECT_TRUE(pairs.insert({q.id[i], t.id[j]}).second) << "a neighbour visited twice";
         });
+    return pairs;
+}
+
+/// The pairs within h among the clusters' candidates (in double precision), each candidate
+/// checked to come once and in the cell list's order.
+PairSet clusterPairs(ParticleSet& q, ParticleSet& t, double h, int dim,
+                     GridKind kind = GridKind::coarsened) {
+    Vec3 lo = Vec3::Constant(1e30), hi = -lo;
+    for (const ParticleSet* s : {&q, &t})
+        for (std::size_t i = 0; i < s->size(); ++i) {
+            lo = lo.cwiseMin(s->position(i));
+            hi = hi.cwiseMax(s->position(i));
+        }
+    const CellGrid grid =
+        kind == GridKind::coarsened
+            ? CellGrid(lo, hi, 0.5 * h, dim, 20000)
+            : CellGrid(Vec3::Constant(-0.2), Vec3::Constant(1.0), h, dim, 1u << 30);
+    CellList qc, tc;
+    qc.sortAndBuild(q, grid);
+    tc.build(t, grid);
+    std::vector<std::uint32_t> binnedAt(t.size());
+    for (std::size_t k = 0; k < t.size(); ++k) binnedAt[tc.order()[k]] = static_cast<std::uint32_t>(k);
+    ClusterPairs clusters;
+    PairSet pairs;
+    std::size_t visited = 0;
+#pragma omp parallel
+    clusters.forEach(qc, q.size(), {&tc}, h, [&](const PairCluster& c) {
+        EXPECT_GE(c.n, 1u);
+        EXPECT_LE(c.n, 16u);
+        for (std::uint32_t k = c.begin[0]; k + 1 < c.begin[1]; ++k)
+            EXPECT_LT(binnedAt[c.cj[k]], binnedAt[c.cj[k + 1]]) << "candidates out of order";
+        for (std::uint32_t l = 0; l < c.n; ++l) {
+            const std::size_t i = c.i[l];
+#pragma omp critical
+            ++visited;
+            for (std::uint32_t k = c.begin[0]; k < c.begin[1]; ++k) {
+                const std::uint32_t j = c.cj[k];
+                if ((q.position(i) - t.position(j)).squaredNorm() < h * h) {
+#pragma omp critical
+                    pairs.insert({q.id[i], t.id[j]});
+                }
+            }
+        }
+    });
+    EXPECT_EQ(visited, q.size()) << "every query particle in one cluster";
     return pairs;
 }
 
@@ -193,6 +241,19 @@ TEST(NeighbourSearchInASimulation, AFarParticleDoesNotStretchTheGrid) {
         if (f.id[i] < 1000) {
             EXPECT_EQ(f.rho[i], rho.at(f.id[i])) << "particle " << f.id[i];
         }
+}
+
+TEST_P(NeighbourSearch, ClustersHaveEveryNeighbourAmongTheirCandidates) {
+    const int dim = GetParam();
+    ParticleSet a = randomSet("a", 3000, dim, 37);
+    ParticleSet b = randomSet("b", 1500, dim, 41);
+    const double h = dim == 3 ? 0.13 : 0.061;
+    // Every pair within h: the clusters' candidates are a superset of the neighbours, so pairs
+    // at the radius itself are in too.
+    EXPECT_EQ(clusterPairs(a, a, h, dim), bruteForce(a, a, h));
+    EXPECT_EQ(clusterPairs(a, b, h, dim), bruteForce(a, b, h));
+    EXPECT_EQ(clusterPairs(a, b, h, dim, GridKind::bulk), bruteForce(a, b, h));
+    EXPECT_EQ(clusterPairs(a, a, h, dim, GridKind::bulk), bruteForce(a, a, h));
 }
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, NeighbourSearch, ::testing::Values(2, 3),

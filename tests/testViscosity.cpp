@@ -24,7 +24,7 @@ ViscosityModel model(const std::string& name) {
     return ViscosityModel(c, 2, nu, c0, h);
 }
 
-/// A fluid set and a wall set on one grid, their neighbour lists, and the fluid's acceleration.
+/// A fluid set and a wall set on one grid, binned, and the fluid's acceleration.
 struct Pair {
     ParticleSet fluid{"fluid", ParticleKind::fluid};
     ParticleSet wall{"wall", ParticleKind::wall};
@@ -35,15 +35,15 @@ struct Pair {
         const CellGrid grid(Vec3(-0.1, -0.1, 0), Vec3(0.1, 0.1, 0), h, 2, 1000);
         fluidCells.build(fluid, grid);
         wallCells.build(wall, grid);
-        lists.build(fluid, {&fluidCells, &wallCells}, h);
         std::vector<Interaction> with{{fluid, Neighbourhood(fluid, fluid, lists, 0),
                                        fluid.mass.data(), fluid.vx.data(), fluid.vy.data(),
-                                       fluid.vz.data(), true}};
+                                       fluid.vz.data(), true, &fluidCells}};
         if (!wall.empty())
             with.push_back({wall, Neighbourhood(fluid, wall, lists, 1), wall.gm.data(),
-                            wall.gx.data(), wall.gy.data(), wall.gz.data(), wallViscous});
-        PairScratch scratch(h);
-        computeAcceleration(fluid, with, makeKernel("cubicSpline", 2, h), model(name), Vec3::Zero(),
+                            wall.gx.data(), wall.gy.data(), wall.gz.data(), wallViscous,
+                            &wallCells});
+        PairScratch scratch;
+        computeAcceleration(fluid, fluidCells, with, makeKernel("cubicSpline", 2, h), model(name), Vec3::Zero(),
                             scratch);
     }
     Vec3 a(std::size_t i) const { return {fluid.ax[i], fluid.ay[i], fluid.az[i]}; }

@@ -5,27 +5,35 @@
 
 namespace sph {
 
-void extrapolateWallState(ParticleSet& wall, const std::vector<Interaction>& fluids,
-                          const Kernel& kernel, const EquationOfState& eos, const Vec3& g) {
+void extrapolateWallState(ParticleSet& wall, const CellList& cells,
+                          const std::vector<Interaction>& fluids, const Kernel& kernel,
+                          const EquationOfState& eos, const Vec3& g, ClusterPairs& clusters,
+                          std::vector<const CellList*>& fluidCells) {
+    fluidCells.clear();
+    for (const Interaction& t : fluids) fluidCells.push_back(t.cells);
     std::visit(
         [&](const auto& W) {
-            const std::size_t n = wall.owned();
-#pragma omp parallel for schedule(dynamic, 256)
-            for (std::size_t w = 0; w < n; ++w) {
+            const double r2Max = W.supportRadius() * W.supportRadius();
+#pragma omp parallel
+            clusters.forEach(cells, wall.owned(), fluidCells, W.supportRadius(), [&](const PairCluster& c) {
+              // In double precision, one wall particle at a time: a wall particle has few fluid
+              // neighbours (none, for most), and its sums are few.
+              for (std::uint32_t l = 0; l < c.n; ++l) {
+                const std::size_t w = c.i[l];
                 double sumW = 0.0, sumPW = 0.0;
                 double sumRx = 0.0, sumRy = 0.0, sumRz = 0.0; // sum_f rho_f r_wf W_wf
                 double sumVx = 0.0, sumVy = 0.0, sumVz = 0.0; // sum_f v_f W_wf
-                for (const Interaction& t : fluids) {
-                    const double *p = t.target.p.data(), *rho = t.target.rho.data();
-                    const double *vx = t.target.vx.data(), *vy = t.target.vy.data(),
-                                 *vz = t.target.vz.data();
-                    const NeighbourRange nb = t.neighbours.of(w);
-                    // Not `omp simd`: a wall particle has few fluid neighbours (none, for
-                    // most), and eight vector sums cost more to set up than they save.
-                    for (std::size_t k = 0; k < nb.n; ++k) {
-                        const std::uint32_t j = nb.j[k];
-                        const double dx = nb.dx(j), dy = nb.dy(j), dz = nb.dz(j);
-                        const double Wwf = W.W(std::sqrt(dx * dx + dy * dy + dz * dz));
+                for (std::size_t t = 0; t < fluids.size(); ++t) {
+                    const ParticleSet& f = fluids[t].target;
+                    const double *p = f.p.data(), *rho = f.rho.data();
+                    const double *vx = f.vx.data(), *vy = f.vy.data(), *vz = f.vz.data();
+                    for (std::uint32_t k = c.begin[t]; k < c.begin[t + 1]; ++k) {
+                        const std::uint32_t j = c.cj[k];
+                        const double dx = wall.x[w] - f.x[j], dy = wall.y[w] - f.y[j],
+                                     dz = wall.z[w] - f.z[j];
+                        const double r2 = dx * dx + dy * dy + dz * dz;
+                        if (!(r2 < r2Max)) continue; // beyond the support: W = 0
+                        const double Wwf = W.W(std::sqrt(r2));
                         sumW += Wwf;
                         sumPW += p[j] * Wwf;
                         const double rhoW = rho[j] * Wwf;
@@ -59,7 +67,8 @@ void extrapolateWallState(ParticleSet& wall, const std::vector<Interaction>& flu
                     wall.gy[w] = wall.vy[w];
                     wall.gz[w] = wall.vz[w];
                 }
-            }
+              }
+            });
         },
         kernel);
 }

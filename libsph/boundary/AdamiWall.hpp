@@ -18,6 +18,7 @@
 
 #include "kernels/Kernels.hpp"
 #include "physics/EquationOfState.hpp"
+#include "neighbors/ClusterPairs.hpp"
 #include "physics/Interaction.hpp"
 
 #include <vector>
@@ -30,7 +31,11 @@ enum class WallCondition { noSlip, slip };
 
 /// Extrapolate pressure, density and ghost velocity onto every particle of a wall set from the
 /// fluid sets in `fluids` (interactions from the wall into each fluid set).
-void extrapolateWallState(ParticleSet& wall, const std::vector<Interaction>& fluids,
-                          const Kernel& kernel, const EquationOfState& eos, const Vec3& g);
+/// `cells`: the wall binned on the grid its fluids' cells share; `clusters` and `fluidCells`,
+/// the search's buffers, kept from step to step.
+void extrapolateWallState(ParticleSet& wall, const CellList& cells,
+                          const std::vector<Interaction>& fluids, const Kernel& kernel,
+                          const EquationOfState& eos, const Vec3& g, ClusterPairs& clusters,
+                          std::vector<const CellList*>& fluidCells);
 
 } // namespace sph

@@ -3,6 +3,8 @@
 // r >= h. Each kernel gives W(r) and F(r) = (1/r) dW/dr, so that grad_i W_ij = F(r_ij) x_ij with
 // x_ij = x_i - x_j. The constants are precomputed once per run.
 
+#include "core/Lanes.hpp"
+
 #include <algorithm>
 #include <numbers>
 #include <string>
@@ -23,21 +25,22 @@ public:
     static constexpr const char* typeName = "cubicSpline";
     double supportRadius() const { return h_; }
 
-    // Written without branches (max and select), so that pair loops vectorise:
+    // Written without branches (max and select, core/Lanes.hpp), so that one template serves a
+    // scalar and sixteen lanes:
     // W = sigma (2 max(0, 1 - q)^3 - 8 max(0, 1/2 - q)^3) is the piecewise form above.
     template <class T = double> T W(T r) const {
         const T q = r * T(invH_);
-        const T a = std::max(T(0), T(1) - q), b = std::max(T(0), T(0.5) - q);
+        const T a = maxOf(T(0), T(1) - q), b = maxOf(T(0), T(0.5) - q);
         return T(sigma_) * (T(2) * a * a * a - T(8) * b * b * b);
     }
     /// (1/r) dW/dr = sigma/h^2 * (1/q) dW/dq, the 1/q cancelled by hand on the inner piece so
     /// that r = 0 is safe: 6 (3q - 2) for q <= 1/2, -6 (1 - q)^2 / q up to q = 1, then 0.
     template <class T = double> T F(T r) const {
         const T q = r * T(invH_);
-        const T a = std::max(T(0), T(1) - q);
+        const T a = maxOf(T(0), T(1) - q);
         const T inner = T(6) * (T(3) * q - T(2));
-        const T outer = T(-6) * a * a / std::max(q, T(0.25));
-        return T(c_) * (q <= T(0.5) ? inner : outer);
+        const T outer = T(-6) * a * a / maxOf(q, T(0.25));
+        return T(c_) * select(q <= T(0.5), inner, outer);
     }
 
 private:
@@ -59,14 +62,14 @@ public:
     // Written without branches on r (u = max(0, 1 - q)), so that pair loops vectorise.
     template <class T = double> T W(T r) const {
         const T q = r * T(invH_);
-        const T u = std::max(T(0), T(1) - q);
+        const T u = maxOf(T(0), T(1) - q);
         const T u3 = u * u * u;
         return T(sigma_) * u3 * (dim_ == 1 ? T(1) + T(3) * q : u * (T(1) + T(4) * q));
     }
     /// (1/r) dW/dr: -20 (1 - q)^3 sigma/h^2 in 2D/3D, -12 (1 - q)^2 sigma/h^2 in 1D.
     template <class T = double> T F(T r) const {
         const T q = r * T(invH_);
-        const T u = std::max(T(0), T(1) - q);
+        const T u = maxOf(T(0), T(1) - q);
         const T c = T(sigma_ * invH_ * invH_);
         return dim_ == 1 ? T(-12) * c * u * u : T(-20) * c * u * u * u;
     }

@@ -51,8 +51,8 @@ inline std::uint32_t keepWithin(float xi, float yi, float zi, float r2, const fl
         const __m512 d2 = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)),
                                         _mm512_mul_ps(dz, dz));
         const __mmask16 keep = _mm512_mask_cmp_ps_mask(valid, d2, limit, _CMP_LT_OQ);
-        _mm512_mask_compressstoreu_epi32(out + used, keep,
-                                         _mm512_maskz_loadu_epi32(valid, index + k));
+        _mm512_storeu_si512(out + used,
+                            _mm512_maskz_compress_epi32(keep, _mm512_maskz_loadu_epi32(valid, index + k)));
         used += static_cast<std::uint32_t>(__builtin_popcount(keep));
     }
 #else
@@ -133,7 +133,7 @@ void NeighbourLists::build(const ParticleSet& query, const std::vector<const Cel
                 std::uint32_t used = i == iBegin ? 0u : lists_[t].end[i - 1];
                 const std::size_t kb = cand.targetBegin[t], ke = cand.targetBegin[t + 1];
                 std::uint32_t* o =
-                    roomFor(lists_[t].blocks[b], used, static_cast<std::uint32_t>(ke - kb));
+                    roomFor(lists_[t].blocks[b], used, static_cast<std::uint32_t>(ke - kb + 16));
                 if (precise)
                     used += keepWithin(static_cast<float>(rx), static_cast<float>(ry),
                                        static_cast<float>(rz), r2f, cand.fx.data() + kb,

@@ -2,26 +2,39 @@
 
 #include "physics/SphTerms.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 
 namespace sph {
 
-// The pair loops below are written out over each particle's neighbour range with
-// `omp simd reduction`, so that the compiler vectorises them (gathering the neighbours'
-// fields from the single-precision copies, PairFields.hpp). The vector lanes' partial sums
-// are added in a fixed order: the result depends on the build, never on the number of
-// threads. Particles are shared out in chunks on demand (dynamic): near the free surface and
-// the walls they have fewer neighbours. Each sweep is one parallel region: the copies, then
-// the pair loop.
+// The pair loops below take a cluster of sixteen fluid particles (one a vector lane, as
+// FloatLanes) and its candidates one by one (neighbors/ClusterPairs.hpp): each candidate's
+// fields are read once for sixteen pairs. Each lane sums its particle's terms in the
+// candidates' fixed order, so the result depends on the build, never on the number of threads
+// or processes. Each sweep is one parallel region: the copies, then the clusters, whose cells
+// are shared out on demand (near the free surface and the walls they have fewer neighbours).
 
-void sumDensity(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel,
-                PairScratch& scratch) {
-    std::vector<PairFields>& copies = scratch.forTargets(with.size());
+namespace {
+/// The sixteen lanes of a double field at the cluster's particles, as float.
+FloatLanes lanesOf(const std::vector<double>& field, const PairCluster& c) {
+    FloatLanes v;
+    for (int l = 0; l < laneCount; ++l)
+        v.set(l, static_cast<float>(field[c.i[static_cast<std::size_t>(l)]]));
+    return v;
+}
+/// Add the lanes of one target's sum to the cluster's particles' double sums.
+void addLanes(double* total, FloatLanes sum, const PairCluster& c) {
+    for (std::uint32_t l = 0; l < c.n; ++l) total[l] += sum[static_cast<int>(l)];
+}
+} // namespace
+
+void sumDensity(ParticleSet& fluid, const CellList& cells, const std::vector<Interaction>& with,
+                const Kernel& kernel, PairScratch& scratch) {
+    std::vector<PairFields>& copies = scratch.forTargets(with);
     std::visit(
         [&](const auto& kernelRef) {
             const auto W = kernelRef; // a local copy: its constants stay in registers
-            const std::size_t n = fluid.owned();
 #pragma omp parallel
             {
                 // A wall counts at rest (rho0 V_w): its own density follows from the fluid's
@@ -29,26 +42,23 @@ void sumDensity(ParticleSet& fluid, const std::vector<Interaction>& with, const 
                 copyPairFields(with, scratch, 1, [&](std::size_t k, std::size_t j, float* v) {
                     v[0] = static_cast<float>(with[k].target.mass[j]);
                 });
-#pragma omp for schedule(dynamic, 256)
-                for (std::size_t i = 0; i < n; ++i) {
-                    const TiledPosition xi = scratch.position(fluid, i);
-                    double rho = 0.0;
-                    for (std::size_t t = 0; t < with.size(); ++t) {
-                        const PairFields& c = copies[t];
-                        const PairPositions xj(c, scratch.tileSize());
-                        const float* m = c.f[0].data();
-                        const NeighbourRange nb = with[t].neighbours.of(i);
-                        float sum = 0.0f;
-#pragma omp simd reduction(+ : sum)
-                        for (std::size_t k = 0; k < nb.n; ++k) {
-                            const std::uint32_t j = nb.j[k];
-                            const float dx = xj.dx(xi, j), dy = xj.dy(xi, j), dz = xj.dz(xi, j);
-                            sum += densityTerm(m[j], W.W(std::sqrt(dx * dx + dy * dy + dz * dz)));
+                scratch.clusters().forEach(
+                    cells, fluid.owned(), scratch.targetCells(), W.supportRadius(),
+                    [&](const PairCluster& c) {
+                        double rho[laneCount] = {};
+                        for (std::size_t t = 0; t < with.size(); ++t) {
+                            const float* m = copies[t].f[0].data();
+                            FloatLanes sum;
+                            for (std::uint32_t k = c.begin[t]; k < c.begin[t + 1]; ++k) {
+                                const FloatLanes dx = c.x - c.cx[k], dy = c.y - c.cy[k],
+                                                 dz = c.z - c.cz[k];
+                                sum += densityTerm<FloatLanes>(
+                                    m[c.cj[k]], W.W(sqrtOf(dx * dx + dy * dy + dz * dz)));
+                            }
+                            addLanes(rho, sum, c);
                         }
-                        rho += sum;
-                    }
-                    fluid.rho[i] = rho;
-                }
+                        for (std::uint32_t l = 0; l < c.n; ++l) fluid.rho[c.i[l]] = rho[l];
+                    });
             }
         },
         kernel);
@@ -69,17 +79,17 @@ ContinuityCoefficients::ContinuityCoefficients(const DensityConfig& density,
     hydroZ = static_cast<float>(hydro.z());
 }
 
-void continuityRate(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel,
-                    const ContinuityCoefficients& coefficients, PairScratch& scratch) {
+void continuityRate(ParticleSet& fluid, const CellList& cells, const std::vector<Interaction>& with,
+                    const Kernel& kernel, const ContinuityCoefficients& coefficients,
+                    PairScratch& scratch) {
     const float coeff = coefficients.diffusion, eps2 = coefficients.eps2;
     const float hx = coefficients.hydroX, hy = coefficients.hydroY, hz = coefficients.hydroZ;
     const double rho0 = coefficients.rho0;
-    std::vector<PairFields>& copies = scratch.forTargets(with.size());
+    std::vector<PairFields>& copies = scratch.forTargets(with);
     enum { mass, dRho, volume, ux, uy, uz }; // the copies' fields
     std::visit(
         [&](const auto& kernelRef) {
             const auto W = kernelRef;
-            const std::size_t n = fluid.owned();
 #pragma omp parallel
             {
                 // A wall shows its ghost mass and its own velocity.
@@ -92,40 +102,41 @@ void continuityRate(ParticleSet& fluid, const std::vector<Interaction>& with, co
                     v[uy] = static_cast<float>(t.vy[j]);
                     v[uz] = static_cast<float>(t.vz[j]);
                 });
-#pragma omp for schedule(dynamic, 256)
-                for (std::size_t i = 0; i < n; ++i) {
-                    const TiledPosition xi = scratch.position(fluid, i);
-                    const float dRhoI = static_cast<float>(fluid.rho[i] - rho0);
-                    const float vxi = static_cast<float>(fluid.vx[i]),
-                                vyi = static_cast<float>(fluid.vy[i]),
-                                vzi = static_cast<float>(fluid.vz[i]);
-                    double rate = 0.0;
-                    for (std::size_t t = 0; t < with.size(); ++t) {
-                        const PairFields& c = copies[t];
-                        const PairPositions xj(c, scratch.tileSize());
-                        const float *m = c.f[mass].data(), *dRhoJ = c.f[dRho].data(),
-                                    *V = c.f[volume].data();
-                        const float *uxj = c.f[ux].data(), *uyj = c.f[uy].data(),
-                                    *uzj = c.f[uz].data();
-                        const float diffuse = with[t].target.isWall() ? 0.0f : coeff;
-                        const NeighbourRange nb = with[t].neighbours.of(i);
-                        float sum = 0.0f;
-#pragma omp simd reduction(+ : sum)
-                        for (std::size_t k = 0; k < nb.n; ++k) {
-                            const std::uint32_t j = nb.j[k];
-                            const float dx = xj.dx(xi, j), dy = xj.dy(xi, j), dz = xj.dz(xi, j);
-                            const float r2 = dx * dx + dy * dy + dz * dz;
-                            const float F = W.F(std::sqrt(r2));
-                            const float vDotX =
-                                (vxi - uxj[j]) * dx + (vyi - uyj[j]) * dy + (vzi - uzj[j]) * dz;
-                            const float psi = dRhoI - dRhoJ[j] - (hx * dx + hy * dy + hz * dz);
-                            sum += continuityTerm(m[j], vDotX, F) +
-                                   diffusionTerm(diffuse, psi, F, r2, eps2, V[j]);
+                scratch.clusters().forEach(
+                    cells, fluid.owned(), scratch.targetCells(), W.supportRadius(),
+                    [&](const PairCluster& c) {
+                        FloatLanes dRhoI;
+                        for (int l = 0; l < laneCount; ++l)
+                            dRhoI.set(l, static_cast<float>(
+                                             fluid.rho[c.i[static_cast<std::size_t>(l)]] - rho0));
+                        const FloatLanes vxi = lanesOf(fluid.vx, c), vyi = lanesOf(fluid.vy, c),
+                                         vzi = lanesOf(fluid.vz, c);
+                        double rate[laneCount] = {};
+                        for (std::size_t t = 0; t < with.size(); ++t) {
+                            const PairFields& f = copies[t];
+                            const float *m = f.f[mass].data(), *dRhoJ = f.f[dRho].data(),
+                                        *V = f.f[volume].data();
+                            const float *uxj = f.f[ux].data(), *uyj = f.f[uy].data(),
+                                        *uzj = f.f[uz].data();
+                            const float diffuse = with[t].target.isWall() ? 0.0f : coeff;
+                            FloatLanes sum;
+                            for (std::uint32_t k = c.begin[t]; k < c.begin[t + 1]; ++k) {
+                                const std::uint32_t j = c.cj[k];
+                                const FloatLanes dx = c.x - c.cx[k], dy = c.y - c.cy[k],
+                                                 dz = c.z - c.cz[k];
+                                const FloatLanes r2 = dx * dx + dy * dy + dz * dz;
+                                const FloatLanes F = W.F(sqrtOf(r2));
+                                const FloatLanes vDotX =
+                                    (vxi - uxj[j]) * dx + (vyi - uyj[j]) * dy + (vzi - uzj[j]) * dz;
+                                const FloatLanes psi =
+                                    dRhoI - dRhoJ[j] - (hx * dx + hy * dy + hz * dz);
+                                sum += continuityTerm<FloatLanes>(m[j], vDotX, F) +
+                                       diffusionTerm<FloatLanes>(diffuse, psi, F, r2, eps2, V[j]);
+                            }
+                            addLanes(rate, sum, c);
                         }
-                        rate += sum;
-                    }
-                    fluid.drho[i] = rate;
-                }
+                        for (std::uint32_t l = 0; l < c.n; ++l) fluid.drho[c.i[l]] = rate[l];
+                    });
             }
         },
         kernel);
@@ -137,10 +148,10 @@ void applyEquationOfState(ParticleSet& fluid, const EquationOfState& eos) {
     for (std::size_t i = 0; i < n; ++i) fluid.p[i] = eos.pressure(fluid.rho[i]);
 }
 
-void computeAcceleration(ParticleSet& fluid, const std::vector<Interaction>& with,
-                         const Kernel& kernel, const ViscosityModel& viscosity, const Vec3& g,
-                         PairScratch& scratch) {
-    std::vector<PairFields>& copies = scratch.forTargets(with.size());
+void computeAcceleration(ParticleSet& fluid, const CellList& cells,
+                         const std::vector<Interaction>& with, const Kernel& kernel,
+                         const ViscosityModel& viscosity, const Vec3& g, PairScratch& scratch) {
+    std::vector<PairFields>& copies = scratch.forTargets(with);
     enum { mass, density, pOverRho2, ux, uy, uz }; // the copies' fields
     std::visit(
         [&](const auto& kernelRef) {
@@ -148,7 +159,6 @@ void computeAcceleration(ParticleSet& fluid, const std::vector<Interaction>& wit
                 const auto W = kernelRef; // local copies: their constants stay in registers
                 const auto K = termRef;
                 using Term = std::remove_cvref_t<decltype(K)>;
-                const std::size_t n = fluid.owned();
 #pragma omp parallel
                 {
                     // A wall shows its ghost mass and, to the viscous term, its ghost velocity.
@@ -161,58 +171,70 @@ void computeAcceleration(ParticleSet& fluid, const std::vector<Interaction>& wit
                         v[uy] = static_cast<float>(with[k].uy[j]);
                         v[uz] = static_cast<float>(with[k].uz[j]);
                     });
-#pragma omp for schedule(dynamic, 256)
-                    for (std::size_t i = 0; i < n; ++i) {
-                        const TiledPosition xi = scratch.position(fluid, i);
-                        const float rhoI = static_cast<float>(fluid.rho[i]);
-                        const float pI =
-                            static_cast<float>(fluid.p[i] / (fluid.rho[i] * fluid.rho[i]));
-                        const float vxi = static_cast<float>(fluid.vx[i]),
-                                    vyi = static_cast<float>(fluid.vy[i]),
-                                    vzi = static_cast<float>(fluid.vz[i]);
-                        double ax = g.x(), ay = g.y(), az = g.z();
-                        for (std::size_t t = 0; t < with.size(); ++t) {
-                            const PairFields& c = copies[t];
-                            const PairPositions xj(c, scratch.tileSize());
-                            const float *m = c.f[mass].data(), *rho = c.f[density].data(),
-                                        *P = c.f[pOverRho2].data();
-                            const float *uxj = c.f[ux].data(), *uyj = c.f[uy].data(),
-                                        *uzj = c.f[uz].data();
-                            const NeighbourRange nb = with[t].neighbours.of(i);
-                            const float viscous = with[t].viscous ? 1.0f : 0.0f; // slip: none
-                            float sx = 0.0f, sy = 0.0f, sz = 0.0f;
-#pragma omp simd reduction(+ : sx, sy, sz)
-                            for (std::size_t k = 0; k < nb.n; ++k) {
-                                const std::uint32_t j = nb.j[k];
-                                const float dx = xj.dx(xi, j), dy = xj.dy(xi, j), dz = xj.dz(xi, j);
-                                const float r2 = dx * dx + dy * dy + dz * dz;
-                                const float F = W.F(std::sqrt(r2));
-                                const float dvx = vxi - uxj[j], dvy = vyi - uyj[j],
-                                            dvz = vzi - uzj[j];
-                                const float vDotX = viscous * (dvx * dx + dvy * dy + dvz * dz);
-                                // Along x_ij: the pressure and the viscous part along x_ij.
-                                float s = pressureTerm(m[j], pI, P[j], F);
-                                const ViscousPairOf<float> v = K(vDotX, r2, rhoI, rho[j]);
-                                if constexpr (Term::hasAlongX) s += viscousTerm(m[j], v.alongX, F);
-                                if constexpr (Term::hasAlongV) { // along v_ij
-                                    const float sv = viscous * viscousTerm(m[j], v.alongV, F);
-                                    sx += s * dx + sv * dvx;
-                                    sy += s * dy + sv * dvy;
-                                    sz += s * dz + sv * dvz;
-                                } else {
-                                    sx += s * dx;
-                                    sy += s * dy;
-                                    sz += s * dz;
-                                }
+                    scratch.clusters().forEach(
+                        cells, fluid.owned(), scratch.targetCells(), W.supportRadius(),
+                        [&](const PairCluster& c) {
+                            const FloatLanes rhoI = lanesOf(fluid.rho, c);
+                            FloatLanes pI;
+                            for (int l = 0; l < laneCount; ++l) {
+                                const std::size_t i = c.i[static_cast<std::size_t>(l)];
+                                pI.set(l, static_cast<float>(fluid.p[i] /
+                                                             (fluid.rho[i] * fluid.rho[i])));
                             }
-                            ax += sx;
-                            ay += sy;
-                            az += sz;
-                        }
-                        fluid.ax[i] = ax;
-                        fluid.ay[i] = ay;
-                        fluid.az[i] = az;
-                    }
+                            const FloatLanes vxi = lanesOf(fluid.vx, c),
+                                             vyi = lanesOf(fluid.vy, c),
+                                             vzi = lanesOf(fluid.vz, c);
+                            double ax[laneCount], ay[laneCount], az[laneCount];
+                            std::fill(ax, ax + laneCount, g.x());
+                            std::fill(ay, ay + laneCount, g.y());
+                            std::fill(az, az + laneCount, g.z());
+                            for (std::size_t t = 0; t < with.size(); ++t) {
+                                const PairFields& f = copies[t];
+                                const float *m = f.f[mass].data(), *rho = f.f[density].data(),
+                                            *P = f.f[pOverRho2].data();
+                                const float *uxj = f.f[ux].data(), *uyj = f.f[uy].data(),
+                                            *uzj = f.f[uz].data();
+                                const float viscous = with[t].viscous ? 1.0f : 0.0f; // slip: none
+                                FloatLanes sx, sy, sz;
+                                for (std::uint32_t k = c.begin[t]; k < c.begin[t + 1]; ++k) {
+                                    const std::uint32_t j = c.cj[k];
+                                    const FloatLanes dx = c.x - c.cx[k], dy = c.y - c.cy[k],
+                                                     dz = c.z - c.cz[k];
+                                    const FloatLanes r2 = dx * dx + dy * dy + dz * dz;
+                                    const FloatLanes F = W.F(sqrtOf(r2));
+                                    const FloatLanes dvx = vxi - uxj[j], dvy = vyi - uyj[j],
+                                                     dvz = vzi - uzj[j];
+                                    const FloatLanes vDotX =
+                                        viscous * (dvx * dx + dvy * dy + dvz * dz);
+                                    // Along x_ij: the pressure and the viscous part along x_ij.
+                                    const FloatLanes mj = m[j];
+                                    FloatLanes s = pressureTerm<FloatLanes>(mj, pI, P[j], F);
+                                    const ViscousPairOf<FloatLanes> v =
+                                        K(vDotX, r2, rhoI, FloatLanes(rho[j]));
+                                    if constexpr (Term::hasAlongX)
+                                        s += viscousTerm<FloatLanes>(mj, v.alongX, F);
+                                    if constexpr (Term::hasAlongV) { // along v_ij
+                                        const FloatLanes sv =
+                                            viscous * viscousTerm<FloatLanes>(mj, v.alongV, F);
+                                        sx += s * dx + sv * dvx;
+                                        sy += s * dy + sv * dvy;
+                                        sz += s * dz + sv * dvz;
+                                    } else {
+                                        sx += s * dx;
+                                        sy += s * dy;
+                                        sz += s * dz;
+                                    }
+                                }
+                                addLanes(ax, sx, c);
+                                addLanes(ay, sy, c);
+                                addLanes(az, sz, c);
+                            }
+                            for (std::uint32_t l = 0; l < c.n; ++l) {
+                                fluid.ax[c.i[l]] = ax[l];
+                                fluid.ay[c.i[l]] = ay[l];
+                                fluid.az[c.i[l]] = az[l];
+                            }
+                        });
                 }
             });
         },

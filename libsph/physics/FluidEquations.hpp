@@ -3,10 +3,11 @@
 // equation of state, and the momentum equation (pressure, viscosity, gravity). Each sweep is
 // a gather: particle i sums over its own neighbours in a fixed order, in parallel over i.
 //
-// The pair arithmetic is in single precision (PairFields.hpp): each sweep first copies what it
-// gathers of every target set into float arrays (positions as a tile and an offset in it,
-// densities as rho - rho0), so that the O(N x neighbours) gathers move half the bytes with
-// twice the vector lanes; per particle, the sums come back to double.
+// Each sweep takes the fluid's particles sixteen at a time, one a vector lane, and their
+// candidates one by one (neighbors/ClusterPairs.hpp). The pair arithmetic is in single
+// precision (PairFields.hpp): each sweep first copies what it reads of every target set into
+// float arrays (densities as rho - rho0); per particle, the sums come back to double. `cells`
+// is the fluid binned on the grid its targets' cells share.
 
 #include "kernels/Kernels.hpp"
 #include "physics/DensityModel.hpp"
@@ -20,7 +21,7 @@
 namespace sph {
 
 /// rho_i = sum over every target set of sum_j m_j W_ij (eq. 2.3).
-void sumDensity(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel,
+void sumDensity(ParticleSet& fluid, const CellList& cells, const std::vector<Interaction>& with, const Kernel& kernel,
                 PairScratch& scratch);
 
 /// The constants of the continuity sweep, derived once from the density model's configuration:
@@ -37,14 +38,16 @@ struct ContinuityCoefficients {
 /// drho_i = d rho_i/dt by continuity, sum_j m_j v_ij . grad_i W_ij over every target set (a
 /// wall with its own velocity), plus the density diffusion over the fluid sets
 /// (DensityModel.hpp).
-void continuityRate(ParticleSet& fluid, const std::vector<Interaction>& with, const Kernel& kernel,
-                    const ContinuityCoefficients& coefficients, PairScratch& scratch);
+void continuityRate(ParticleSet& fluid, const CellList& cells, const std::vector<Interaction>& with,
+                    const Kernel& kernel, const ContinuityCoefficients& coefficients,
+                    PairScratch& scratch);
 /// The same, the coefficients from the configuration; `h` is the smoothing length h_s.
-inline void continuityRate(ParticleSet& fluid, const std::vector<Interaction>& with,
-                           const Kernel& kernel, const DensityConfig& density,
+inline void continuityRate(ParticleSet& fluid, const CellList& cells,
+                           const std::vector<Interaction>& with, const Kernel& kernel, const DensityConfig& density,
                            const EquationOfState& eos, double h, const Vec3& g,
                            PairScratch& scratch) {
-    continuityRate(fluid, with, kernel, ContinuityCoefficients(density, eos, h, g), scratch);
+    continuityRate(fluid, cells, with, kernel, ContinuityCoefficients(density, eos, h, g),
+                   scratch);
 }
 
 /// p_i = p(rho_i) (eq. 2.6).
@@ -52,7 +55,8 @@ void applyEquationOfState(ParticleSet& fluid, const EquationOfState& eos);
 
 /// a_i = g + a_pressure (eq. 2.7) + a_viscous (the model's pair term, Viscosity.hpp), summed
 /// over every target set.
-void computeAcceleration(ParticleSet& fluid, const std::vector<Interaction>& with,
+void computeAcceleration(ParticleSet& fluid, const CellList& cells,
+                         const std::vector<Interaction>& with,
                          const Kernel& kernel, const ViscosityModel& viscosity, const Vec3& g,
                          PairScratch& scratch);
 

@@ -1,7 +1,10 @@
 #pragma once
-// What one particle set sees of another in the pair loops: the target's particles, the
-// neighbour lists into it, and the mass and velocity it shows in the momentum equation.
+// What one particle set sees of another in the pair loops: the target's particles, binned on
+// the grid every set shares (the pair sweeps' clusters, neighbors/ClusterPairs.hpp), the
+// neighbour lists into it (particle shifting's loops), and the mass and velocity it shows in
+// the momentum equation.
 
+#include "neighbors/CellList.hpp"
 #include "neighbors/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -18,6 +21,8 @@ struct Interaction {
     const double *ux, *uy, *uz;
     /// False for a slip wall, which is left out of the viscous term.
     bool viscous;
+    /// The target binned, on the query's grid.
+    const CellList* cells;
 };
 
 } // namespace sph

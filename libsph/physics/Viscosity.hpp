@@ -13,6 +13,8 @@
 // Morris's term, m_j (mu_i + mu_j) / (rho_i rho_j) (x_ij . grad_i W_ij) / (r^2 + eps2) v_ij with
 // mu = rho nu, is the last, as x_ij . grad_i W_ij = F_ij r^2.
 
+#include "core/Lanes.hpp"
+
 #include <algorithm>
 #include <string>
 #include <variant>
@@ -48,7 +50,7 @@ struct ArtificialViscosity {
     template <class T> ViscousPairOf<T> operator()(T vDotX, T r2, T rhoI, T rhoJ) const {
         // min(v_ij . x_ij, 0) selects approaching pairs without a condition (a division
         // under one is not vectorised).
-        const T approaching = std::min(vDotX, T(0));
+        const T approaching = minOf(vDotX, T(0));
         return {T(2) * T(coeff) * approaching / ((rhoI + rhoJ) * (r2 + T(eps2))), T(0)};
     }
     /// alpha c0 h_s / (2 (d + 2)), the laplacian's nu that has the same coefficient.

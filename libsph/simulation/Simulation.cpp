@@ -39,7 +39,6 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
       eos_(config_.physics.eos),
       viscosity_(config_.schemes.viscosity, dim_, config_.physics.nu, eos_.soundSpeed(), h_),
       integrator_(makeIntegrator(config_.schemes.integrator)),
-      pairScratch_(config_.particles.supportRadius),
       density_(makeDensityScheme(
           config_.schemes.density,
           {kernel_, eos_, config_.particles.smoothingLength(), config_.physics.g})),
@@ -297,8 +296,11 @@ void Simulation::searchNeighbours(Rebin rebin) {
             cells_[s].build(sets_[s], grid_);
         cellsVersion_[s] = gridVersion_;
     }
+    // The pair sweeps find their neighbours from the cells (neighbors/ClusterPairs.hpp);
+    // particle shifting's loops still read neighbour lists.
+    const bool lists = config_.schemes.shifting.model != ShiftingModel::none;
     for (std::size_t q = 0; q < sets_.size(); ++q) {
-        lists_[q].build(sets_[q], targetCells_[q], h_);
+        if (lists && !sets_[q].isWall()) lists_[q].build(sets_[q], targetCells_[q], h_);
         collectInteractions(q, interactions_[q]);
     }
 }
@@ -312,10 +314,10 @@ void Simulation::collectInteractions(std::size_t q, std::vector<Interaction>& wi
         const Neighbourhood nb(sets_[q], target, lists_[q], k);
         if (target.isWall())
             with.push_back({target, nb, target.gm.data(), target.gx.data(), target.gy.data(),
-                            target.gz.data(), conditions_[t] == WallCondition::noSlip});
+                            target.gz.data(), conditions_[t] == WallCondition::noSlip, &cells_[t]});
         else
             with.push_back({target, nb, target.mass.data(), target.vx.data(), target.vy.data(),
-                            target.vz.data(), true});
+                            target.vz.data(), true, &cells_[t]});
     }
 }
 
@@ -372,7 +374,7 @@ void Simulation::evaluate(Rebin rebin, StepReport* report) {
         const PhaseTimer timer(times_.density);
         for (std::size_t q = 0; q < sets_.size(); ++q) {
             if (sets_[q].isWall() || sets_[q].empty()) continue;
-            density_->atPositions(sets_[q], interactions_[q], pairScratch_);
+            density_->atPositions(sets_[q], cells_[q], interactions_[q], pairScratch_);
             applyEquationOfState(sets_[q], eos_);
         }
         halo_.refresh(sets_, ParticleKind::fluid, {&ParticleSet::rho, &ParticleSet::p});
@@ -381,7 +383,8 @@ void Simulation::evaluate(Rebin rebin, StepReport* report) {
         const PhaseTimer timer(times_.walls);
         for (std::size_t w = 0; w < sets_.size(); ++w)
             if (sets_[w].isWall() && !sets_[w].empty())
-                extrapolateWallState(sets_[w], interactions_[w], kernel_, eos_, config_.physics.g);
+                extrapolateWallState(sets_[w], cells_[w], interactions_[w], kernel_, eos_,
+                                     config_.physics.g, pairScratch_.clusters(), fluidCells_);
         halo_.refresh(sets_, ParticleKind::wall,
                       {&ParticleSet::p, &ParticleSet::rho, &ParticleSet::gm, &ParticleSet::gx,
                        &ParticleSet::gy, &ParticleSet::gz});
@@ -389,8 +392,8 @@ void Simulation::evaluate(Rebin rebin, StepReport* report) {
     const PhaseTimer timer(times_.forces);
     for (std::size_t q = 0; q < sets_.size(); ++q)
         if (!sets_[q].isWall() && !sets_[q].empty())
-            computeAcceleration(sets_[q], interactions_[q], kernel_, viscosity_, config_.physics.g,
-                                pairScratch_);
+            computeAcceleration(sets_[q], cells_[q], interactions_[q], kernel_, viscosity_,
+                                config_.physics.g, pairScratch_);
     shiftingVelocities();
 }
 
@@ -421,7 +424,7 @@ void Simulation::densityRates() {
     const PhaseTimer timer(times_.density);
     for (std::size_t q = 0; q < sets_.size(); ++q)
         if (!sets_[q].isWall() && !sets_[q].empty())
-            density_->rate(sets_[q], interactions_[q], pairScratch_);
+            density_->rate(sets_[q], cells_[q], interactions_[q], pairScratch_);
 }
 
 // One step from t_n to t_n+1 = t_n + dt. On entry every field belongs to (x_n, v_n) at t_n
@@ -478,11 +481,26 @@ TimeStepBounds Simulation::stableDeltaT(double maxCo) const {
 }
 
 double Simulation::meanNeighbourCount() const {
+    // Counted on demand (the sweeps keep no lists): the pairs within the support radius.
     std::size_t pairs = 0, particles = 0;
+    const float r2 = static_cast<float>(h_ * h_);
     for (std::size_t q = 0; q < sets_.size(); ++q) {
-        if (sets_[q].isWall()) continue;
+        if (sets_[q].isWall() || sets_[q].empty()) continue;
         particles += sets_[q].owned();
-        for (std::size_t k = 0; k < lists_[q].nTargets(); ++k) pairs += lists_[q].pairs(k);
+        std::size_t found = 0;
+#pragma omp parallel reduction(+ : found)
+        neighbourCount_.forEach(cells_[q], sets_[q].owned(), targetCells_[q], h_,
+                                [&](const PairCluster& c) {
+                                    for (std::uint32_t k = 0; k < c.begin[targetCells_[q].size()];
+                                         ++k) {
+                                        const FloatLanes dx = c.x - c.cx[k], dy = c.y - c.cy[k],
+                                                         dz = c.z - c.cz[k];
+                                        const FloatLanes d2 = dx * dx + dy * dy + dz * dz;
+                                        for (std::uint32_t l = 0; l < c.n; ++l)
+                                            found += d2[static_cast<int>(l)] < r2 ? 1 : 0;
+                                    }
+                                });
+        pairs += found;
     }
     return particles ? static_cast<double>(pairs) / particles : 0.0;
 }

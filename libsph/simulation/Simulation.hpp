@@ -193,12 +193,14 @@ private:
     std::vector<CellList> cells_;                   // one per set
     std::vector<std::vector<std::size_t>> targets_; // [query]: the sets it sees
     std::vector<std::vector<const CellList*>> targetCells_; // [query]: their cell lists
-    std::vector<NeighbourLists> lists_;                     // [query]
+    std::vector<NeighbourLists> lists_;                     // [query], for particle shifting
     std::vector<WallCondition> conditions_;                 // per set (walls only)
     // What each set sees of the others, remade after every search; kept so that the time loop
     // reuses their storage instead of allocating.
     std::vector<std::vector<Interaction>> interactions_;
     PairScratch pairScratch_; // the sweeps' single-precision copies (physics/PairFields.hpp)
+    std::vector<const CellList*> fluidCells_;  // the walls' sweep's targets
+    mutable ClusterPairs neighbourCount_;      // meanNeighbourCount's search buffers
     std::unique_ptr<DensityScheme> density_; // summation or continuity (physics/density/)
     struct MovingWall {
         std::size_t set;

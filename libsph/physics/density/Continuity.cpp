@@ -14,9 +14,9 @@ public:
         : kernel_(context.kernel),
           coefficients_(config, context.eos, context.smoothingLength, context.g) {}
     bool hasRate() const override { return true; }
-    void rate(ParticleSet& fluid, const std::vector<Interaction>& with,
+    void rate(ParticleSet& fluid, const CellList& cells, const std::vector<Interaction>& with,
               PairScratch& scratch) const override {
-        continuityRate(fluid, with, kernel_, coefficients_, scratch);
+        continuityRate(fluid, cells, with, kernel_, coefficients_, scratch);
     }
 
 private:

@@ -33,12 +33,14 @@ class DensityScheme {
 public:
     virtual ~DensityScheme() = default;
     /// The density of `fluid` at its current positions, if this model finds it there.
-    virtual void atPositions(ParticleSet& /*fluid*/, const std::vector<Interaction>& /*with*/,
+    /// `cells`: the fluid binned on the grid of its targets' cells.
+    virtual void atPositions(ParticleSet& /*fluid*/, const CellList& /*cells*/,
+                             const std::vector<Interaction>& /*with*/,
                              PairScratch& /*scratch*/) const {}
     /// Whether this model has a rate: then rate() writes drho, with the current velocities.
     virtual bool hasRate() const { return false; }
-    virtual void rate(ParticleSet& /*fluid*/, const std::vector<Interaction>& /*with*/,
-                      PairScratch& /*scratch*/) const {}
+    virtual void rate(ParticleSet& /*fluid*/, const CellList& /*cells*/,
+                      const std::vector<Interaction>& /*with*/, PairScratch& /*scratch*/) const {}
 };
 
 /// The model `config.model` names, built for this run.

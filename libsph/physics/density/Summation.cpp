@@ -10,9 +10,9 @@ namespace {
 class Summation final : public DensityScheme {
 public:
     explicit Summation(const Kernel& kernel) : kernel_(kernel) {}
-    void atPositions(ParticleSet& fluid, const std::vector<Interaction>& with,
+    void atPositions(ParticleSet& fluid, const CellList& cells, const std::vector<Interaction>& with,
                      PairScratch& scratch) const override {
-        sumDensity(fluid, with, kernel_, scratch);
+        sumDensity(fluid, cells, with, kernel_, scratch);
     }
 
 private:

@@ -1,0 +1,124 @@
+#include "neighbors/ClusterPairs.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <omp.h>
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
+namespace sph {
+
+int threadNumber() {
+    return omp_get_thread_num();
+}
+
+void ClusterPairs::prepare() {
+#pragma omp single
+    {
+        const auto n = static_cast<std::size_t>(omp_get_num_threads());
+        if (scratch_.size() < n) scratch_.resize(n);
+    } // the barrier: every thread sees its buffers
+}
+
+void ClusterPairs::Scratch::gather(const std::vector<const CellList*>& targets,
+                                   const CellGrid& grid, const std::array<std::int64_t, 3>& c,
+                                   std::int64_t reach) {
+    corner = grid.cornerOf(c);
+    targetBegin.clear();
+    std::size_t total = 0;
+    for (const CellList* t : targets) {
+        targetBegin.push_back(static_cast<std::uint32_t>(total));
+        if (t->size() == 0) continue;
+        const std::uint32_t* start = t->cellStart();
+        grid.forEachRowAround(
+            c, reach, [&](std::uint32_t c0, std::uint32_t c1) { total += start[c1] - start[c0]; });
+    }
+    targetBegin.push_back(static_cast<std::uint32_t>(total));
+    // Sixteen to spare: keepNear reads whole vectors.
+    for (std::vector<float>* v : {&x, &y, &z}) v->resize(total + laneCount);
+    j.resize(total + laneCount);
+    std::size_t m = 0;
+    for (const CellList* t : targets) {
+        if (t->size() == 0) continue;
+        const std::uint32_t* start = t->cellStart();
+        const CellList::Binned* p = t->binned();
+        grid.forEachRowAround(c, reach, [&](std::uint32_t c0, std::uint32_t c1) {
+            for (std::uint32_t k = start[c0], e = start[c1]; k < e; ++k, ++m) {
+                x[m] = static_cast<float>(p[k].x - corner[0]);
+                y[m] = static_cast<float>(p[k].y - corner[1]);
+                z[m] = static_cast<float>(p[k].z - corner[2]);
+                j[m] = p[k].index;
+            }
+        });
+    }
+}
+
+void ClusterPairs::Scratch::keepNear(PairCluster& cluster, std::size_t nTargets, float radius) {
+    float lo[3], hi[3];
+    const FloatLanes* axes[3] = {&cluster.x, &cluster.y, &cluster.z};
+    for (int a = 0; a < 3; ++a) {
+        lo[a] = hi[a] = (*axes[a])[0];
+        for (int l = 1; l < laneCount; ++l) {
+            lo[a] = std::min(lo[a], (*axes[a])[l]);
+            hi[a] = std::max(hi[a], (*axes[a])[l]);
+        }
+    }
+    const float r2 = radius * radius;
+    const std::size_t total = targetBegin[nTargets];
+    kx.resize(total + laneCount);
+    ky.resize(total + laneCount);
+    kz.resize(total + laneCount);
+    kj.resize(total + laneCount);
+    kBegin.resize(nTargets + 1);
+    std::uint32_t used = 0;
+    for (std::size_t t = 0; t < nTargets; ++t) {
+        kBegin[t] = used;
+        const std::uint32_t b = targetBegin[t], e = targetBegin[t + 1];
+#if defined(__AVX512F__)
+        const FloatLanes lx = lo[0], ly = lo[1], lz = lo[2], hx = hi[0], hy = hi[1], hz = hi[2];
+        const FloatLanes zero = 0.0f;
+        auto load = [](const float* p) {
+            return FloatLanes(std::bit_cast<FloatLanes::Vector>(_mm512_loadu_ps(p)));
+        };
+        for (std::uint32_t k = b; k < e; k += laneCount) {
+            const __mmask16 valid =
+                e - k >= 16 ? __mmask16(0xffff) : static_cast<__mmask16>((1u << (e - k)) - 1u);
+            const FloatLanes X = load(x.data() + k), Y = load(y.data() + k), Z = load(z.data() + k);
+            // The distance from the box, axis by axis: max(0, lo - x, x - hi).
+            const FloatLanes ax = maxOf(zero, maxOf(lx - X, X - hx));
+            const FloatLanes ay = maxOf(zero, maxOf(ly - Y, Y - hy));
+            const FloatLanes az = maxOf(zero, maxOf(lz - Z, Z - hz));
+            const FloatLanes d2 = ax * ax + ay * ay + az * az;
+            const __mmask16 keep = _mm512_mask_cmp_ps_mask(
+                valid, std::bit_cast<__m512>(d2.v), _mm512_set1_ps(r2), _CMP_LT_OQ);
+            _mm512_storeu_ps(kx.data() + used, _mm512_maskz_compress_ps(keep, std::bit_cast<__m512>(X.v)));
+            _mm512_storeu_ps(ky.data() + used, _mm512_maskz_compress_ps(keep, std::bit_cast<__m512>(Y.v)));
+            _mm512_storeu_ps(kz.data() + used, _mm512_maskz_compress_ps(keep, std::bit_cast<__m512>(Z.v)));
+            _mm512_storeu_si512(kj.data() + used,
+                                _mm512_maskz_compress_epi32(keep, _mm512_loadu_si512(j.data() + k)));
+            used += static_cast<std::uint32_t>(__builtin_popcount(keep));
+        }
+#else
+        for (std::uint32_t k = b; k < e; ++k) {
+            const float ax = std::max({0.0f, lo[0] - x[k], x[k] - hi[0]});
+            const float ay = std::max({0.0f, lo[1] - y[k], y[k] - hi[1]});
+            const float az = std::max({0.0f, lo[2] - z[k], z[k] - hi[2]});
+            kx[used] = x[k];
+            ky[used] = y[k];
+            kz[used] = z[k];
+            kj[used] = j[k];
+            used += ax * ax + ay * ay + az * az < r2 ? 1u : 0u;
+        }
+#endif
+    }
+    kBegin[nTargets] = used;
+    cluster.cx = kx.data();
+    cluster.cy = ky.data();
+    cluster.cz = kz.data();
+    cluster.cj = kj.data();
+    cluster.begin = kBegin.data();
+}
+
+} // namespace sph

@@ -1,0 +1,131 @@
+#pragma once
+// Cluster pairs: how the pair sweeps find their neighbours, without neighbour lists.
+//
+// The query particles of one cell are taken sixteen at a time (a cluster, one particle a vector
+// lane). The cluster's candidates are the particles of the 3^d cells around its cell, in every
+// target set, kept only when they lie within the support radius of the cluster's bounding box
+// (a box test on sixteen candidates at a time). A sweep then takes the candidates one by one
+// and computes its pair term with all sixteen query particles at once: a candidate's fields are
+// read once for sixteen pairs, where a neighbour list reads them once a pair, and nothing is
+// stored between sweeps (no lists to build, nor the memory they took: about 400 bytes a fluid
+// particle in 3D). About a fifth of the pairs computed are within the support radius; the rest
+// give exactly zero, since every kernel vanishes beyond it (and x + 0 = x).
+//
+// What a particle's sum is, bit for bit: the sum in the cell list's fixed order (stencil rows,
+// cells, ids) over its neighbours, each pair's term computed from single-precision positions
+// relative to the query's cell corner. It depends on neither the cluster (a candidate left out
+// is beyond the radius of every particle of the cluster, with a margin of 1e-5 of the radius
+// that rounding cannot cross), nor the number of threads, nor where the particles sit in
+// memory, nor the subdomain (a process's ghosts are every particle within the radius of its
+// own, and the others add zeros).
+
+#include "core/Lanes.hpp"
+#include "neighbors/CellList.hpp"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace sph {
+
+/// Up to sixteen query particles of one cell and their candidates in each target.
+struct PairCluster {
+    std::uint32_t n = 0;                        ///< query particles in the cluster (1 .. 16)
+    std::array<std::uint32_t, laneCount> i{};   ///< their set indices; lanes from n repeat the last
+    FloatLanes x, y, z;                         ///< their positions relative to the cell's corner
+    const float *cx = nullptr, *cy = nullptr, *cz = nullptr; ///< the candidates' positions, also
+    const std::uint32_t* cj = nullptr;                       ///< relative to it; their set indices
+    const std::uint32_t* begin = nullptr; ///< target t's candidates: [begin[t], begin[t + 1])
+};
+
+class ClusterPairs {
+public:
+    /// For every owned particle of the set binned in `query` (its first `owned`), in clusters:
+    /// fn(cluster) with the candidates of each target in `targets` (binned on the same grid)
+    /// within `radius`. Run inside a parallel region: the query's cells are shared among the
+    /// threads (an `omp for`, dynamic), each thread calls fn for the clusters of its cells.
+    template <class Fn>
+    void forEach(const CellList& query, std::size_t owned,
+                 const std::vector<const CellList*>& targets, double radius, Fn&& fn);
+
+private:
+    /// One thread's buffers, reused from sweep to sweep (a cache line of its own).
+    struct alignas(64) Scratch {
+        std::array<double, 3> corner{};
+        std::vector<float> x, y, z;     // the cell's candidates, target after target
+        std::vector<std::uint32_t> j;   // their set indices
+        std::vector<std::uint32_t> targetBegin;
+        std::vector<float> kx, ky, kz;  // a cluster's candidates
+        std::vector<std::uint32_t> kj;
+        std::vector<std::uint32_t> kBegin;
+        /// The candidates of cell c in every target, relative to its corner.
+        void gather(const std::vector<const CellList*>& targets, const CellGrid& grid,
+                    const std::array<std::int64_t, 3>& c, std::int64_t reach);
+        /// Of them, those within `radius` of the cluster's box: into k*, and cluster's pointers.
+        void keepNear(PairCluster& cluster, std::size_t nTargets, float radius);
+    };
+    /// Prepare one Scratch a thread (inside the parallel region, before the omp for).
+    void prepare();
+    /// The clusters of cell c's owned query particles, fn for each.
+    template <class Fn>
+    void cell(Scratch& s, const CellList& query, std::size_t owned, std::uint32_t c,
+              std::size_t nTargets, float radius, Fn& fn) const;
+
+    std::vector<Scratch> scratch_;
+};
+
+int threadNumber(); // omp_get_thread_num, kept out of the header
+
+template <class Fn>
+void ClusterPairs::forEach(const CellList& query, std::size_t owned,
+                           const std::vector<const CellList*>& targets, double radius, Fn&& fn) {
+    prepare();
+    const CellGrid& grid = query.grid();
+    const auto nCells = static_cast<std::uint32_t>(query.size() == 0 ? 0 : grid.nCells());
+    const std::uint32_t* start = query.cellStart();
+    const std::int64_t reach = grid.reachFor(radius);
+    // A margin that rounding cannot cross: a candidate is left out only when it is beyond the
+    // radius of every particle of the cluster by far more than single precision's error.
+    const auto keepRadius = static_cast<float>(radius * (1.0 + 1e-5));
+#pragma omp for schedule(dynamic, 8)
+    for (std::uint32_t c = 0; c < nCells; ++c) {
+        if (start[c] == start[c + 1]) continue;
+        Scratch& s = scratch_[static_cast<std::size_t>(threadNumber())];
+        const std::uint32_t k0 = start[c];
+        const CellList::Binned& first = query.binned()[k0];
+        s.gather(targets, grid, grid.cellOf(first.x, first.y, first.z), reach);
+        cell(s, query, owned, c, targets.size(), keepRadius, fn);
+    }
+}
+
+template <class Fn>
+void ClusterPairs::cell(Scratch& s, const CellList& query, std::size_t owned, std::uint32_t c,
+                        std::size_t nTargets, float radius, Fn& fn) const {
+    const CellList::Binned* b = query.binned();
+    const std::uint32_t* start = query.cellStart();
+    PairCluster cluster;
+    auto flush = [&] {
+        if (cluster.n == 0) return;
+        for (std::uint32_t l = cluster.n; l < laneCount; ++l) {
+            cluster.i[l] = cluster.i[cluster.n - 1];
+            cluster.x.set(static_cast<int>(l), cluster.x[static_cast<int>(cluster.n - 1)]);
+            cluster.y.set(static_cast<int>(l), cluster.y[static_cast<int>(cluster.n - 1)]);
+            cluster.z.set(static_cast<int>(l), cluster.z[static_cast<int>(cluster.n - 1)]);
+        }
+        s.keepNear(cluster, nTargets, radius);
+        fn(static_cast<const PairCluster&>(cluster));
+        cluster.n = 0;
+    };
+    for (std::uint32_t k = start[c]; k < start[c + 1]; ++k) {
+        if (b[k].index >= owned) continue; // a ghost: its owner sums it
+        const auto l = static_cast<int>(cluster.n++);
+        cluster.i[static_cast<std::size_t>(l)] = b[k].index;
+        cluster.x.set(l, static_cast<float>(b[k].x - s.corner[0]));
+        cluster.y.set(l, static_cast<float>(b[k].y - s.corner[1]));
+        cluster.z.set(l, static_cast<float>(b[k].z - s.corner[2]));
+        if (cluster.n == laneCount) flush();
+    }
+    flush();
+}
+
+} // namespace sph
