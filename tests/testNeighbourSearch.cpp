@@ -112,7 +112,8 @@ PairSet clusterPairs(ParticleSet& q, ParticleSet& t, double h, int dim,
     qc.sortAndBuild(q, grid);
     tc.build(t, grid);
     std::vector<std::uint32_t> binnedAt(t.size());
-    for (std::size_t k = 0; k < t.size(); ++k) binnedAt[tc.order()[k]] = static_cast<std::uint32_t>(k);
+    for (std::size_t k = 0; k < t.size(); ++k)
+        binnedAt[tc.order()[k]] = static_cast<std::uint32_t>(k);
     ClusterPairs clusters;
     PairSet pairs;
     std::size_t visited = 0;

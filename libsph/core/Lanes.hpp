@@ -13,7 +13,6 @@
 #include <cmath>
 #include <cstdint>
 
-
 namespace sph {
 
 inline constexpr int laneCount = 16;

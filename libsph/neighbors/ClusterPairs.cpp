@@ -13,6 +13,9 @@ namespace sph {
 int threadNumber() {
     return omp_get_thread_num();
 }
+int teamSize() {
+    return omp_get_num_threads();
+}
 
 void ClusterPairs::prepare() {
 #pragma omp single
@@ -91,13 +94,16 @@ void ClusterPairs::Scratch::keepNear(PairCluster& cluster, std::size_t nTargets,
             const FloatLanes ay = maxOf(zero, maxOf(ly - Y, Y - hy));
             const FloatLanes az = maxOf(zero, maxOf(lz - Z, Z - hz));
             const FloatLanes d2 = ax * ax + ay * ay + az * az;
-            const __mmask16 keep = _mm512_mask_cmp_ps_mask(
-                valid, std::bit_cast<__m512>(d2.v), _mm512_set1_ps(r2), _CMP_LT_OQ);
-            _mm512_storeu_ps(kx.data() + used, _mm512_maskz_compress_ps(keep, std::bit_cast<__m512>(X.v)));
-            _mm512_storeu_ps(ky.data() + used, _mm512_maskz_compress_ps(keep, std::bit_cast<__m512>(Y.v)));
-            _mm512_storeu_ps(kz.data() + used, _mm512_maskz_compress_ps(keep, std::bit_cast<__m512>(Z.v)));
-            _mm512_storeu_si512(kj.data() + used,
-                                _mm512_maskz_compress_epi32(keep, _mm512_loadu_si512(j.data() + k)));
+            const __mmask16 keep = _mm512_mask_cmp_ps_mask(valid, std::bit_cast<__m512>(d2.v),
+                                                           _mm512_set1_ps(r2), _CMP_LT_OQ);
+            _mm512_storeu_ps(kx.data() + used,
+                             _mm512_maskz_compress_ps(keep, std::bit_cast<__m512>(X.v)));
+            _mm512_storeu_ps(ky.data() + used,
+                             _mm512_maskz_compress_ps(keep, std::bit_cast<__m512>(Y.v)));
+            _mm512_storeu_ps(kz.data() + used,
+                             _mm512_maskz_compress_ps(keep, std::bit_cast<__m512>(Z.v)));
+            _mm512_storeu_si512(kj.data() + used, _mm512_maskz_compress_epi32(
+                                                      keep, _mm512_loadu_si512(j.data() + k)));
             used += static_cast<std::uint32_t>(__builtin_popcount(keep));
         }
 #else

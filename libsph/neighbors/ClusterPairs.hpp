@@ -22,6 +22,7 @@
 #include "core/Lanes.hpp"
 #include "neighbors/CellList.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -30,9 +31,9 @@ namespace sph {
 
 /// Up to sixteen query particles of one cell and their candidates in each target.
 struct PairCluster {
-    std::uint32_t n = 0;                        ///< query particles in the cluster (1 .. 16)
-    std::array<std::uint32_t, laneCount> i{};   ///< their set indices; lanes from n repeat the last
-    FloatLanes x, y, z;                         ///< their positions relative to the cell's corner
+    std::uint32_t n = 0;                      ///< query particles in the cluster (1 .. 16)
+    std::array<std::uint32_t, laneCount> i{}; ///< their set indices; lanes from n repeat the last
+    FloatLanes x, y, z;                       ///< their positions relative to the cell's corner
     const float *cx = nullptr, *cy = nullptr, *cz = nullptr; ///< the candidates' positions, also
     const std::uint32_t* cj = nullptr;                       ///< relative to it; their set indices
     const std::uint32_t* begin = nullptr; ///< target t's candidates: [begin[t], begin[t + 1])
@@ -52,10 +53,10 @@ private:
     /// One thread's buffers, reused from sweep to sweep (a cache line of its own).
     struct alignas(64) Scratch {
         std::array<double, 3> corner{};
-        std::vector<float> x, y, z;     // the cell's candidates, target after target
-        std::vector<std::uint32_t> j;   // their set indices
+        std::vector<float> x, y, z;   // the cell's candidates, target after target
+        std::vector<std::uint32_t> j; // their set indices
         std::vector<std::uint32_t> targetBegin;
-        std::vector<float> kx, ky, kz;  // a cluster's candidates
+        std::vector<float> kx, ky, kz; // a cluster's candidates
         std::vector<std::uint32_t> kj;
         std::vector<std::uint32_t> kBegin;
         /// The candidates of cell c in every target, relative to its corner.
@@ -75,6 +76,7 @@ private:
 };
 
 int threadNumber(); // omp_get_thread_num, kept out of the header
+int teamSize();     // omp_get_num_threads
 
 template <class Fn>
 void ClusterPairs::forEach(const CellList& query, std::size_t owned,
@@ -87,14 +89,26 @@ void ClusterPairs::forEach(const CellList& query, std::size_t owned,
     // A margin that rounding cannot cross: a candidate is left out only when it is beyond the
     // radius of every particle of the cluster by far more than single precision's error.
     const auto keepRadius = static_cast<float>(radius * (1.0 + 1e-5));
-#pragma omp for schedule(dynamic, 8)
-    for (std::uint32_t c = 0; c < nCells; ++c) {
-        if (start[c] == start[c + 1]) continue;
+    // The cells in contiguous ranges of as many query particles each, a few ranges a thread
+    // taken on demand: neighbouring cells read the same candidates, so a thread that takes
+    // them in a row finds them in its cache (chunks of a few cells interleaved between the
+    // threads scaled 1.66 times on two; these, 1.9).
+    const std::size_t nChunks = nCells == 0 ? 0 : 16 * static_cast<std::size_t>(teamSize());
+    const std::uint64_t total = nCells == 0 ? 0 : start[nCells];
+    auto firstCell = [&](std::size_t q) {
+        if (q >= nChunks) return nCells;
+        const std::uint64_t target = total * q / nChunks;
+        return static_cast<std::uint32_t>(std::lower_bound(start, start + nCells, target) - start);
+    };
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t q = 0; q < nChunks; ++q) {
         Scratch& s = scratch_[static_cast<std::size_t>(threadNumber())];
-        const std::uint32_t k0 = start[c];
-        const CellList::Binned& first = query.binned()[k0];
-        s.gather(targets, grid, grid.cellOf(first.x, first.y, first.z), reach);
-        cell(s, query, owned, c, targets.size(), keepRadius, fn);
+        for (std::uint32_t c = firstCell(q), e = firstCell(q + 1); c < e; ++c) {
+            if (start[c] == start[c + 1]) continue;
+            const CellList::Binned& first = query.binned()[start[c]];
+            s.gather(targets, grid, grid.cellOf(first.x, first.y, first.z), reach);
+            cell(s, query, owned, c, targets.size(), keepRadius, fn);
+        }
     }
 }
 

@@ -181,8 +181,7 @@ void computeAcceleration(ParticleSet& fluid, const CellList& cells,
                                 pI.set(l, static_cast<float>(fluid.p[i] /
                                                              (fluid.rho[i] * fluid.rho[i])));
                             }
-                            const FloatLanes vxi = lanesOf(fluid.vx, c),
-                                             vyi = lanesOf(fluid.vy, c),
+                            const FloatLanes vxi = lanesOf(fluid.vx, c), vyi = lanesOf(fluid.vy, c),
                                              vzi = lanesOf(fluid.vz, c);
                             double ax[laneCount], ay[laneCount], az[laneCount];
                             std::fill(ax, ax + laneCount, g.x());

@@ -489,17 +489,15 @@ double Simulation::meanNeighbourCount() const {
         particles += sets_[q].owned();
         std::size_t found = 0;
 #pragma omp parallel reduction(+ : found)
-        neighbourCount_.forEach(cells_[q], sets_[q].owned(), targetCells_[q], h_,
-                                [&](const PairCluster& c) {
-                                    for (std::uint32_t k = 0; k < c.begin[targetCells_[q].size()];
-                                         ++k) {
-                                        const FloatLanes dx = c.x - c.cx[k], dy = c.y - c.cy[k],
-                                                         dz = c.z - c.cz[k];
-                                        const FloatLanes d2 = dx * dx + dy * dy + dz * dz;
-                                        for (std::uint32_t l = 0; l < c.n; ++l)
-                                            found += d2[static_cast<int>(l)] < r2 ? 1 : 0;
-                                    }
-                                });
+        neighbourCount_.forEach(
+            cells_[q], sets_[q].owned(), targetCells_[q], h_, [&](const PairCluster& c) {
+                for (std::uint32_t k = 0; k < c.begin[targetCells_[q].size()]; ++k) {
+                    const FloatLanes dx = c.x - c.cx[k], dy = c.y - c.cy[k], dz = c.z - c.cz[k];
+                    const FloatLanes d2 = dx * dx + dy * dy + dz * dz;
+                    for (std::uint32_t l = 0; l < c.n; ++l)
+                        found += d2[static_cast<int>(l)] < r2 ? 1 : 0;
+                }
+            });
         pairs += found;
     }
     return particles ? static_cast<double>(pairs) / particles : 0.0;
