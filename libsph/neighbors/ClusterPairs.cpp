@@ -10,6 +10,12 @@
 
 namespace sph {
 
+namespace {
+template <class... Vectors> void growTo(std::size_t n, Vectors&... v) {
+    ((v.size() < n ? v.resize(n) : void()), ...);
+}
+} // namespace
+
 int threadNumber() {
     return omp_get_thread_num();
 }
@@ -23,6 +29,45 @@ void ClusterPairs::prepare() {
         const auto n = static_cast<std::size_t>(omp_get_num_threads());
         if (scratch_.size() < n) scratch_.resize(n);
     } // the barrier: every thread sees its buffers
+}
+
+void ClusterPairs::share(const CellList& query, const std::vector<const CellList*>& targets) {
+#pragma omp single
+    {
+        const auto nThreads = static_cast<std::size_t>(omp_get_num_threads());
+        const std::size_t nCells = query.size() == 0 ? 0 : query.grid().nCells();
+        const std::uint32_t* start = query.cellStart();
+        auto it = std::find_if(measured_.begin(), measured_.end(),
+                               [&](const Measured& m) { return m.query == &query; });
+        if (it == measured_.end()) it = measured_.insert(measured_.end(), Measured{&query, {}});
+        std::vector<std::uint32_t>& work = it->work;
+        if (work.size() != nCells) {
+            // No sweep yet on this grid: the candidates of the row through each cell (the
+            // cell and its two neighbours along x, one range) stand for its stencil's.
+            work.assign(nCells, 0);
+            for (std::size_t c = 0; c < nCells; ++c) {
+                const std::uint32_t n = start[c + 1] - start[c];
+                if (n == 0) continue;
+                std::uint64_t row = 1;
+                const std::size_t c0 = c == 0 ? 0 : c - 1, c1 = std::min(nCells, c + 2);
+                for (const CellList* t : targets)
+                    if (t->size() > 0) row += t->cellStart()[c1] - t->cellStart()[c0];
+                work[c] = static_cast<std::uint32_t>(((n + laneCount - 1) / laneCount) * row);
+            }
+        }
+        work_ = work.data();
+        cumulative_.resize(nCells + 1);
+        cumulative_[0] = 0;
+        for (std::size_t c = 0; c < nCells; ++c)
+            cumulative_[c + 1] = cumulative_[c] + (start[c + 1] > start[c] ? work[c] + 1u : 0u);
+        const std::uint64_t total = cumulative_[nCells];
+        rangeBegin_.resize(nThreads + 1);
+        for (std::size_t t = 0; t < nThreads; ++t)
+            rangeBegin_[t] = static_cast<std::uint32_t>(
+                std::lower_bound(cumulative_.begin(), cumulative_.end(), total * t / nThreads) -
+                cumulative_.begin());
+        rangeBegin_[nThreads] = static_cast<std::uint32_t>(nCells);
+    } // the barrier: every thread sees the ranges
 }
 
 void ClusterPairs::Scratch::gather(const std::vector<const CellList*>& targets,
@@ -39,9 +84,10 @@ void ClusterPairs::Scratch::gather(const std::vector<const CellList*>& targets,
             c, reach, [&](std::uint32_t c0, std::uint32_t c1) { total += start[c1] - start[c0]; });
     }
     targetBegin.push_back(static_cast<std::uint32_t>(total));
-    // Sixteen to spare: keepNear reads whole vectors.
-    for (std::vector<float>* v : {&x, &y, &z}) v->resize(total + laneCount);
-    j.resize(total + laneCount);
+    // Sixteen to spare: keepNear reads whole vectors. Grown, never shrunk (resizing back up
+    // would fill with zeros every time).
+    growTo(total + laneCount, x, y, z);
+    growTo(total + laneCount, j);
     std::size_t m = 0;
     for (const CellList* t : targets) {
         if (t->size() == 0) continue;
@@ -70,11 +116,9 @@ void ClusterPairs::Scratch::keepNear(PairCluster& cluster, std::size_t nTargets,
     }
     const float r2 = radius * radius;
     const std::size_t total = targetBegin[nTargets];
-    kx.resize(total + laneCount);
-    ky.resize(total + laneCount);
-    kz.resize(total + laneCount);
-    kj.resize(total + laneCount);
-    kBegin.resize(nTargets + 1);
+    growTo(total + laneCount, kx, ky, kz);
+    growTo(total + laneCount, kj);
+    growTo(nTargets + 1, kBegin);
     std::uint32_t used = 0;
     for (std::size_t t = 0; t < nTargets; ++t) {
         kBegin[t] = used;

@@ -22,7 +22,6 @@
 #include "core/Lanes.hpp"
 #include "neighbors/CellList.hpp"
 
-#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -67,12 +66,27 @@ private:
     };
     /// Prepare one Scratch a thread (inside the parallel region, before the omp for).
     void prepare();
+    /// The threads' ranges of the query's cells, rangeBegin_[t] .. rangeBegin_[t + 1], of equal
+    /// work: as measured in the last sweep over the same query on the same grid (the cells'
+    /// work changes little from one step to the next), else estimated from each cell's
+    /// clusters and the candidates of its row. One thread finds them, the others wait for it.
+    void share(const CellList& query, const std::vector<const CellList*>& targets);
     /// The clusters of cell c's owned query particles, fn for each.
     template <class Fn>
     void cell(Scratch& s, const CellList& query, std::size_t owned, std::uint32_t c,
-              std::size_t nTargets, float radius, Fn& fn) const;
+              std::size_t nTargets, float radius, Fn& fn);
 
     std::vector<Scratch> scratch_;
+    /// Each query's work per cell in its last sweep: pair terms and box tests, counted by the
+    /// thread that had the cell.
+    struct Measured {
+        const CellList* query = nullptr;
+        std::vector<std::uint32_t> work;
+    };
+    std::vector<Measured> measured_;
+    std::uint32_t* work_ = nullptr; // this sweep's query's
+    std::vector<std::uint64_t> cumulative_;
+    std::vector<std::uint32_t> rangeBegin_;
 };
 
 int threadNumber(); // omp_get_thread_num, kept out of the header
@@ -83,27 +97,24 @@ void ClusterPairs::forEach(const CellList& query, std::size_t owned,
                            const std::vector<const CellList*>& targets, double radius, Fn&& fn) {
     prepare();
     const CellGrid& grid = query.grid();
-    const auto nCells = static_cast<std::uint32_t>(query.size() == 0 ? 0 : grid.nCells());
-    const std::uint32_t* start = query.cellStart();
     const std::int64_t reach = grid.reachFor(radius);
     // A margin that rounding cannot cross: a candidate is left out only when it is beyond the
     // radius of every particle of the cluster by far more than single precision's error.
     const auto keepRadius = static_cast<float>(radius * (1.0 + 1e-5));
-    // The cells in contiguous ranges of as many query particles each, a few ranges a thread
-    // taken on demand: neighbouring cells read the same candidates, so a thread that takes
-    // them in a row finds them in its cache (chunks of a few cells interleaved between the
-    // threads scaled 1.66 times on two; these, 1.9).
-    const std::size_t nChunks = nCells == 0 ? 0 : 16 * static_cast<std::size_t>(teamSize());
-    const std::uint64_t total = nCells == 0 ? 0 : start[nCells];
-    auto firstCell = [&](std::size_t q) {
-        if (q >= nChunks) return nCells;
-        const std::uint64_t target = total * q / nChunks;
-        return static_cast<std::uint32_t>(std::lower_bound(start, start + nCells, target) - start);
-    };
-#pragma omp for schedule(dynamic, 1)
-    for (std::size_t q = 0; q < nChunks; ++q) {
-        Scratch& s = scratch_[static_cast<std::size_t>(threadNumber())];
-        for (std::uint32_t c = firstCell(q), e = firstCell(q + 1); c < e; ++c) {
+    // Each thread takes one contiguous range of cells, the ranges of equal estimated work
+    // (share()): neighbouring cells read the same candidates, so a thread finds them in its
+    // cache, and the copies a sweep made just before (PairFields.hpp, split the same way by
+    // the set's order, which is the cells') are mostly its own. Chunks of a few cells dealt
+    // out on demand scaled 1.66 times on two threads; ranges of equal particle counts 1.78
+    // (the free surface's cells have less work); these, about 1.9.
+    const std::uint32_t* start = query.cellStart();
+    share(query, targets);
+#pragma omp for schedule(static)
+    for (int t = 0; t < teamSize(); ++t) {
+        Scratch& s = scratch_[static_cast<std::size_t>(t)];
+        for (std::uint32_t c = rangeBegin_[static_cast<std::size_t>(t)],
+                           e = rangeBegin_[static_cast<std::size_t>(t) + 1];
+             c < e; ++c) {
             if (start[c] == start[c + 1]) continue;
             const CellList::Binned& first = query.binned()[start[c]];
             s.gather(targets, grid, grid.cellOf(first.x, first.y, first.z), reach);
@@ -114,10 +125,12 @@ void ClusterPairs::forEach(const CellList& query, std::size_t owned,
 
 template <class Fn>
 void ClusterPairs::cell(Scratch& s, const CellList& query, std::size_t owned, std::uint32_t c,
-                        std::size_t nTargets, float radius, Fn& fn) const {
+                        std::size_t nTargets, float radius, Fn& fn) {
     const CellList::Binned* b = query.binned();
     const std::uint32_t* start = query.cellStart();
     PairCluster cluster;
+    // The cell's work: the box tests (a sixteenth of a pair term each) and the pair terms.
+    std::uint32_t work = s.targetBegin[nTargets] / laneCount;
     auto flush = [&] {
         if (cluster.n == 0) return;
         for (std::uint32_t l = cluster.n; l < laneCount; ++l) {
@@ -128,6 +141,7 @@ void ClusterPairs::cell(Scratch& s, const CellList& query, std::size_t owned, st
         }
         s.keepNear(cluster, nTargets, radius);
         fn(static_cast<const PairCluster&>(cluster));
+        work += cluster.begin[nTargets] + laneCount;
         cluster.n = 0;
     };
     for (std::uint32_t k = start[c]; k < start[c + 1]; ++k) {
@@ -140,6 +154,7 @@ void ClusterPairs::cell(Scratch& s, const CellList& query, std::size_t owned, st
         if (cluster.n == laneCount) flush();
     }
     flush();
+    work_[c] = work;
 }
 
 } // namespace sph
