@@ -23,12 +23,14 @@ inline std::uint32_t* roomFor(std::vector<std::uint32_t>& out, std::uint32_t use
 }
 
 /// Append to `out` the index of each candidate k < n closer than sqrt(r2) to (xi, yi, zi), in
-/// order, and return how many. `out` has room for n. Positions are single precision, relative
+/// order, and return how many. `out` has room for n + 16. Positions are single precision, relative
 /// to the corner of the query particle's cell (Candidates::gather), so within a few radii of
 /// it: a distance squared keeps about 1e-6 of the radius squared, only a pair within 1e-6 of
 /// the radius can be decided otherwise than in double precision, and such a pair's kernel
 /// terms are some 1e-18 of a neighbour's (W and F vanish at the radius as (1 - q)^3 or faster).
-/// With AVX-512, sixteen candidates at a time (compare, then compress-store the kept indices);
+/// With AVX-512, sixteen candidates at a time (compare, then compress the kept indices in a
+/// register and store it whole: `out` has 16 to spare; a compress-store to memory is microcoded
+/// on AMD's Zen and 12 % slower);
 /// otherwise one at a time without a branch (each is written, and kept only when it is a
 /// neighbour).
 inline std::uint32_t keepWithin(float xi, float yi, float zi, float r2, const float* cx,
@@ -51,8 +53,8 @@ inline std::uint32_t keepWithin(float xi, float yi, float zi, float r2, const fl
         const __m512 d2 = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)),
                                         _mm512_mul_ps(dz, dz));
         const __mmask16 keep = _mm512_mask_cmp_ps_mask(valid, d2, limit, _CMP_LT_OQ);
-        _mm512_storeu_si512(out + used,
-                            _mm512_maskz_compress_epi32(keep, _mm512_maskz_loadu_epi32(valid, index + k)));
+        _mm512_storeu_si512(out + used, _mm512_maskz_compress_epi32(
+                                            keep, _mm512_maskz_loadu_epi32(valid, index + k)));
         used += static_cast<std::uint32_t>(__builtin_popcount(keep));
     }
 #else

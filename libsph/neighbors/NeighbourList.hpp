@@ -1,7 +1,8 @@
 #pragma once
 // Neighbour lists: for every particle of a query set, the particles of each target set within
 // the support radius, found once per evaluation by scanning the targets' cell lists and then
-// reused by every pair loop of that evaluation (density, walls, forces).
+// reused by the pair loops written over them: particle shifting's (the density, wall and force
+// sweeps use cluster pairs instead, ClusterPairs.hpp, and keep no lists).
 //
 // The particles of one cell share their candidates (the particles of the cells around it, in
 // every target set: they share the grid), gathered once and scanned for each of them, in
