@@ -1,5 +1,7 @@
 #include "boundary/AdamiWall.hpp"
 
+#include "boundary/WallModel.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -74,6 +76,29 @@ void extrapolateWallState(ParticleSet& wall, const CellList& cells,
                 });
         },
         kernel);
+}
+
+namespace {
+// adami: the wall state above (eqs. 22-23, 27, 28), with the search's buffers of its own.
+class Adami final : public WallModel {
+public:
+    explicit Adami(const WallModelContext& c) : kernel_(c.kernel), eos_(c.eos), g_(c.g) {}
+    void extrapolate(ParticleSet& wall, const CellList& cells,
+                     const std::vector<Interaction>& fluids) override {
+        extrapolateWallState(wall, cells, fluids, kernel_, eos_, g_, clusters_, fluidCells_);
+    }
+
+private:
+    Kernel kernel_; // copies: the model outlives nothing it refers to
+    EquationOfState eos_;
+    Vec3 g_;
+    ClusterPairs clusters_;
+    std::vector<const CellList*> fluidCells_;
+};
+} // namespace
+
+std::unique_ptr<WallModel> makeAdamiWall(const WallModelContext& context) {
+    return std::make_unique<Adami>(context);
 }
 
 } // namespace sph

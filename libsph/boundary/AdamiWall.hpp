@@ -17,8 +17,8 @@
 // column at c0 = 25 m/s). The density sum, which comes before p_w, counts the wall at rest.
 
 #include "kernels/Kernels.hpp"
-#include "physics/EquationOfState.hpp"
 #include "neighbors/ClusterPairs.hpp"
+#include "physics/EquationOfState.hpp"
 #include "physics/Interaction.hpp"
 
 #include <vector>

@@ -1,3 +1,4 @@
+#include "boundary/WallModel.hpp"
 #include "case/CaseConfig.hpp"
 #include "case/ReaderSupport.hpp"
 #include "core/Dictionary.hpp"
@@ -300,7 +301,7 @@ SphSchemes readSphSchemes(const fs::path& file) {
     SphSchemes s;
     s.kernel = d.getChoice("kernel", words(kernelNames()), s.kernel);
     s.integrator = d.getChoice("integrator", words(integratorNames()), s.integrator);
-    s.wallModel = d.getChoice("wallModel", {"adami"}, s.wallModel);
+    s.wallModel = d.getChoice("wallModel", wallModelNames(), s.wallModel);
     if (auto v = d.optionalSubDict("viscosity")) s.viscosity = readViscosity(*v);
     if (auto rho = d.optionalSubDict("density")) s.density = readDensity(*rho);
     if (auto sh = d.optionalSubDict("shifting")) s.shifting = readShifting(*sh);

@@ -31,8 +31,8 @@ EquationOfStateConfig readEquationOfState(Dictionary& e, double rho0, bool clamp
     if (e.has("c0") == e.has("stiffness"))
         e.fail("c0", "give either c0 (speed of sound, m/s) or stiffness (k1, Pa), one of the two");
     if (e.has("c0")) {
-        const double c0 = e.requirePositive("c0", e.getScalar("c0"));
-        eos.stiffness = EquationOfState::stiffnessFor(eos.model, eos.rho0, c0, eos.exponent);
+        eos.c0 = e.requirePositive("c0", e.getScalar("c0"));
+        eos.stiffness = EquationOfState::stiffnessFor(eos.model, eos.rho0, eos.c0, eos.exponent);
     } else {
         eos.stiffness = e.requirePositive("stiffness", e.getScalar("stiffness"));
     }
@@ -44,7 +44,8 @@ EquationOfStateConfig readEquationOfState(Dictionary& e, double rho0, bool clamp
 EquationOfState::EquationOfState(const EquationOfStateConfig& c)
     : tait_(c.model == "tait"), rho0_(c.rho0), invRho0_(1.0 / c.rho0), stiffness_(c.stiffness),
       exponent_(tait_ ? c.exponent : 1.0), invExponent_(1.0 / exponent_),
-      c0_(std::sqrt(c.stiffness * exponent_ / c.rho0)), clamp_(c.clampNegativePressure),
+      c0_(c.c0 > 0.0 ? c.c0 : std::sqrt(c.stiffness * exponent_ / c.rho0)),
+      clamp_(c.clampNegativePressure),
       wholeExponent_(exponent_ >= 1.0 && exponent_ <= 8.0 && exponent_ == std::floor(exponent_)
                          ? static_cast<int>(exponent_)
                          : 0) {}

@@ -13,6 +13,7 @@ struct EquationOfStateConfig {
     std::string model = "tait"; ///< tait | linear
     double rho0 = 1000.0;       ///< rest density [kg/m^3]
     double stiffness = 0.0;     ///< k1 = B [Pa]
+    double c0 = 0.0;            ///< the speed of sound as the case gave it; 0: from k1
     double exponent = 7.0;      ///< k2 = gamma (tait only)
     bool clampNegativePressure = true;
 };
@@ -42,7 +43,8 @@ public:
         const double base = p / stiffness_ + 1.0;
         return rho0_ * (tait_ ? std::pow(base, invExponent_) : base);
     }
-    /// Speed of sound at rest, c0 = sqrt(dp/drho) = sqrt(k1 k2 / rho0).
+    /// Speed of sound at rest, c0 = sqrt(dp/drho) = sqrt(k1 k2 / rho0): the case's c0 itself
+    /// when it gave c0 (k1 is then derived from it, and c0 never computed back).
     double soundSpeed() const { return c0_; }
     /// The least density a particle integrates to: rho0 with the clamp, 0 without. Under the
     /// clamp a density below rho0 holds no pressure, only a delay: a splash thins by continuity

@@ -3,58 +3,58 @@
 #include "core/Dictionary.hpp"
 #include "core/Registry.hpp"
 
+#include <algorithm>
+#include <vector>
+
 namespace sph {
 
+ViscosityConfig ArtificialViscosity::read(Dictionary& d) {
+    ViscosityConfig c{typeName};
+    c.alpha = d.requireNonNegative("alpha", d.getScalar("alpha", c.alpha));
+    return c;
+}
+
 namespace {
-// Built on demand: a table, not global state.
-Registry<ViscousTerm, const ViscosityConfig&, int, double, double, double> viscosityRegistry() {
-    Registry<ViscousTerm, const ViscosityConfig&, int, double, double, double> r("viscosity");
-    r.add(ArtificialViscosity::typeName,
-          [](const ViscosityConfig& c, int, double, double c0, double supportRadius) {
-              return ViscousTerm{ArtificialViscosity{c.alpha * c0 * 0.5 * supportRadius,
-                                                     0.01 * supportRadius * supportRadius}};
-          });
-    r.add(LaplacianViscosity::typeName,
-          [](const ViscosityConfig&, int dim, double nu, double, double supportRadius) {
-              return ViscousTerm{
-                  LaplacianViscosity{2.0 * (dim + 2) * nu, 0.01 * supportRadius * supportRadius}};
-          });
-    r.add(MorrisViscosity::typeName,
-          [](const ViscosityConfig&, int, double nu, double, double supportRadius) {
-              return ViscousTerm{MorrisViscosity{nu, 0.01 * supportRadius * supportRadius}};
-          });
-    return r;
-}
-// What each model reads of its own block (OpenFOAM's Model::New(dict)).
-Registry<ViscosityConfig, Dictionary&> coefficientRegistry() {
-    Registry<ViscosityConfig, Dictionary&> r("viscosity");
-    r.add(ArtificialViscosity::typeName, [](Dictionary& d) {
-        ViscosityConfig c{ArtificialViscosity::typeName};
-        c.alpha = d.requireNonNegative("alpha", d.getScalar("alpha", c.alpha));
+/// The one table of the models, from ViscousTerm's alternatives: their names, and by name
+/// their reading and their making.
+template <class> struct Models;
+template <class... M> struct Models<std::variant<M...>> {
+    static std::vector<std::string> names() { return {M::typeName...}; }
+    static ViscosityConfig read(const std::string& name, Dictionary& d) {
+        ViscosityConfig c;
+        ((name == M::typeName ? (c = M::read(d), true) : false) || ...);
         return c;
-    });
-    r.add(LaplacianViscosity::typeName,
-          [](Dictionary&) { return ViscosityConfig{LaplacianViscosity::typeName}; });
-    r.add(MorrisViscosity::typeName,
-          [](Dictionary&) { return ViscosityConfig{MorrisViscosity::typeName}; });
-    return r;
-}
+    }
+    static ViscousTerm make(const ViscosityConfig& c, const ViscosityContext& x) {
+        ViscousTerm term;
+        if (!((c.model == M::typeName ? (term = M::make(c, x), true) : false) || ...))
+            throw UnknownModelError(
+                "Unknown viscosity type '" + c.model +
+                "'. Valid viscosity types are: " + ViscosityModel::validModels());
+        return term;
+    }
+};
+using ViscosityModels = Models<ViscousTerm>;
 } // namespace
 
 ViscosityConfig readViscosity(Dictionary& d) {
-    const auto models = coefficientRegistry();
-    const ViscosityConfig c = models.create(d.getChoice("model", models.names()), d);
+    const ViscosityConfig c =
+        ViscosityModels::read(d.getChoice("model", ViscosityModels::names()), d);
     d.finish();
     return c;
 }
 
 ViscosityModel::ViscosityModel(const ViscosityConfig& c, int dim, double nu, double c0,
                                double supportRadius)
-    : term_(viscosityRegistry().create(c.model, c, dim, nu, c0, supportRadius)),
+    : term_(ViscosityModels::make(c, {dim, nu, c0, supportRadius})),
       effectiveNu_(visit([dim](const auto& term) { return term.effectiveNu(dim); })) {}
 
 std::string ViscosityModel::validModels() {
-    return viscosityRegistry().validNames();
+    std::vector<std::string> names = ViscosityModels::names();
+    std::sort(names.begin(), names.end());
+    std::string s;
+    for (const std::string& n : names) s += (s.empty() ? "" : " ") + n;
+    return s;
 }
 
 } // namespace sph

@@ -41,12 +41,29 @@ template <class T> struct ViscousPairOf {
 };
 using ViscousPair = ViscousPairOf<double>;
 
+/// What a viscosity model may derive its constants from.
+struct ViscosityContext {
+    int dim;
+    double nu;            ///< the fluid's kinematic viscosity
+    double c0;            ///< the speed of sound
+    double supportRadius; ///< h
+};
+
+// Each model is one functor: its name, what it reads of its block (read: OpenFOAM's
+// Model::New(dict)), the constants it derives (make), its pair term and its effective nu. The
+// models are the alternatives of ViscousTerm below; a new one is a functor here and its name
+// in that list, which is the one table both reading and making go through (Viscosity.cpp).
+
 /// artificial: X_ij = alpha c0 h_s / rho_ij (v_ij . x_ij) / (r^2 + eps2) if v_ij . x_ij < 0.
 struct ArtificialViscosity {
     static constexpr const char* typeName = "artificial";
     static constexpr bool hasAlongX = true, hasAlongV = false;
     double coeff; ///< alpha c0 h_s
     double eps2;  ///< 0.01 h^2
+    static ViscosityConfig read(Dictionary& d);
+    static ArtificialViscosity make(const ViscosityConfig& c, const ViscosityContext& x) {
+        return {c.alpha * x.c0 * 0.5 * x.supportRadius, 0.01 * x.supportRadius * x.supportRadius};
+    }
     template <class T> ViscousPairOf<T> operator()(T vDotX, T r2, T rhoI, T rhoJ) const {
         // min(v_ij . x_ij, 0) selects approaching pairs without a condition (a division
         // under one is not vectorised).
@@ -63,6 +80,10 @@ struct LaplacianViscosity {
     static constexpr bool hasAlongX = true, hasAlongV = false;
     double coeff; ///< 2 (d + 2) nu
     double eps2;  ///< 0.01 h^2
+    static ViscosityConfig read(Dictionary&) { return ViscosityConfig{typeName}; }
+    static LaplacianViscosity make(const ViscosityConfig&, const ViscosityContext& x) {
+        return {2.0 * (x.dim + 2) * x.nu, 0.01 * x.supportRadius * x.supportRadius};
+    }
     template <class T> ViscousPairOf<T> operator()(T vDotX, T r2, T /*rhoI*/, T rhoJ) const {
         return {T(coeff) / rhoJ * vDotX / (r2 + T(eps2)), T(0)};
     }
@@ -76,13 +97,17 @@ struct MorrisViscosity {
     static constexpr bool hasAlongX = false, hasAlongV = true;
     double nu;   ///< kinematic viscosity
     double eps2; ///< 0.01 h^2
+    static ViscosityConfig read(Dictionary&) { return ViscosityConfig{typeName}; }
+    static MorrisViscosity make(const ViscosityConfig&, const ViscosityContext& x) {
+        return {x.nu, 0.01 * x.supportRadius * x.supportRadius};
+    }
     template <class T> ViscousPairOf<T> operator()(T /*vDotX*/, T r2, T rhoI, T rhoJ) const {
         return {T(0), T(nu) * (rhoI + rhoJ) * r2 / (rhoI * rhoJ * (r2 + T(eps2)))}; // one division
     }
     double effectiveNu(int /*dim*/) const { return nu; }
 };
 
-/// The chosen model's pair term.
+/// The chosen model's pair term; the list of the models.
 using ViscousTerm = std::variant<ArtificialViscosity, LaplacianViscosity, MorrisViscosity>;
 
 class ViscosityModel {

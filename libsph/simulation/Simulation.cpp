@@ -1,6 +1,7 @@
 #include "simulation/Simulation.hpp"
 
 #include "boundary/AdamiWall.hpp"
+#include "boundary/WallModel.hpp"
 #include "core/Error.hpp"
 #include "physics/FluidEquations.hpp"
 #include "physics/ParticleShifting.hpp"
@@ -42,6 +43,7 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
       density_(makeDensityScheme(
           config_.schemes.density,
           {kernel_, eos_, config_.particles.smoothingLength(), config_.physics.g})),
+      wallModel_(makeWallModel(config_.schemes.wallModel, {kernel_, eos_, config_.physics.g})),
       previousDeltaT_(config_.control.deltaT) {
     const double mass = eos_.rho0() / latticeKernelSum(kernel_, config_.particles.spacing, dim_);
     std::int64_t nextId = 0;
@@ -383,8 +385,7 @@ void Simulation::evaluate(Rebin rebin, StepReport* report) {
         const PhaseTimer timer(times_.walls);
         for (std::size_t w = 0; w < sets_.size(); ++w)
             if (sets_[w].isWall() && !sets_[w].empty())
-                extrapolateWallState(sets_[w], cells_[w], interactions_[w], kernel_, eos_,
-                                     config_.physics.g, pairScratch_.clusters(), fluidCells_);
+                wallModel_->extrapolate(sets_[w], cells_[w], interactions_[w]);
         halo_.refresh(sets_, ParticleKind::wall,
                       {&ParticleSet::p, &ParticleSet::rho, &ParticleSet::gm, &ParticleSet::gx,
                        &ParticleSet::gy, &ParticleSet::gz});

@@ -3,6 +3,7 @@
 // step of the equations with the solver's own time control (Simulation::step reads as the
 // algorithm). The run around it (write times, time directories, the log) is in TimeLoop.hpp.
 
+#include "boundary/WallModel.hpp"
 #include "case/CaseConfig.hpp"
 #include "functionObjects/FunctionObject.hpp"
 #include "kernels/Kernels.hpp"
@@ -199,9 +200,9 @@ private:
     // reuses their storage instead of allocating.
     std::vector<std::vector<Interaction>> interactions_;
     PairScratch pairScratch_; // the sweeps' single-precision copies (physics/PairFields.hpp)
-    std::vector<const CellList*> fluidCells_;  // the walls' sweep's targets
-    mutable ClusterPairs neighbourCount_;      // meanNeighbourCount's search buffers
+    mutable ClusterPairs neighbourCount_;    // meanNeighbourCount's search buffers
     std::unique_ptr<DensityScheme> density_; // summation or continuity (physics/density/)
+    std::unique_ptr<WallModel> wallModel_;   // adami (boundary/WallModel.hpp)
     struct MovingWall {
         std::size_t set;
         RigidMotion motion;
