@@ -63,19 +63,22 @@ enum class GridKind {
     bulk,      // over the random box only, cells of h: the far points sit in its edge cells
 };
 
-// Both sets binned on one grid, as the solver does.
-PairSet cellList(ParticleSet& q, ParticleSet& t, double h, int dim,
-                 GridKind kind = GridKind::coarsened) {
+/// The one grid both sets are binned on, as the solver does.
+CellGrid sharedGrid(const ParticleSet& q, const ParticleSet& t, double h, int dim, GridKind kind) {
     Vec3 lo = Vec3::Constant(1e30), hi = -lo;
     for (const ParticleSet* s : {&q, &t})
         for (std::size_t i = 0; i < s->size(); ++i) {
             lo = lo.cwiseMin(s->position(i));
             hi = hi.cwiseMax(s->position(i));
         }
-    const CellGrid grid =
-        kind == GridKind::coarsened
-            ? CellGrid(lo, hi, 0.5 * h, dim, 20000)
-            : CellGrid(Vec3::Constant(-0.2), Vec3::Constant(1.0), h, dim, 1u << 30);
+    return kind == GridKind::coarsened
+               ? CellGrid(lo, hi, 0.5 * h, dim, 20000)
+               : CellGrid(Vec3::Constant(-0.2), Vec3::Constant(1.0), h, dim, 1u << 30);
+}
+
+PairSet cellList(ParticleSet& q, ParticleSet& t, double h, int dim,
+                 GridKind kind = GridKind::coarsened) {
+    const CellGrid grid = sharedGrid(q, t, h, dim, kind);
     CellList qc, tc;
     qc.sortAndBuild(q, grid);
     tc.build(t, grid);
@@ -98,16 +101,7 @@ PairSet cellList(ParticleSet& q, ParticleSet& t, double h, int dim,
 /// checked to come once and in the cell list's order.
 PairSet clusterPairs(ParticleSet& q, ParticleSet& t, double h, int dim,
                      GridKind kind = GridKind::coarsened) {
-    Vec3 lo = Vec3::Constant(1e30), hi = -lo;
-    for (const ParticleSet* s : {&q, &t})
-        for (std::size_t i = 0; i < s->size(); ++i) {
-            lo = lo.cwiseMin(s->position(i));
-            hi = hi.cwiseMax(s->position(i));
-        }
-    const CellGrid grid =
-        kind == GridKind::coarsened
-            ? CellGrid(lo, hi, 0.5 * h, dim, 20000)
-            : CellGrid(Vec3::Constant(-0.2), Vec3::Constant(1.0), h, dim, 1u << 30);
+    const CellGrid grid = sharedGrid(q, t, h, dim, kind);
     CellList qc, tc;
     qc.sortAndBuild(q, grid);
     tc.build(t, grid);
