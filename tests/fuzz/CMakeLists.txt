@@ -3,9 +3,10 @@
 # It links its own library of the sources the reader can reach rather than sph: clang 14 cannot
 # compile physics/FluidEquations.cpp with OpenMP (a lambda inside an omp parallel for inside a
 # generic lambda: "reference to local variable declared in enclosing function"), and the
-# equations, the walls and the time loop are not the reader's.
+# equations and the time loop are not the reader's. The wall models are: the reader checks the
+# wallModel name against their registry (boundary/WallModel.cpp).
 file(GLOB readerSources ${PROJECT_SOURCE_DIR}/libsph/*/*.cpp)
-list(FILTER readerSources EXCLUDE REGEX "/libsph/(simulation|boundary)/")
+list(FILTER readerSources EXCLUDE REGEX "/libsph/simulation/")
 list(FILTER readerSources EXCLUDE REGEX "/libsph/physics/FluidEquations.cpp$")
 add_library(sphReader STATIC ${readerSources})
 target_include_directories(sphReader PUBLIC ${PROJECT_SOURCE_DIR}/libsph)
