@@ -16,9 +16,6 @@ template <class... Vectors> void growTo(std::size_t n, Vectors&... v) {
 }
 } // namespace
 
-int threadNumber() {
-    return omp_get_thread_num();
-}
 int teamSize() {
     return omp_get_num_threads();
 }

@@ -42,8 +42,8 @@ class ClusterPairs {
 public:
     /// For every owned particle of the set binned in `query` (its first `owned`), in clusters:
     /// fn(cluster) with the candidates of each target in `targets` (binned on the same grid)
-    /// within `radius`. Run inside a parallel region: the query's cells are shared among the
-    /// threads (an `omp for`, dynamic), each thread calls fn for the clusters of its cells.
+    /// within `radius`. Run inside a parallel region: each thread calls fn for the clusters of
+    /// one contiguous range of the query's cells (share()), and all meet at the end.
     template <class Fn>
     void forEach(const CellList& query, std::size_t owned,
                  const std::vector<const CellList*>& targets, double radius, Fn&& fn);
@@ -89,8 +89,7 @@ private:
     std::vector<std::uint32_t> rangeBegin_;
 };
 
-int threadNumber(); // omp_get_thread_num, kept out of the header
-int teamSize();     // omp_get_num_threads
+int teamSize(); // omp_get_num_threads, kept out of the header
 
 template <class Fn>
 void ClusterPairs::forEach(const CellList& query, std::size_t owned,

@@ -12,8 +12,8 @@ namespace sph {
 // FloatLanes) and its candidates one by one (neighbors/ClusterPairs.hpp): each candidate's
 // fields are read once for sixteen pairs. Each lane sums its particle's terms in the
 // candidates' fixed order, so the result depends on the build, never on the number of threads
-// or processes. Each sweep is one parallel region: the copies, then the clusters, whose cells
-// are shared out on demand (near the free surface and the walls they have fewer neighbours).
+// or processes. Each sweep is one parallel region: the copies, then the clusters, each thread
+// one contiguous range of cells of equal work (ClusterPairs::share).
 
 namespace {
 /// The sixteen lanes of a double field at the cluster's particles, as float.
