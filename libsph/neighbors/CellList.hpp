@@ -43,6 +43,24 @@ public:
     /// The binned particles [cellStart()[c], cellStart()[c + 1]) lie in cell c.
     const std::uint32_t* cellStart() const { return cellStart_.data(); }
 
+    /// How many binned particles lie in the cells within `reach` cells of cell c.
+    std::size_t countAround(const std::array<std::int64_t, 3>& c, std::int64_t reach) const {
+        std::size_t n = 0;
+        if (order_.empty()) return n;
+        grid_.forEachRowAround(c, reach, [&](std::uint32_t c0, std::uint32_t c1) {
+            n += cellStart_[c1] - cellStart_[c0];
+        });
+        return n;
+    }
+    /// Call fn(binned) for each of them, in the list's order (rows, cells, ids).
+    template <class Fn>
+    void forEachAround(const std::array<std::int64_t, 3>& c, std::int64_t reach, Fn&& fn) const {
+        if (order_.empty()) return;
+        grid_.forEachRowAround(c, reach, [&](std::uint32_t c0, std::uint32_t c1) {
+            for (std::uint32_t k = cellStart_[c0], e = cellStart_[c1]; k < e; ++k) fn(binned_[k]);
+        });
+    }
+
     /// Call fn(j, dx, dy, dz, r) for every particle j of `set` (the set this list was built for,
     /// at its current positions) within `radius` of p, d = p - x_j.
     template <class Fn>

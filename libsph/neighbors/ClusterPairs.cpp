@@ -75,10 +75,7 @@ void ClusterPairs::Scratch::gather(const std::vector<const CellList*>& targets,
     std::size_t total = 0;
     for (const CellList* t : targets) {
         targetBegin.push_back(static_cast<std::uint32_t>(total));
-        if (t->size() == 0) continue;
-        const std::uint32_t* start = t->cellStart();
-        grid.forEachRowAround(
-            c, reach, [&](std::uint32_t c0, std::uint32_t c1) { total += start[c1] - start[c0]; });
+        total += t->countAround(c, reach);
     }
     targetBegin.push_back(static_cast<std::uint32_t>(total));
     // Sixteen to spare: keepNear reads whole vectors. Grown, never shrunk (resizing back up
@@ -86,19 +83,13 @@ void ClusterPairs::Scratch::gather(const std::vector<const CellList*>& targets,
     growTo(total + laneCount, x, y, z);
     growTo(total + laneCount, j);
     std::size_t m = 0;
-    for (const CellList* t : targets) {
-        if (t->size() == 0) continue;
-        const std::uint32_t* start = t->cellStart();
-        const CellList::Binned* p = t->binned();
-        grid.forEachRowAround(c, reach, [&](std::uint32_t c0, std::uint32_t c1) {
-            for (std::uint32_t k = start[c0], e = start[c1]; k < e; ++k, ++m) {
-                x[m] = static_cast<float>(p[k].x - corner[0]);
-                y[m] = static_cast<float>(p[k].y - corner[1]);
-                z[m] = static_cast<float>(p[k].z - corner[2]);
-                j[m] = p[k].index;
-            }
+    for (const CellList* t : targets)
+        t->forEachAround(c, reach, [&](const CellList::Binned& p) {
+            x[m] = static_cast<float>(p.x - corner[0]);
+            y[m] = static_cast<float>(p.y - corner[1]);
+            z[m] = static_cast<float>(p.z - corner[2]);
+            j[m++] = p.index;
         });
-    }
 }
 
 void ClusterPairs::Scratch::keepNear(PairCluster& cluster, std::size_t nTargets, float radius) {

@@ -161,32 +161,23 @@ void NeighbourLists::Candidates::gather(const std::vector<const CellList*>& targ
     std::size_t total = 0;
     for (const CellList* t : targets) {
         targetBegin.push_back(total);
-        if (t->size() == 0) continue;
-        const std::uint32_t* start = t->cellStart();
-        grid.forEachRowAround(
-            c, reach, [&](std::uint32_t c0, std::uint32_t c1) { total += start[c1] - start[c0]; });
+        total += t->countAround(c, reach);
     }
     targetBegin.push_back(total);
     for (std::vector<double>* v : {&x, &y, &z}) v->resize(total);
     for (std::vector<float>* v : {&fx, &fy, &fz}) v->resize(total);
     index.resize(total);
     std::size_t m = 0;
-    for (const CellList* t : targets) {
-        if (t->size() == 0) continue;
-        const std::uint32_t* start = t->cellStart();
-        const CellList::Binned* p = t->binned();
-        grid.forEachRowAround(c, reach, [&](std::uint32_t c0, std::uint32_t c1) {
-            for (std::uint32_t k = start[c0], e = start[c1]; k < e; ++k, ++m) {
-                x[m] = p[k].x;
-                y[m] = p[k].y;
-                z[m] = p[k].z;
-                fx[m] = static_cast<float>(p[k].x - corner[0]);
-                fy[m] = static_cast<float>(p[k].y - corner[1]);
-                fz[m] = static_cast<float>(p[k].z - corner[2]);
-                index[m] = p[k].index;
-            }
+    for (const CellList* t : targets)
+        t->forEachAround(c, reach, [&](const CellList::Binned& p) {
+            x[m] = p.x;
+            y[m] = p.y;
+            z[m] = p.z;
+            fx[m] = static_cast<float>(p.x - corner[0]);
+            fy[m] = static_cast<float>(p.y - corner[1]);
+            fz[m] = static_cast<float>(p.z - corner[2]);
+            index[m++] = p.index;
         });
-    }
 }
 
 std::size_t NeighbourLists::pairs(std::size_t t) const {
