@@ -24,7 +24,7 @@ inline CaseConfig sphericDamBreak(double dp, const Setup& setup) {
     c.schemes.viscosity.model = setup.viscosity;
     c.physics.nu = 1e-6;
     if (setup.continuity) {
-        c.schemes.density.model = DensityModel::continuity;
+        c.schemes.density.model = "continuity";
         c.schemes.density.diffusion = DensityDiffusion::fourtakas;
     }
     c.control.endTime = 1.0;

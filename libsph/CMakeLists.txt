@@ -36,9 +36,8 @@ add_library(sph
   parallel/Halo.cpp
   particles/MemoryEstimate.cpp
   particles/ParticleSet.cpp
-  physics/DensityModel.cpp
   physics/density/Continuity.cpp
-  physics/density/DensityScheme.cpp
+  physics/density/DensityModels.cpp
   physics/density/Summation.cpp
   physics/EquationOfState.cpp
   physics/FluidEquations.cpp

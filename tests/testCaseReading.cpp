@@ -106,7 +106,7 @@ TEST(CaseReading, SphSchemesEmptyMappingGetsDefaults) {
     EXPECT_EQ(s.wallModel, "adami");
     EXPECT_EQ(s.viscosity.model, "artificial");
     EXPECT_DOUBLE_EQ(s.viscosity.alpha, 0.02);
-    EXPECT_EQ(s.density.model, DensityModel::summation);
+    EXPECT_EQ(s.density.model, "summation");
     EXPECT_EQ(s.density.diffusion, DensityDiffusion::none);
 }
 
@@ -146,7 +146,7 @@ TEST(CaseReading, DensityModelAndDiffusion) {
     // continuity: Fourtakas' diffusion with delta 0.1 unless told otherwise
     c.write("system/sphSchemes.yaml", "density: {model: continuity}\n");
     SphSchemes s = readSphSchemes(c.path("system/sphSchemes.yaml"));
-    EXPECT_EQ(s.density.model, DensityModel::continuity);
+    EXPECT_EQ(s.density.model, "continuity");
     EXPECT_EQ(s.density.diffusion, DensityDiffusion::fourtakas);
     EXPECT_DOUBLE_EQ(s.density.delta, 0.1);
     c.write("system/sphSchemes.yaml",
@@ -256,16 +256,17 @@ TEST(CaseReading, PhysicalPropertiesC0GivesTaitStiffness) {
     EXPECT_EQ(p.g, Vec3(0.0, -9.81, 0.0)); // 2D: padded with z = 0
     // The clamp's default is the density model's: on with summation, off with continuity
     // (EquationOfState.hpp); a value given wins over either default.
-    const auto read = [&](DensityModel density) {
+    const auto read = [&](const std::string& density) {
         return readPhysicalProperties(c.path("constant/physicalProperties.yaml"),
-                                      c.path("constant/g.yaml"), 2, density)
+                                      c.path("constant/g.yaml"), 2,
+                                      densityModelType(density).fromPositions)
             .eos.clampNegativePressure;
     };
-    EXPECT_TRUE(read(DensityModel::summation));
-    EXPECT_FALSE(read(DensityModel::continuity));
+    EXPECT_TRUE(read("summation"));
+    EXPECT_FALSE(read("continuity"));
     c.write("constant/physicalProperties.yaml",
             std::string(minimalPhysicalProperties) + "  clampNegativePressure: yes\n");
-    EXPECT_TRUE(read(DensityModel::continuity));
+    EXPECT_TRUE(read("continuity"));
 }
 
 TEST(CaseReading, PhysicalPropertiesLinearAndStiffness) {

@@ -162,7 +162,7 @@ TEST(DensityByContinuity, RateOfAUniformCompression) {
         13, dp, h, [](const Vec3&) { return 1000.0; },
         [&](const Vec3& x) { return Vec3(-alpha * x); });
     DensityConfig d;
-    d.model = DensityModel::continuity;
+    d.model = "continuity";
     EXPECT_NEAR(l.rate("wendlandC2", h, d, Vec3::Zero()) / (2 * alpha * 1000.0), 1.0, 2e-3);
 }
 
@@ -180,7 +180,7 @@ TEST(DensityDiffusion, FourtakasLeavesTheHydrostaticDensityAlone) {
     };
     Lattice l(n, dp, h, hydrostatic, [](const Vec3&) { return Vec3::Zero(); });
     DensityConfig fourtakas, molteni;
-    fourtakas.model = molteni.model = DensityModel::continuity;
+    fourtakas.model = molteni.model = "continuity";
     fourtakas.diffusion = DensityDiffusion::fourtakas;
     molteni.diffusion = DensityDiffusion::molteni;
     const auto top = static_cast<std::size_t>(
@@ -214,7 +214,7 @@ TEST(DensityDiffusion, FourtakasLeavesTheHydrostaticDensityAlone) {
 TEST(HydrostaticStart, CompressesEachColumnByItsDensity) {
     CaseConfig c;
     c.schemes.kernel = "wendlandC2";
-    c.schemes.density.model = DensityModel::continuity;
+    c.schemes.density.model = "continuity";
     c.particles.dimension = 2;
     c.particles.spacing = 0.01;
     c.particles.supportRadius = 0.04;

@@ -21,7 +21,7 @@ CaseConfig jitteredBlock(const std::vector<Vec3>& water, double freeSurfaceThres
     CaseConfig c;
     c.control.deltaT = 1e-4;
     c.schemes.kernel = "wendlandC2";
-    c.schemes.density.model = DensityModel::continuity;
+    c.schemes.density.model = "continuity";
     c.schemes.shifting.model = ShiftingModel::fickian;
     c.schemes.shifting.freeSurfaceThreshold = freeSurfaceThreshold;
     c.particles.dimension = 2;

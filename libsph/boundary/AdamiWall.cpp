@@ -99,8 +99,12 @@ public:
                      const std::vector<Interaction>& fluids) override {
         extrapolateWallState(wall, cells, fluids, kernel_, eos_, g_, clusters_, fluidCells_);
     }
+    std::span<const ParticleField> writes() const override { return written; }
 
 private:
+    static constexpr ParticleField written[] = {&ParticleSet::p,  &ParticleSet::rho,
+                                                &ParticleSet::gm, &ParticleSet::gx,
+                                                &ParticleSet::gy, &ParticleSet::gz};
     Kernel kernel_; // copies: the model outlives nothing it refers to
     EquationOfState eos_;
     Vec3 g_;

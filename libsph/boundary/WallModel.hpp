@@ -10,6 +10,7 @@
 #include "physics/Interaction.hpp"
 
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,8 @@ public:
     /// a fluid set); `cells`: the wall binned on the grid the fluids' cells share.
     virtual void extrapolate(ParticleSet& wall, const CellList& cells,
                              const std::vector<Interaction>& fluids) = 0;
+    /// The fields extrapolate writes: the step refreshes the wall ghosts' copies of these.
+    virtual std::span<const ParticleField> writes() const = 0;
 };
 
 /// The model `name` names; an unknown name lists the valid ones (UnknownModelError).

@@ -9,7 +9,7 @@
 #include "motion/RigidMotion.hpp"
 #include "parallel/Decomposition.hpp"
 #include "particles/ParticleSet.hpp"
-#include "physics/DensityModel.hpp"
+#include "physics/density/DensityModel.hpp"
 #include "physics/EquationOfState.hpp"
 #include "physics/ParticleShifting.hpp"
 #include "physics/Viscosity.hpp"
@@ -123,11 +123,11 @@ ControlDict readControlDict(const std::filesystem::path& file, int dimension = 2
 SphSchemes readSphSchemes(const std::filesystem::path& file);
 /// `dim`: a 2D case cannot be cut along z.
 DecompositionConfig readDecomposeParDict(const std::filesystem::path& file, int dim);
-/// `density` is sphSchemes.yaml's density model: it sets the clamp's default (see
-/// readEquationOfState).
+/// `densityFromPositions`: sphSchemes.yaml's density model finds the density from the positions
+/// (summation); it sets the clamp's default (see readEquationOfState).
 PhysicalProperties readPhysicalProperties(const std::filesystem::path& file,
                                           const std::filesystem::path& gFile, int dim,
-                                          DensityModel density = DensityModel::summation);
+                                          bool densityFromPositions = true);
 ParticleProperties readParticleProperties(const std::filesystem::path& file);
 std::vector<ParticleSetSpec> readParticleSets(const std::filesystem::path& file,
                                               const ParticleProperties& particles,

@@ -346,13 +346,13 @@ ParticleProperties readParticleProperties(const fs::path& file) {
 }
 
 PhysicalProperties readPhysicalProperties(const fs::path& file, const fs::path& gFile, int dim,
-                                          DensityModel density) {
+                                          bool densityFromPositions) {
     Dictionary d = Dictionary::load(file);
     PhysicalProperties p;
     const double rho0 = d.requirePositive("rho0", d.getScalar("rho0"));
     p.nu = d.requireNonNegative("nu", d.getScalar("nu", 0.0));
     Dictionary e = d.subDict("equationOfState");
-    p.eos = readEquationOfState(e, rho0, density == DensityModel::summation);
+    p.eos = readEquationOfState(e, rho0, densityFromPositions);
     d.finish();
 
     Dictionary g = Dictionary::load(gFile);
@@ -458,13 +458,13 @@ CaseConfig readCase(const fs::path& caseDir, const ReadLimits& limits) {
     c.schemes = readSphSchemes(caseDir / "system" / "sphSchemes.yaml");
     c.physics = readPhysicalProperties(caseDir / "constant" / "physicalProperties.yaml",
                                        caseDir / "constant" / "g.yaml", c.particles.dimension,
-                                       c.schemes.density.model);
+                                       densityModelType(c.schemes.density.model).fromPositions);
     if (const fs::path dict = caseDir / "system" / "decomposeParDict.yaml"; fs::exists(dict))
         c.decomposition = readDecomposeParDict(dict, c.particles.dimension);
     c.sets = readParticleSets(caseDir / "0" / "particles.yaml", c.particles, c.warnings, fit);
     checkSets(c, caseDir / "0" / "particles.yaml");
     for (const ParticleSetSpec& s : c.sets)
-        if (s.hydrostatic && c.schemes.density.model == DensityModel::summation)
+        if (s.hydrostatic && densityModelType(c.schemes.density.model).fromPositions)
             throw InputError((caseDir / "0" / "particles.yaml").string(), s.hydrostaticLine,
                              s.name + ".initialPressure",
                              "hydrostatic needs the density by continuity (system/sphSchemes.yaml: "

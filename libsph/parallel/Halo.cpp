@@ -183,11 +183,11 @@ void Halo::refreshWith(const std::vector<ParticleSet>& sets, ParticleKind kind, 
 }
 
 void Halo::refresh(std::vector<ParticleSet>& sets, ParticleKind kind,
-                   std::initializer_list<Field> fields) {
-    refreshWith(sets, kind, fields.size(),
-                [&](std::size_t s, std::size_t f) -> std::vector<double>& {
-                    return sets[s].*(fields.begin()[f]);
-                });
+                   std::span<const Field> fields) {
+    if (fields.empty()) return;
+    refreshWith(
+        sets, kind, fields.size(),
+        [&](std::size_t s, std::size_t f) -> std::vector<double>& { return sets[s].*(fields[f]); });
 }
 
 void Halo::refresh(const std::vector<ParticleSet>& sets, ParticleKind kind,

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <initializer_list>
+#include <span>
 #include <vector>
 
 namespace sph {
@@ -47,10 +48,14 @@ public:
     /// ghosts).
     void build(std::vector<ParticleSet>& sets);
 
-    using Field = std::vector<double> ParticleSet::*;
-    /// The ghosts' copies of `fields`, in the sets of `kind`, from their owners' values now.
+    using Field = ParticleField;
+    /// The ghosts' copies of `fields`, in the sets of `kind`, from their owners' values now
+    /// (nothing when `fields` is empty).
+    void refresh(std::vector<ParticleSet>& sets, ParticleKind kind, std::span<const Field> fields);
     void refresh(std::vector<ParticleSet>& sets, ParticleKind kind,
-                 std::initializer_list<Field> fields);
+                 std::initializer_list<Field> fields) {
+        refresh(sets, kind, std::span<const Field>(fields.begin(), fields.size()));
+    }
     /// The same for an array per set (of each set's size, owned then ghosts), in the sets of
     /// `kind`.
     void refresh(const std::vector<ParticleSet>& sets, ParticleKind kind,

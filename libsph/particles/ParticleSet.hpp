@@ -78,4 +78,7 @@ private:
     ParticleKind kind_;
 };
 
+/// One of a set's double fields, by member (&ParticleSet::rho): what a model declares it reads
+/// or writes, and what a halo refresh sends.
+using ParticleField = std::vector<double> ParticleSet::*;
 } // namespace sph

@@ -143,7 +143,7 @@ void continuityRate(ParticleSet& fluid, const CellList& cells, const std::vector
 }
 
 void applyEquationOfState(ParticleSet& fluid, const EquationOfState& eos) {
-    const std::size_t n = fluid.owned();
+    const std::size_t n = fluid.size();
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) fluid.p[i] = eos.pressure(fluid.rho[i]);
 }

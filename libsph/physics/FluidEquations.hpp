@@ -10,7 +10,7 @@
 // is the fluid binned on the grid its targets' cells share.
 
 #include "kernels/Kernels.hpp"
-#include "physics/DensityModel.hpp"
+#include "physics/density/DensityModel.hpp"
 #include "physics/EquationOfState.hpp"
 #include "physics/Interaction.hpp"
 #include "physics/PairFields.hpp"
@@ -50,7 +50,7 @@ inline void continuityRate(ParticleSet& fluid, const CellList& cells,
                    scratch);
 }
 
-/// p_i = p(rho_i) (eq. 2.6).
+/// p_i = p(rho_i) (eq. 2.6), owned particles and ghosts.
 void applyEquationOfState(ParticleSet& fluid, const EquationOfState& eos);
 
 /// a_i = g + a_pressure (eq. 2.7) + a_viscous (the model's pair term, Viscosity.hpp), summed

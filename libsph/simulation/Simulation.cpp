@@ -377,18 +377,20 @@ void Simulation::evaluate(Rebin rebin, StepReport* report) {
         for (std::size_t q = 0; q < sets_.size(); ++q) {
             if (sets_[q].isWall() || sets_[q].empty()) continue;
             density_->atPositions(sets_[q], cells_[q], interactions_[q], pairScratch_);
-            applyEquationOfState(sets_[q], eos_);
         }
-        halo_.refresh(sets_, ParticleKind::fluid, {&ParticleSet::rho, &ParticleSet::p});
+        // The ghosts' densities from their owners (what the model found at the positions; a
+        // density integrated in time came with the ghosts); the pressure of owned particles
+        // and ghosts alike from them.
+        halo_.refresh(sets_, ParticleKind::fluid, density_->writesAtPositions());
+        for (ParticleSet& s : sets_)
+            if (!s.isWall()) applyEquationOfState(s, eos_);
     }
     {
         const PhaseTimer timer(times_.walls);
         for (std::size_t w = 0; w < sets_.size(); ++w)
             if (sets_[w].isWall() && !sets_[w].empty())
                 wallModel_->extrapolate(sets_[w], cells_[w], interactions_[w]);
-        halo_.refresh(sets_, ParticleKind::wall,
-                      {&ParticleSet::p, &ParticleSet::rho, &ParticleSet::gm, &ParticleSet::gx,
-                       &ParticleSet::gy, &ParticleSet::gz});
+        halo_.refresh(sets_, ParticleKind::wall, wallModel_->writes());
     }
     const PhaseTimer timer(times_.forces);
     for (std::size_t q = 0; q < sets_.size(); ++q)
@@ -420,8 +422,7 @@ void Simulation::shiftingVelocities() {
 
 void Simulation::densityRates() {
     if (!density_->hasRate()) return;
-    halo_.refresh(sets_, ParticleKind::fluid,
-                  {&ParticleSet::vx, &ParticleSet::vy, &ParticleSet::vz});
+    halo_.refresh(sets_, ParticleKind::fluid, density_->readsForRate());
     const PhaseTimer timer(times_.density);
     for (std::size_t q = 0; q < sets_.size(); ++q)
         if (!sets_[q].isWall() && !sets_[q].empty())

@@ -16,7 +16,7 @@
 #include "physics/Interaction.hpp"
 #include "physics/PairFields.hpp"
 #include "physics/Viscosity.hpp"
-#include "physics/density/DensityScheme.hpp"
+#include "physics/density/DensityModel.hpp"
 #include "time/Integrator.hpp"
 #include "time/TimeStep.hpp"
 
