@@ -16,12 +16,14 @@ struct Setup {
     bool continuity = false;
     std::string kernel = "cubicSpline", viscosity = "artificial";
     double ratio = 2.0; ///< supportRadiusRatio
+    std::string integrator = "symplecticEuler";
 };
 
 inline CaseConfig sphericDamBreak(double dp, const Setup& setup) {
     CaseConfig c;
     c.schemes.kernel = setup.kernel;
     c.schemes.viscosity.model = setup.viscosity;
+    c.schemes.integrator = setup.integrator;
     c.physics.nu = 1e-6;
     if (setup.continuity) {
         c.schemes.density.model = "continuity";

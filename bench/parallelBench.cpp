@@ -12,9 +12,9 @@
 // owned particles). Run on purpose; CI does not.
 
 #include "SphericDamBreak.hpp"
-#include "threads/WaitPolicy.hpp"
 #include "parallel/Communicator.hpp"
 #include "simulation/Simulation.hpp"
+#include "threads/WaitPolicy.hpp"
 
 #include <chrono>
 #include <cstdio>

@@ -2,7 +2,7 @@
 // 3.22 x 1 x 1 m, water 1.228 x 1 x 0.55 m, a box obstacle; Kleefsman et al. 2005), with
 // ghost-particle walls, the seed's support radius 2 dp, no output.
 //   sphBench [--spacing dp ...] [--steps N] [--write-formats] [--continuity] [--kernel NAME]
-//            [--ratio R] [--viscosity NAME]
+//            [--ratio R] [--viscosity NAME] [--integrator NAME] [--recommended]
 // Prints per spacing: particles (fluid, wall), steps, wall time, fluid particle-steps per
 // second, neighbour pairs per second, the share of time per phase, threads, the peak memory
 // per particle (getrusage), and the cost of writing one time directory (every set as a .vtp
@@ -12,7 +12,9 @@
 // continuity with Fourtakas et al.'s diffusion (delta 0.1) instead of the seed's summation;
 // --kernel, --ratio (the support radius in spacings, 2 by default) and --viscosity (with the
 // water's nu) choose the rest of the schemes; --recommended is the recommended 3D setup
-// (--continuity --kernel wendlandC2 --ratio 3 --viscosity morris).
+// (--continuity --kernel wendlandC2 --ratio 3 --viscosity morris); --integrator, the time
+// integrator (symplecticEuler by default; verlet takes the density rate in the accelerations'
+// sweep).
 // Run on purpose; CI does not.
 
 #include "SphericDamBreak.hpp"
@@ -119,12 +121,14 @@ int main(int argc, char** argv) {
             setup.kernel = argv[++i];
         } else if (a == "--viscosity" && i + 1 < argc) {
             setup.viscosity = argv[++i];
+        } else if (a == "--integrator" && i + 1 < argc) {
+            setup.integrator = argv[++i];
         } else if (a == "--ratio" && i + 1 < argc) {
             setup.ratio = std::atof(argv[++i]);
         } else {
             std::fprintf(stderr, "usage: sphBench [--spacing dp ...] [--steps N] [--write-formats] "
                                  "[--continuity] [--kernel NAME] [--ratio R] [--viscosity NAME] "
-                                 "[--recommended]\n");
+                                 "[--integrator NAME] [--recommended]\n");
             return 1;
         }
     }

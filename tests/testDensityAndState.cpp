@@ -209,6 +209,60 @@ TEST(DensityDiffusion, FourtakasLeavesTheHydrostaticDensityAlone) {
     EXPECT_LT(bump.rate("wendlandC2", h, molteni, Vec3(0, -g, 0)), -1.0);
 }
 
+// The fused sweep (the verlet integrator's: continuity with diffusion and the accelerations in
+// one pass over the neighbours) against the two sweeps it replaces, on a lattice with a
+// density bump, a shear and a compression, for each viscosity model: the same pair terms in
+// the same order, so the same sums. The tolerance is single precision's round-off of one sum
+// (the pair terms are float, PairFields.hpp: 1e-6 of the largest sum): the two loops are
+// compiled apart and a compiler may contract a multiply and an add into one in one and not in
+// the other.
+TEST(FusedSweep, GivesTheTwoSweepsRateAndAccelerations) {
+    const double dp = 0.01, h = 4 * dp;
+    for (const std::string viscosity : {"artificial", "laplacian", "morris"}) {
+        Lattice l(
+            13, dp, h,
+            [&](const Vec3& x) {
+                return 1000.0 +
+                       2.0 * std::exp(-(x - Vec3(0.06, 0.05, 0)).squaredNorm() / (4 * dp * dp));
+            },
+            [](const Vec3& x) { return Vec3(0.3 * x.y() - 0.1 * x.x(), -0.2 * x.y(), 0.0); });
+        const Kernel k = makeKernel("wendlandC2", 2, h);
+        EquationOfStateConfig e;
+        e.stiffness = EquationOfState::stiffnessFor("tait", 1000.0, 20.0, 7.0);
+        const EquationOfState eos(e);
+        applyEquationOfState(l.s, eos);
+        DensityConfig d;
+        d.model = "continuity";
+        d.diffusion = DensityDiffusion::fourtakas;
+        const ContinuityCoefficients coefficients(d, eos, 0.5 * h, Vec3(0, -9.81, 0));
+        ViscosityConfig vc;
+        vc.model = viscosity;
+        const ViscosityModel visc(vc, 2, 1e-3, 20.0, h);
+        const std::vector<Interaction> with = {
+            Interaction{l.s, Neighbourhood(l.s, l.s, l.lists, 0), l.s.mass.data(), l.s.vx.data(),
+                        l.s.vy.data(), l.s.vz.data(), true, &l.cells}};
+        PairScratch scratch;
+        continuityRate(l.s, l.cells, with, k, coefficients, scratch);
+        computeAcceleration(l.s, l.cells, with, k, visc, Vec3(0, -9.81, 0), scratch);
+        const std::vector<double> drho = l.s.drho, ax = l.s.ax, ay = l.s.ay;
+        std::fill(l.s.drho.begin(), l.s.drho.end(), 0.0);
+        std::fill(l.s.ax.begin(), l.s.ax.end(), 0.0);
+        continuityRateAndAcceleration(l.s, l.cells, with, k, coefficients, visc, Vec3(0, -9.81, 0),
+                                      &ParticleSet::rho, scratch);
+        const auto largest = [](const std::vector<double>& a) {
+            double m = 0.0;
+            for (double v : a) m = std::max(m, std::abs(v));
+            return m;
+        };
+        ASSERT_GT(largest(drho), 1.0) << "the lattice moves density";
+        for (std::size_t i = 0; i < l.s.size(); ++i) {
+            EXPECT_NEAR(l.s.drho[i], drho[i], 1e-6 * largest(drho)) << viscosity << " " << i;
+            EXPECT_NEAR(l.s.ax[i], ax[i], 1e-6 * largest(ax)) << viscosity << " " << i;
+            EXPECT_NEAR(l.s.ay[i], ay[i], 1e-6 * largest(ay)) << viscosity << " " << i;
+        }
+    }
+}
+
 // initialPressure hydrostatic: the pressure of the water above each particle, and each column
 // compressed by rho0/rho so that the particles' number density matches their density.
 TEST(HydrostaticStart, CompressesEachColumnByItsDensity) {

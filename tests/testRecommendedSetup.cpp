@@ -71,10 +71,25 @@ fs::path onlyFileIn(const fs::path& dir) {
     return {};
 }
 
+/// The case in `dir` with `integrator` in its sphSchemes.yaml.
+void useIntegrator(const fs::path& dir, const std::string& integrator) {
+    replaceInFile(dir / "system/sphSchemes.yaml", "\nintegrator: [A-Za-z]+",
+                  "\nintegrator: " + integrator);
+    EXPECT_NE(readText(dir / "system/sphSchemes.yaml").find("integrator: " + integrator),
+              std::string::npos);
+}
+
 } // namespace
 
-TEST(RecommendedSetup, HydrostaticTankStartsAndStaysAtRest) {
+// Each test of the recommended setup runs with its integrator, symplecticEuler, and with
+// verlet (DualSPHysics's Verlet: the density rate in the accelerations' sweep, one sweep over
+// the neighbours a step instead of two, time/Integrator.hpp), under the same bounds: the step
+// changes, the physics must not.
+class RecommendedSetup : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RecommendedSetup, HydrostaticTankStartsAndStaysAtRest) {
     const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/cases/hydrostaticTank", "rec");
+    useIntegrator(dir, GetParam());
     replaceInFile(dir / "system/controlDict.yaml", "endTime: 6", "endTime: 2");
     ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
 
@@ -121,8 +136,10 @@ struct Sloshing {
     double error, kept;
     fs::path dir;
 };
-Sloshing runFreeSloshing(const std::string& name, double h, double dp, double endTime) {
+Sloshing runFreeSloshing(const std::string& name, double h, double dp, double endTime,
+                         const std::string& integrator = "symplecticEuler") {
     const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/cases/freeSloshing", name);
+    useIntegrator(dir, integrator);
     const double L = 0.6, A = 0.015, g = 9.81;
     {
         std::ofstream csv(dir / "constant/water.csv");
@@ -151,15 +168,16 @@ Sloshing runFreeSloshing(const std::string& name, double h, double dp, double en
     const double period = 2.0 * std::numbers::pi / fit.omega;
     const Sloshing r{period * w / (2.0 * std::numbers::pi) - 1.0, std::exp(-fit.lambda * period),
                      dir};
-    std::cout << "free sloshing, recommended setup, h/L = " << h / L << ", h/dp = " << h / dp
-              << ": period " << 100 * r.error << " % against linear theory, amplitude kept per "
+    std::cout << "free sloshing, recommended setup, " << integrator << ", h/L = " << h / L
+              << ", h/dp = " << h / dp << ": period " << 100 * r.error
+              << " % against linear theory, amplitude kept per "
               << "period " << r.kept << "\n";
     return r;
 }
 
-TEST(RecommendedSetup, FreeSloshingKeepsItsPeriodAndAmplitude) {
+TEST_P(RecommendedSetup, FreeSloshingKeepsItsPeriodAndAmplitude) {
     // cases/freeSloshing: h = 0.2 m, dp = 0.01 m, five periods.
-    const Sloshing r = runFreeSloshing("rec", 0.2, 0.01, 5.0);
+    const Sloshing r = runFreeSloshing("rec", 0.2, 0.01, 5.0, GetParam());
     // Linear theory holds to (kA)^2 = 0.6 % here, and the depth is known to dp/2 (0.7 % of the
     // period at most): 1 % either way, the issue's bound. Measured -0.45 % at dp = 0.01 m
     // (h/dp = 20), and at two spacings and three depths in docs/validation.md.
@@ -207,8 +225,9 @@ INSTANTIATE_TEST_SUITE_P(TwoDepths, FreeSloshingConvergence, ::testing::Values(0
 // lattice rearranges, with the bottom pressure swinging -3 % to +6 % and the kinetic energy up to
 // 3.9e-4 M g H (the issue allows 1e-4); Wendland C2 at 2 dp puts the bottom pressure 6-7 % high,
 // and at 4 dp (+1.6 %) it costs 2.4 times the neighbours of 3 dp.
-TEST(RecommendedSetup, HydrostaticTank3DStartsAtRestWithoutPairing) {
+TEST_P(RecommendedSetup, HydrostaticTank3DStartsAtRestWithoutPairing) {
     const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/cases/hydrostaticTank3D", "rec");
+    useIntegrator(dir, GetParam());
     ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
 
     // The bottom layer (z = dp/2, away from the side walls) against rho0 g (H - z), H = 0.2 m,
@@ -258,7 +277,7 @@ TEST(RecommendedSetup, HydrostaticTank3DStartsAtRestWithoutPairing) {
 // 1500 particles) with the recommended 3D setup, for 5 s: no pairing (issue 9's bound: fewer
 // than 2 % of the particles with a neighbour closer than dp/2). The surface starts tilted by
 // A = 30 mm, 1.5 dp, so that the coarse lattice resolves the mode.
-TEST(RecommendedSetup, FreeSloshing3DDoesNotPair) {
+TEST_P(RecommendedSetup, FreeSloshing3DDoesNotPair) {
     const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/cases/freeSloshing", "rec3d");
     const double L = 0.6, W = 0.1, h = 0.2, A = 0.03, dp = 0.02;
     {
@@ -274,7 +293,9 @@ TEST(RecommendedSetup, FreeSloshing3DDoesNotPair) {
     }
     std::ofstream(dir / "system/sphSchemes.yaml") << "kernel: wendlandC2\n"
                                                      "viscosity: {model: morris}\n"
-                                                     "density: {model: continuity}\n";
+                                                     "density: {model: continuity}\n"
+                                                     "integrator: "
+                                                  << GetParam() << "\n";
     std::ofstream(dir / "system/controlDict.yaml") << "endTime: 5\n"
                                                       "deltaT: 1.0e-5\n"
                                                       "adjustTimeStep: yes\n"
@@ -313,7 +334,7 @@ TEST(RecommendedSetup, FreeSloshing3DDoesNotPair) {
     fs::remove_all(dir);
 }
 
-TEST(RecommendedSetup, DamBreakImpactKeepsTheWaterWeaklyCompressible) {
+TEST_P(RecommendedSetup, DamBreakImpactKeepsTheWaterWeaklyCompressible) {
     // The damBreak tutorial (its own recommended setup) at half its resolution, dp = 7.3 mm, to
     // 0.6 s: the surge jumps the obstacle, hits the far wall and falls back. Weak
     // compressibility means the water's density stays within about 1 % of rho0 (c0 = 25 m/s is
@@ -323,6 +344,7 @@ TEST(RecommendedSetup, DamBreakImpactKeepsTheWaterWeaklyCompressible) {
     // p >= 0 and its floor rho >= rho0 on the density by continuity, a splash that thins is not
     // given back what it lost and comes back denser than it left: +1.33 % at 0.45 s.
     const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/tutorials/damBreak", "rec");
+    useIntegrator(dir, GetParam());
     replaceInFile(dir / "constant/particleProperties.yaml", "spacing: 0.00365", "spacing: 0.0073");
     replaceInFile(dir / "system/controlDict.yaml", "endTime: 1", "endTime: 0.6");
     ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
@@ -371,3 +393,7 @@ TEST(RecommendedSetup, DamBreakImpactKeepsTheWaterWeaklyCompressible) {
     EXPECT_LT(peak, 2.0 * 1000.0 * U * U);
     fs::remove_all(dir);
 }
+
+INSTANTIATE_TEST_SUITE_P(Integrators, RecommendedSetup,
+                         ::testing::Values("symplecticEuler", "verlet"),
+                         [](const auto& info) { return info.param; });

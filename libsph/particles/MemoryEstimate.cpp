@@ -12,7 +12,7 @@ namespace sph {
 double estimatedBytesPerParticle(int dim, double supportRatio) {
     const double neighbours = dim == 3 ? 4.0 / 3.0 * std::numbers::pi * std::pow(supportRatio, 3)
                                        : std::numbers::pi * supportRatio * supportRatio;
-    constexpr double fields = 22 * 8.0, scratch = 0.5 * fields, cells = 16.0;
+    constexpr double fields = 26 * 8.0, scratch = 0.5 * fields, cells = 16.0;
     return fields + scratch + cells + 1.5 * 4.0 * neighbours;
 }
 

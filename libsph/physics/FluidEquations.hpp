@@ -10,19 +10,19 @@
 // is the fluid binned on the grid its targets' cells share.
 
 #include "kernels/Kernels.hpp"
-#include "physics/density/DensityModel.hpp"
 #include "physics/EquationOfState.hpp"
 #include "physics/Interaction.hpp"
 #include "physics/PairFields.hpp"
 #include "physics/Viscosity.hpp"
+#include "physics/density/DensityModel.hpp"
 
 #include <vector>
 
 namespace sph {
 
 /// rho_i = sum over every target set of sum_j m_j W_ij (eq. 2.3).
-void sumDensity(ParticleSet& fluid, const CellList& cells, const std::vector<Interaction>& with, const Kernel& kernel,
-                PairScratch& scratch);
+void sumDensity(ParticleSet& fluid, const CellList& cells, const std::vector<Interaction>& with,
+                const Kernel& kernel, PairScratch& scratch);
 
 /// The constants of the continuity sweep, derived once from the density model's configuration:
 /// the diffusion's 2 delta h_s c0 (0 without diffusion) and eps2 = 0.01 h_s^2, Fourtakas's
@@ -43,12 +43,24 @@ void continuityRate(ParticleSet& fluid, const CellList& cells, const std::vector
                     PairScratch& scratch);
 /// The same, the coefficients from the configuration; `h` is the smoothing length h_s.
 inline void continuityRate(ParticleSet& fluid, const CellList& cells,
-                           const std::vector<Interaction>& with, const Kernel& kernel, const DensityConfig& density,
-                           const EquationOfState& eos, double h, const Vec3& g,
-                           PairScratch& scratch) {
-    continuityRate(fluid, cells, with, kernel, ContinuityCoefficients(density, eos, h, g),
-                   scratch);
+                           const std::vector<Interaction>& with, const Kernel& kernel,
+                           const DensityConfig& density, const EquationOfState& eos, double h,
+                           const Vec3& g, PairScratch& scratch) {
+    continuityRate(fluid, cells, with, kernel, ContinuityCoefficients(density, eos, h, g), scratch);
 }
+
+/// continuityRate and computeAcceleration in one sweep, at the same state: each pair's x_ij,
+/// r_ij and kernel gradient computed once for both (DualSPHysics's Interaction_Forces). The
+/// Verlet integrator's evaluation (time/Integrator.hpp), which has no kick between the two.
+/// `diffused`: the density the diffusion term reads (verlet's rhoPrev, a step back: in a
+/// leapfrog a diffusive term is stable only lagged so, as DuFort & Frankel's scheme and the
+/// leapfrog ocean and weather models have it; at the current density it grows the leapfrog's
+/// two-step mode by 1 + 2 dt lambda a step).
+void continuityRateAndAcceleration(ParticleSet& fluid, const CellList& cells,
+                                   const std::vector<Interaction>& with, const Kernel& kernel,
+                                   const ContinuityCoefficients& coefficients,
+                                   const ViscosityModel& viscosity, const Vec3& g,
+                                   ParticleField diffused, PairScratch& scratch);
 
 /// p_i = p(rho_i) (eq. 2.6), owned particles and ghosts.
 void applyEquationOfState(ParticleSet& fluid, const EquationOfState& eos);
@@ -56,8 +68,7 @@ void applyEquationOfState(ParticleSet& fluid, const EquationOfState& eos);
 /// a_i = g + a_pressure (eq. 2.7) + a_viscous (the model's pair term, Viscosity.hpp), summed
 /// over every target set.
 void computeAcceleration(ParticleSet& fluid, const CellList& cells,
-                         const std::vector<Interaction>& with,
-                         const Kernel& kernel, const ViscosityModel& viscosity, const Vec3& g,
-                         PairScratch& scratch);
+                         const std::vector<Interaction>& with, const Kernel& kernel,
+                         const ViscosityModel& viscosity, const Vec3& g, PairScratch& scratch);
 
 } // namespace sph

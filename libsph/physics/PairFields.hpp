@@ -19,10 +19,13 @@
 
 namespace sph {
 
-/// What one target set shows a pair sweep, in float: up to six fields of the sweep's own, in
-/// the set's order.
+/// The most fields a sweep copies of a target (the fused continuity and acceleration sweep's).
+constexpr int maxPairFields = 12;
+
+/// What one target set shows a pair sweep, in float: up to maxPairFields fields of the sweep's
+/// own, in the set's order.
 struct PairFields {
-    std::vector<float> f[6];
+    std::vector<float> f[maxPairFields];
 };
 
 /// The sweeps' working storage, kept from sweep to sweep (the time loop does not allocate once
@@ -48,23 +51,25 @@ private:
     ClusterPairs clusters_;
 };
 
-/// Copy the fields that `field(k, j, values)` gives for target k's particle j into
-/// f[0 .. nFields). Run inside a parallel region (an `omp for` over each target's particles,
-/// then a barrier).
+/// Copy the fields that `field(k, j, values)` gives for target k's particle j into the f[a]
+/// whose bit a is set in `fields`. Run inside a parallel region (an `omp for` over each
+/// target's particles, then a barrier).
 template <class Field>
-void copyPairFields(const std::vector<Interaction>& with, PairScratch& scratch, int nFields,
-                    Field&& field) {
+void copyPairFields(const std::vector<Interaction>& with, PairScratch& scratch,
+                    std::uint32_t fields, Field&& field) {
     std::vector<PairFields>& copies = scratch.targets();
     for (std::size_t k = 0; k < with.size(); ++k) {
         PairFields& c = copies[k];
         const std::size_t n = with[k].target.size();
 #pragma omp single
-        for (int a = 0; a < nFields; ++a) c.f[a].resize(n);
+        for (int a = 0; a < maxPairFields; ++a)
+            if (fields >> a & 1u) c.f[a].resize(n);
 #pragma omp for schedule(static)
         for (std::size_t j = 0; j < n; ++j) {
-            float values[6];
+            float values[maxPairFields] = {};
             field(k, j, values);
-            for (int a = 0; a < nFields; ++a) c.f[a][j] = values[a];
+            for (int a = 0; a < maxPairFields; ++a)
+                if (fields >> a & 1u) c.f[a][j] = values[a];
         }
     }
 }

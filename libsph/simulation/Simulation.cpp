@@ -327,6 +327,9 @@ void Simulation::start(double t) {
     time_ = t;
     steps_ = 0;
     moveWalls(t);
+    if (integrator_.isVerlet())
+        for (ParticleSet& s : sets_)
+            if (!s.isWall()) startVerlet(s);
     evaluate(Rebin::everything);
     statistics_ = computeStatistics();
 }
@@ -393,10 +396,19 @@ void Simulation::evaluate(Rebin rebin, StepReport* report) {
         halo_.refresh(sets_, ParticleKind::wall, wallModel_->writes());
     }
     const PhaseTimer timer(times_.forces);
-    for (std::size_t q = 0; q < sets_.size(); ++q)
-        if (!sets_[q].isWall() && !sets_[q].empty())
-            computeAcceleration(sets_[q], cells_[q], interactions_[q], kernel_, viscosity_,
-                                config_.physics.g, pairScratch_);
+    // verlet: the density rate belongs to this state as the accelerations do, and comes from
+    // their sweep where the density model has one.
+    const bool rateHere = integrator_.isVerlet() && density_->hasRate();
+    for (std::size_t q = 0; q < sets_.size(); ++q) {
+        if (sets_[q].isWall() || sets_[q].empty()) continue;
+        if (rateHere &&
+            density_->rateWithAccelerations(sets_[q], cells_[q], interactions_[q], viscosity_,
+                                            config_.physics.g, pairScratch_))
+            continue;
+        computeAcceleration(sets_[q], cells_[q], interactions_[q], kernel_, viscosity_,
+                            config_.physics.g, pairScratch_);
+        if (rateHere) density_->rate(sets_[q], cells_[q], interactions_[q], pairScratch_);
+    }
     shiftingVelocities();
 }
 
@@ -437,14 +449,22 @@ StepReport Simulation::step(double dt) {
     StepReport report;
     report.deltaT = dt;
     const double f1 = integrator_.openingKick, f2 = integrator_.closingKick;
-    // 1. The opening kick with the accelerations at t_n: v += f1 dt a_n.
-    for (ParticleSet& s : sets_)
-        if (!s.isWall()) kick(s, f1 * dt);
-    // 2. The density's rate by continuity at x_n with the kicked velocities.
-    densityRates();
-    // 3. The drift: x += dt v, rho += dt drho, not below the density of p = 0.
-    for (ParticleSet& s : sets_)
-        if (!s.isWall()) drift(s, dt, eos_.densityFloor());
+    if (integrator_.isVerlet()) {
+        // 1-3. verlet, from a_n and drho_n: x += dt v + dt^2/2 a_n, v and rho from t_n-1 over
+        //      dt_n-1 + dt, or from t_n over dt every verletSteps-th step (Integrator.hpp).
+        const bool euler = steps_ % static_cast<std::size_t>(integrator_.verletSteps) == 0;
+        for (ParticleSet& s : sets_)
+            if (!s.isWall()) verletStep(s, dt, previousDeltaT_ + dt, euler, eos_.densityFloor());
+    } else {
+        // 1. The opening kick with the accelerations at t_n: v += f1 dt a_n.
+        for (ParticleSet& s : sets_)
+            if (!s.isWall()) kick(s, f1 * dt);
+        // 2. The density's rate by continuity at x_n with the kicked velocities.
+        densityRates();
+        // 3. The drift: x += dt v, rho += dt drho, not below the density of p = 0.
+        for (ParticleSet& s : sets_)
+            if (!s.isWall()) drift(s, dt, eos_.densityFloor());
+    }
     time_ += dt;
     ++steps_;
     checkFinite();
@@ -555,20 +575,24 @@ std::size_t Simulation::removeEscaped(StepReport& report) {
     for (auto& s : sets_) {
         if (s.isWall()) continue;
         const std::size_t n = s.owned();
-        escaped_.assign(n, 0);
-        bool any = false;
-        for (std::size_t i = 0; i < n; ++i) {
+        const auto inside = [&](std::size_t i) {
             const Vec3 x = s.position(i);
-            const bool inside =
-                (x.array() >= domainMin_.array()).all() && (x.array() <= domainMax_.array()).all();
-            if (!inside) {
+            return (x.array() >= domainMin_.array()).all() &&
+                   (x.array() <= domainMax_.array()).all();
+        };
+        // Whether any left, in parallel (nearly always none); then which, in order.
+        bool all = true;
+#pragma omp parallel for schedule(static) reduction(&& : all)
+        for (std::size_t i = 0; i < n; ++i) all = inside(i) && all;
+        if (all) continue;
+        escaped_.assign(n, 0);
+        for (std::size_t i = 0; i < n; ++i)
+            if (!inside(i)) {
                 escaped_[i] = 1;
-                any = true;
                 report.lastRemovedId = s.id[i];
-                report.lastRemovedPosition = x;
+                report.lastRemovedPosition = s.position(i);
             }
-        }
-        if (any) removed += s.removeFlagged(escaped_);
+        removed += s.removeFlagged(escaped_);
     }
     if (comm_.parallel()) {
         removed = static_cast<std::size_t>(comm_.sum(static_cast<std::int64_t>(removed)));

@@ -1,7 +1,7 @@
 # SPH discretisation, each model chosen by name: the recommended setup of docs/validation.md
 # (no particle pairing; a surface that keeps rho0; the water's own viscosity).
 kernel: wendlandC2          # cubicSpline | wendlandC2 (with supportRadiusRatio 3 in 3D)
-integrator: symplecticEuler # symplecticEuler | leapfrog
+integrator: symplecticEuler # symplecticEuler | leapfrog | verlet
 wallModel: adami            # adami (Adami, Hu & Adams 2012 ghost-particle walls)
 viscosity:
   model: laplacian          # laplacian (water's nu) | morris | artificial (Monaghan, alpha)

@@ -21,6 +21,15 @@ public:
         continuityRate(fluid, cells, with, kernel_, coefficients_, scratch);
     }
     std::span<const ParticleField> readsForRate() const override { return reads; }
+    bool rateWithAccelerations(ParticleSet& fluid, const CellList& cells,
+                               const std::vector<Interaction>& with,
+                               const ViscosityModel& viscosity, const Vec3& g,
+                               PairScratch& scratch) const override {
+        // The diffusion with the densities a step back (FluidEquations.hpp).
+        continuityRateAndAcceleration(fluid, cells, with, kernel_, coefficients_, viscosity, g,
+                                      &ParticleSet::rhoPrev, scratch);
+        return true;
+    }
 
 private:
     static constexpr ParticleField reads[] = {&ParticleSet::vx, &ParticleSet::vy, &ParticleSet::vz};

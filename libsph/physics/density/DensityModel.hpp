@@ -15,7 +15,8 @@
 //   atPositions  after each neighbour search, before the equation of state (summation: the
 //                density from the positions);
 //   rate         after the opening kick, for the drift to integrate (continuity: d rho/dt
-//                with the kicked velocities).
+//                with the kicked velocities); with the verlet integrator, at the state of
+//                each evaluation, in the accelerations' sweep where the model has one.
 // Simulation::step calls both stages for every model; a model does nothing in the stage it has
 // no part in. Each declares the fields it writes at the positions and reads of its neighbours
 // for its rate: the step refreshes those of the ghosts (parallel runs), and only those.
@@ -24,6 +25,7 @@
 #include "physics/EquationOfState.hpp"
 #include "physics/Interaction.hpp"
 #include "physics/PairFields.hpp"
+#include "physics/Viscosity.hpp"
 
 #include <memory>
 #include <span>
@@ -70,6 +72,15 @@ public:
     /// The fields of the neighbours that rate reads and the step changed since the last
     /// evaluation (the velocities after the opening kick).
     virtual std::span<const ParticleField> readsForRate() const { return {}; }
+    /// The rate and the accelerations (FluidEquations.hpp's computeAcceleration) in one sweep,
+    /// at the current state, for an integrator that takes both there (verlet); false when this
+    /// model has no such sweep, and the step then runs the two apart.
+    virtual bool rateWithAccelerations(ParticleSet& /*fluid*/, const CellList& /*cells*/,
+                                       const std::vector<Interaction>& /*with*/,
+                                       const ViscosityModel& /*viscosity*/, const Vec3& /*g*/,
+                                       PairScratch& /*scratch*/) const {
+        return false;
+    }
 };
 
 /// A model, as its own file defines it (DensityModels.cpp lists them): its name, whether its

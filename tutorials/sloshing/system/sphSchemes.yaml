@@ -1,7 +1,7 @@
 # SPH discretisation, each model chosen by name: the free-surface setup of docs/validation.md
 # (the first sloshing mode within 1 % of linear theory, nearly undamped; no particle pairing).
 kernel: wendlandC2          # cubicSpline | wendlandC2 (with supportRadiusRatio 4)
-integrator: symplecticEuler # symplecticEuler | leapfrog
+integrator: symplecticEuler # symplecticEuler | leapfrog | verlet
 wallModel: adami            # adami (Adami, Hu & Adams 2012 ghost-particle walls)
 viscosity:
   model: laplacian          # laplacian (water's nu) | artificial (Monaghan, alpha)

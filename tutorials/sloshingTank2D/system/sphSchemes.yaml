@@ -14,7 +14,7 @@
 #    with both, none entered a wall in the first 5 s (with alpha alone, 4), and over the 40 s
 #    at most 10 lie more than dp/2 and none more than 2 dp inside a wall at any write.
 kernel: wendlandC2          # cubicSpline | wendlandC2 (with supportRadiusRatio 4)
-integrator: symplecticEuler # symplecticEuler | leapfrog
+integrator: symplecticEuler # symplecticEuler | leapfrog | verlet
 wallModel: adami            # adami (Adami, Hu & Adams 2012 ghost-particle walls)
 viscosity:
   model: artificial         # artificial (Monaghan, alpha) | laplacian (water's nu) | morris
