@@ -228,8 +228,9 @@ TEST(Parallel, PostProcessRunsTheFunctionObjectsOverAParallelRunsTimes) {
 }
 
 /// Every model of the schemes across the cuts: the seed's setup (density summation, the cubic
-/// spline, artificial viscosity, p >= 0) with leapfrog, and the recommended one with Morris's
-/// viscosity and Fickian shifting (whose div r and shifting velocity read the ghosts').
+/// spline, artificial viscosity, p >= 0) with leapfrog, the recommended one with Morris's
+/// viscosity and Fickian shifting (whose div r and shifting velocity read the ghosts'), and the
+/// recommended one with verlet (whose lagged diffusion reads the ghosts' densities a step back).
 class ParallelSchemes : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(ParallelSchemes, OnThreeProcessesAreBitwiseTheSerialRun) {
@@ -259,8 +260,15 @@ INSTANTIATE_TEST_SUITE_P(
                       "kernel: wendlandC2\nintegrator: symplecticEuler\n"
                       "viscosity: {model: morris}\n"
                       "density: {model: continuity, diffusion: fourtakas, delta: 0.1}\n"
-                      "shifting: {model: fickian}\n"),
-    [](const auto& info) { return info.index == 0 ? "seedSetupLeapfrog" : "morrisShifting"; });
+                      "shifting: {model: fickian}\n",
+                      "kernel: wendlandC2\nintegrator: verlet\n"
+                      "viscosity: {model: morris}\n"
+                      "density: {model: continuity, diffusion: fourtakas, delta: 0.1}\n"),
+    [](const auto& info) {
+        return info.index == 0   ? "seedSetupLeapfrog"
+               : info.index == 1 ? "morrisShifting"
+                                 : "verlet";
+    });
 
 } // namespace
 } // namespace sph
