@@ -31,6 +31,7 @@ add_library(sph
   neighbors/CellList.cpp
   neighbors/ClusterPairs.cpp
   neighbors/NeighbourList.cpp
+  neighbors/NeighbourSearch.cpp
   parallel/Communicator.cpp
   parallel/Decomposition.cpp
   parallel/Halo.cpp

@@ -158,10 +158,13 @@ TEST(FunctionObjectsInOneProcess, GhostsAreLeftOutOfSumsAndMaxima) {
         ASSERT_EQ(s.owned(), n);
         ASSERT_EQ(s.ghosts(), n);
     }
-    std::vector<CellList> cells(sets.size());
-    for (std::size_t s = 0; s < sets.size(); ++s) cells[s].build(sets[s], f.cells[s].grid());
+    std::vector<std::vector<std::size_t>> sees(sets.size());
+    for (std::size_t s = 0; s < sets.size(); ++s) sees[s] = f.search.targets(s);
+    NeighbourSearch search(std::move(sees), f.supportRadius, sim->config().particles.dimension);
+    search.update(sets, NeighbourSearch::Rebin::everything, std::vector<char>(sets.size(), 0),
+                  false, std::vector<char>(sets.size(), 0));
     const FieldView g{
-        sets,   cells,     f.kernel,    f.supportRadius, f.spacing, f.g,   f.removedParticles,
+        sets,   search,    f.kernel,    f.supportRadius, f.spacing, f.g,   f.removedParticles,
         f.time, f.motions, f.viscosity, f.conditions,    f.comm,    f.halo};
 
     const Integrals::Result i0 = Integrals::measure(f), i1 = Integrals::measure(g);

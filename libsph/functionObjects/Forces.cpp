@@ -40,7 +40,6 @@ Forces::Forces(const FunctionObjectConfig& config, const std::filesystem::path& 
 Forces::Result Forces::measure(const FieldView& f, const std::vector<std::string>& patches,
                                const Vec3& CofR) {
     Result r;
-    const double h = f.supportRadius;
     for (std::size_t w = 0; w < f.sets.size(); ++w) {
         const ParticleSet& wall = f.sets[w];
         if (!wall.isWall() ||
@@ -58,8 +57,8 @@ Forces::Result Forces::measure(const FieldView& f, const std::vector<std::string
                 const Vec3 uw(wall.gx[k], wall.gy[k], wall.gz[k]);
                 Vec3 pressure = Vec3::Zero(), friction = Vec3::Zero();
                 // d = x_w - x_f = -x_fw
-                f.cells[s].forEachNear(
-                    fluid, xw, h,
+                f.search.forEachNear(
+                    fluid, s, xw,
                     [&](std::uint32_t j, double dx, double dy, double dz, double dist) {
                         const Vec3 xfw(-dx, -dy, -dz);
                         const double F =

@@ -13,7 +13,7 @@
 #include "functionObjects/FunctionObjectConfig.hpp"
 #include "kernels/Kernels.hpp"
 #include "motion/RigidMotion.hpp"
-#include "neighbors/CellList.hpp"
+#include "neighbors/NeighbourSearch.hpp"
 #include "parallel/Communicator.hpp"
 #include "parallel/Halo.hpp"
 #include "particles/ParticleSet.hpp"
@@ -36,7 +36,7 @@ namespace sph {
 /// to combine the processes' parts.
 struct FieldView {
     const std::vector<ParticleSet>& sets;
-    const std::vector<CellList>& cells;
+    const NeighbourSearch& search; ///< the sets binned, and who sees whom
     const Kernel& kernel;
     double supportRadius;
     double spacing;
@@ -144,13 +144,13 @@ T interpolate(const FieldView& f, const Vec3& x, double& weight, const T& zero, 
         const double* m = wall ? set.gm.data() : set.mass.data();
         std::visit(
             [&](const auto& W) {
-                f.cells[s].forEachNear(set, x, f.supportRadius,
-                                       [&](std::uint32_t j, double, double, double, double r) {
-                                           const double w = m[j] / set.rho[j] * W.W(r);
-                                           if (!wall) weight += w;
-                                           total += w;
-                                           sum += w * value(set, j);
-                                       });
+                f.search.forEachNear(set, s, x,
+                                     [&](std::uint32_t j, double, double, double, double r) {
+                                         const double w = m[j] / set.rho[j] * W.W(r);
+                                         if (!wall) weight += w;
+                                         total += w;
+                                         sum += w * value(set, j);
+                                     });
             },
             f.kernel);
     }

@@ -76,18 +76,20 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
     }
     motionOfSet_.assign(sets_.size(), nullptr);
     for (const MovingWall& m : movingWalls_) motionOfSet_[m.set] = &m.motion;
-    cells_.resize(sets_.size()); // not resized again: targetCells_ points into it
-    cellsVersion_.assign(sets_.size(), -1);
-    lists_.resize(sets_.size());
-    // Fluid sees every set; a wall sees the fluid only.
-    targets_.resize(sets_.size());
-    targetCells_.resize(sets_.size());
+    // The relations: fluid sees every set; a wall sees the fluid only. A wall that never moves
+    // is binned once per grid (in a serial run; in parallel its ghosts change with the
+    // fluid's, so it is binned again every time). Particle shifting's loops read neighbour
+    // lists of the fluid; the pair sweeps need none.
+    std::vector<std::vector<std::size_t>> sees(sets_.size());
     for (std::size_t q = 0; q < sets_.size(); ++q)
         for (std::size_t t = 0; t < sets_.size(); ++t)
-            if (!sets_[q].isWall() || !sets_[t].isWall()) {
-                targets_[q].push_back(t);
-                targetCells_[q].push_back(&cells_[t]);
-            }
+            if (!sets_[q].isWall() || !sets_[t].isWall()) sees[q].push_back(t);
+    search_ = NeighbourSearch(std::move(sees), h_, dim_);
+    for (std::size_t s = 0; s < sets_.size(); ++s) {
+        fixed_.push_back(!comm_.parallel() && sets_[s].isWall() && !motionOfSet_[s]);
+        withLists_.push_back(!sets_[s].isWall() &&
+                             config_.schemes.shifting.model != ShiftingModel::none);
+    }
     interactions_.resize(sets_.size());
     divR_.resize(sets_.size());
     divROf_.resize(sets_.size());
@@ -153,11 +155,8 @@ void Simulation::exchangeParticles(bool sortOwned, StepReport* report) {
         report->imbalanceBefore = before;
         report->imbalanceAfter = imbalance();
     }
-    if (sortOwned)
-        for (std::size_t s = 0; s < sets_.size(); ++s) {
-            cells_[s].sortAndBuild(sets_[s], h_, dim_); // rebinned below, ghosts and all
-            cellsVersion_[s] = -1;
-        }
+    if (sortOwned) // rebinned by the search, ghosts and all
+        for (std::size_t s = 0; s < sets_.size(); ++s) search_.sortOwned(sets_[s], s);
     halo_.build(sets_);
 }
 
@@ -226,100 +225,27 @@ std::vector<std::size_t> Simulation::setSizes() const {
     return {n.begin(), n.end()};
 }
 
-void Simulation::updateGrid(Rebin rebin) {
-    double lx = std::numeric_limits<double>::max(), ly = lx, lz = lx;
-    double hx = -lx, hy = -lx, hz = -lx;
-    std::size_t n = 0;
-    for (const ParticleSet& s : sets_) {
-        const std::size_t m = s.size();
-        n += m;
-#pragma omp parallel for schedule(static) reduction(min : lx, ly, lz) reduction(max : hx, hy, hz)
-        for (std::size_t i = 0; i < m; ++i) {
-            lx = std::min(lx, s.x[i]);
-            ly = std::min(ly, s.y[i]);
-            lz = std::min(lz, s.z[i]);
-            hx = std::max(hx, s.x[i]);
-            hy = std::max(hy, s.y[i]);
-            hz = std::max(hz, s.z[i]);
-        }
-    }
-    if (n == 0) return;
-    const Vec3 lo(lx, ly, lz), hi(hx, hy, hz);
-    if (grid_.covers(lo, hi)) return;
-    // A grid clipped to the bulk leaves a few particles outside, in its edge cells; look again
-    // only when the particles are next reordered, not at every search.
-    if (gridClipped_ && rebin == Rebin::moving) return;
-    // Cells of the support radius: each particle's neighbours lie in the 3^d cells around its
-    // own. A margin keeps the grid through small excursions.
-    const std::size_t maxCells = 8 * n + 4096;
-    auto gridOver = [&](const Vec3& a, const Vec3& b, std::size_t limit) {
-        const Vec3 margin = Vec3::Constant(h_) + 0.05 * (b - a);
-        return CellGrid(a - margin, b + margin, h_, dim_, limit);
-    };
-    CellGrid grid = gridOver(lo, hi, std::numeric_limits<std::size_t>::max());
-    gridClipped_ = grid.nCells() > maxCells;
-    if (gridClipped_) {
-        // A few particles far from the rest (spray in a large domain) would make the grid
-        // huge, or its cells coarse: cover the bulk, from the 0.01 % to the 99.99 % quantile
-        // of each coordinate, and let the outliers sit in the edge cells. That stays exact:
-        // clamping to the grid moves two particles' cells at most as far apart as they were,
-        // so neighbours still lie in adjacent cells; only those crowded cells cost more.
-        Vec3 qlo = lo, qhi = hi;
-        for (int k = 0; k < dim_; ++k) {
-            coordinates_.clear();
-            for (const ParticleSet& set : sets_) {
-                const std::vector<double>& c = k == 0 ? set.x : k == 1 ? set.y : set.z;
-                coordinates_.insert(coordinates_.end(), c.begin(), c.end());
-            }
-            const auto at = [&](double q) {
-                const auto nth = coordinates_.begin() +
-                                 static_cast<std::ptrdiff_t>(q * (coordinates_.size() - 1));
-                std::nth_element(coordinates_.begin(), nth, coordinates_.end());
-                return *nth;
-            };
-            qlo[k] = at(1e-4);
-            qhi[k] = at(1.0 - 1e-4);
-        }
-        grid = gridOver(qlo, qhi, maxCells);
-    }
-    if (grid.sameAs(grid_)) return;
-    grid_ = grid;
-    ++gridVersion_;
-}
-
 void Simulation::searchNeighbours(Rebin rebin) {
     const PhaseTimer timer(times_.neighbourSearch);
-    updateGrid(rebin);
-    for (std::size_t s = 0; s < sets_.size(); ++s) {
-        if (isStatic(s) && cellsVersion_[s] == gridVersion_ && rebin != Rebin::everything) continue;
-        if (!comm_.parallel() && (rebin != Rebin::moving || isStatic(s)))
-            cells_[s].sortAndBuild(sets_[s], grid_); // in parallel: exchangeParticles sorts
-        else
-            cells_[s].build(sets_[s], grid_);
-        cellsVersion_[s] = gridVersion_;
-    }
-    // The pair sweeps find their neighbours from the cells (neighbors/ClusterPairs.hpp);
-    // particle shifting's loops still read neighbour lists.
-    const bool lists = config_.schemes.shifting.model != ShiftingModel::none;
-    for (std::size_t q = 0; q < sets_.size(); ++q) {
-        if (lists && !sets_[q].isWall()) lists_[q].build(sets_[q], targetCells_[q], h_);
-        collectInteractions(q, interactions_[q]);
-    }
+    // In parallel, exchangeParticles sorts the owned particles (before the ghosts are made).
+    search_.update(sets_, rebin, fixed_, !comm_.parallel(), withLists_);
+    for (std::size_t q = 0; q < sets_.size(); ++q) collectInteractions(q, interactions_[q]);
 }
 
 void Simulation::collectInteractions(std::size_t q, std::vector<Interaction>& with) const {
     with.clear();
-    for (std::size_t k = 0; k < targets_[q].size(); ++k) {
-        const std::size_t t = targets_[q][k];
+    for (std::size_t k = 0; k < search_.targets(q).size(); ++k) {
+        const std::size_t t = search_.targets(q)[k];
         const ParticleSet& target = sets_[t];
         if (target.empty()) continue;
-        const Neighbourhood nb(sets_[q], target, lists_[q], k);
+        const Neighbourhood nb(sets_[q], target, search_.lists(q), k);
         if (target.isWall())
             with.push_back({target, nb, target.gm.data(), target.gx.data(), target.gy.data(),
-                            target.gz.data(), conditions_[t] == WallCondition::noSlip, &cells_[t]});
+                            target.gz.data(), conditions_[t] == WallCondition::noSlip,
+                            &search_.cells(t)});
         else
             with.push_back({target, nb, target.mass.data(), target.vx.data(), target.vy.data(),
-                            target.vz.data(), true, &cells_[t]});
+                            target.vz.data(), true, &search_.cells(t)});
     }
 }
 
@@ -379,7 +305,7 @@ void Simulation::evaluate(Rebin rebin, StepReport* report) {
         const PhaseTimer timer(times_.density);
         for (std::size_t q = 0; q < sets_.size(); ++q) {
             if (sets_[q].isWall() || sets_[q].empty()) continue;
-            density_->atPositions(sets_[q], cells_[q], interactions_[q], pairScratch_);
+            density_->atPositions(sets_[q], search_.cells(q), interactions_[q], pairScratch_);
         }
         // The ghosts' densities from their owners (what the model found at the positions; a
         // density integrated in time came with the ghosts); the pressure of owned particles
@@ -392,7 +318,7 @@ void Simulation::evaluate(Rebin rebin, StepReport* report) {
         const PhaseTimer timer(times_.walls);
         for (std::size_t w = 0; w < sets_.size(); ++w)
             if (sets_[w].isWall() && !sets_[w].empty())
-                wallModel_->extrapolate(sets_[w], cells_[w], interactions_[w]);
+                wallModel_->extrapolate(sets_[w], search_.cells(w), interactions_[w]);
         halo_.refresh(sets_, ParticleKind::wall, wallModel_->writes());
     }
     const PhaseTimer timer(times_.forces);
@@ -402,12 +328,12 @@ void Simulation::evaluate(Rebin rebin, StepReport* report) {
     for (std::size_t q = 0; q < sets_.size(); ++q) {
         if (sets_[q].isWall() || sets_[q].empty()) continue;
         if (rateHere &&
-            density_->rateWithAccelerations(sets_[q], cells_[q], interactions_[q], viscosity_,
-                                            config_.physics.g, pairScratch_))
+            density_->rateWithAccelerations(sets_[q], search_.cells(q), interactions_[q],
+                                            viscosity_, config_.physics.g, pairScratch_))
             continue;
-        computeAcceleration(sets_[q], cells_[q], interactions_[q], kernel_, viscosity_,
+        computeAcceleration(sets_[q], search_.cells(q), interactions_[q], kernel_, viscosity_,
                             config_.physics.g, pairScratch_);
-        if (rateHere) density_->rate(sets_[q], cells_[q], interactions_[q], pairScratch_);
+        if (rateHere) density_->rate(sets_[q], search_.cells(q), interactions_[q], pairScratch_);
     }
     shiftingVelocities();
 }
@@ -424,7 +350,7 @@ void Simulation::shiftingVelocities() {
     for (std::size_t q = 0; q < sets_.size(); ++q) {
         if (sets_[q].isWall()) continue;
         divROf_[q].clear();
-        for (const std::size_t t : targets_[q])
+        for (const std::size_t t : search_.targets(q))
             if (!sets_[t].empty())
                 divROf_[q].push_back(sets_[t].isWall() ? nullptr : divR_[t].data());
         shiftingVelocity(sets_[q], interactions_[q], divR_[q], divROf_[q], shifting, dim_,
@@ -438,7 +364,7 @@ void Simulation::densityRates() {
     const PhaseTimer timer(times_.density);
     for (std::size_t q = 0; q < sets_.size(); ++q)
         if (!sets_[q].isWall() && !sets_[q].empty())
-            density_->rate(sets_[q], cells_[q], interactions_[q], pairScratch_);
+            density_->rate(sets_[q], search_.cells(q), interactions_[q], pairScratch_);
 }
 
 // One step from t_n to t_n+1 = t_n + dt. On entry every field belongs to (x_n, v_n) at t_n
@@ -505,29 +431,17 @@ TimeStepBounds Simulation::stableDeltaT(double maxCo) const {
 double Simulation::meanNeighbourCount() const {
     // Counted on demand (the sweeps keep no lists): the pairs within the support radius.
     std::size_t pairs = 0, particles = 0;
-    const float r2 = static_cast<float>(h_ * h_);
     for (std::size_t q = 0; q < sets_.size(); ++q) {
         if (sets_[q].isWall() || sets_[q].empty()) continue;
         particles += sets_[q].owned();
-        std::size_t found = 0;
-#pragma omp parallel reduction(+ : found)
-        neighbourCount_.forEach(
-            cells_[q], sets_[q].owned(), targetCells_[q], h_, [&](const PairCluster& c) {
-                for (std::uint32_t k = 0; k < c.begin[targetCells_[q].size()]; ++k) {
-                    const FloatLanes dx = c.x - c.cx[k], dy = c.y - c.cy[k], dz = c.z - c.cz[k];
-                    const FloatLanes d2 = dx * dx + dy * dy + dz * dz;
-                    for (std::uint32_t l = 0; l < c.n; ++l)
-                        found += d2[static_cast<int>(l)] < r2 ? 1 : 0;
-                }
-            });
-        pairs += found;
+        pairs += search_.countPairs(sets_[q], q);
     }
     return particles ? static_cast<double>(pairs) / particles : 0.0;
 }
 
 FieldView Simulation::fieldView() const {
     return FieldView{sets_,
-                     cells_,
+                     search_,
                      kernel_,
                      h_,
                      config_.particles.spacing,

@@ -7,9 +7,7 @@
 #include "case/CaseConfig.hpp"
 #include "functionObjects/FunctionObject.hpp"
 #include "kernels/Kernels.hpp"
-#include "neighbors/CellGrid.hpp"
-#include "neighbors/CellList.hpp"
-#include "neighbors/NeighbourList.hpp"
+#include "neighbors/NeighbourSearch.hpp"
 #include "parallel/Communicator.hpp"
 #include "parallel/Halo.hpp"
 #include "physics/EquationOfState.hpp"
@@ -124,14 +122,14 @@ public:
     const EquationOfState& eos() const { return eos_; }
     const Vec3& domainMin() const { return domainMin_; }
     /// The cells of the last neighbour search.
-    const CellGrid& grid() const { return grid_; }
+    const CellGrid& grid() const { return search_.grid(); }
     const Vec3& domainMax() const { return domainMax_; }
 
 private:
     /// How much of the neighbour search to redo: a start rebins every set, static walls
     /// included, and reorders the moving ones; a step rebins the moving sets, reordering them
     /// every sortInterval steps.
-    enum class Rebin { everything, movingSorted, moving };
+    using Rebin = NeighbourSearch::Rebin;
     /// Every field at the current positions: neighbours, density (summation) and pressure,
     /// the walls' state, the accelerations.
     /// `report`: the step's, when a step evaluates (it may repartition, and says so there).
@@ -144,13 +142,6 @@ private:
     void densityRates();
     /// The hydrostatic pressure below the set's free surface and the matching density.
     void startHydrostatic(ParticleSet& fluid, double spacing) const;
-    /// Make the grid cover every particle (kept while it does, so static walls stay binned).
-    void updateGrid(Rebin rebin);
-    /// A wall set that never moves: binned and sorted once per grid (in a serial run; in
-    /// parallel its ghosts change with the fluid's, so it is binned again every time).
-    bool isStatic(std::size_t set) const {
-        return !comm_.parallel() && sets_[set].isWall() && !motionOfSet_[set];
-    }
     /// Parallel runs: each process keeps the particles of its subdomain, of a decomposition of
     /// the sets as they are now, which every process holds whole (the start, a restart).
     void distribute();
@@ -186,21 +177,14 @@ private:
     ViscosityModel viscosity_;
     Integrator integrator_;
     std::vector<ParticleSet> sets_;
-    CellGrid grid_;
-    bool gridClipped_ = false;        // the grid covers the bulk, not every particle
-    std::vector<double> coordinates_; // scratch for the bulk's quantiles
-    int gridVersion_ = 0;
-    std::vector<int> cellsVersion_;                 // per set: the grid version it is binned on
-    std::vector<CellList> cells_;                   // one per set
-    std::vector<std::vector<std::size_t>> targets_; // [query]: the sets it sees
-    std::vector<std::vector<const CellList*>> targetCells_; // [query]: their cell lists
-    std::vector<NeighbourLists> lists_;                     // [query], for particle shifting
-    std::vector<WallCondition> conditions_;                 // per set (walls only)
+    NeighbourSearch search_;                // the grid, the cell lists, who sees whom
+    std::vector<char> fixed_;               // per set: a wall that never moves (serial runs)
+    std::vector<char> withLists_;           // per set: needs neighbour lists (particle shifting)
+    std::vector<WallCondition> conditions_; // per set (walls only)
     // What each set sees of the others, remade after every search; kept so that the time loop
     // reuses their storage instead of allocating.
     std::vector<std::vector<Interaction>> interactions_;
     PairScratch pairScratch_; // the sweeps' single-precision copies (physics/PairFields.hpp)
-    mutable ClusterPairs neighbourCount_;    // meanNeighbourCount's search buffers
     std::unique_ptr<DensityScheme> density_; // summation or continuity (physics/density/)
     std::unique_ptr<WallModel> wallModel_;   // adami (boundary/WallModel.hpp)
     struct MovingWall {
