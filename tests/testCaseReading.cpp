@@ -113,10 +113,10 @@ TEST(CaseReading, SphSchemesEmptyMappingGetsDefaults) {
 TEST(CaseReading, ParticleShiftingReadsItsOwnCoefficients) {
     TempCase c("cr");
     c.write("system/sphSchemes.yaml", "{}\n");
-    EXPECT_EQ(readSphSchemes(c.path("system/sphSchemes.yaml")).shifting.model, ShiftingModel::none);
+    EXPECT_EQ(readSphSchemes(c.path("system/sphSchemes.yaml")).shifting.model, "none");
     c.write("system/sphSchemes.yaml", "shifting: {model: fickian}\n");
     SphSchemes s = readSphSchemes(c.path("system/sphSchemes.yaml"));
-    EXPECT_EQ(s.shifting.model, ShiftingModel::fickian);
+    EXPECT_EQ(s.shifting.model, "fickian");
     EXPECT_DOUBLE_EQ(s.shifting.coefficient, 2.0);
     EXPECT_DOUBLE_EQ(s.shifting.thresholdFor(2), 1.5);
     EXPECT_DOUBLE_EQ(s.shifting.thresholdFor(3), 2.75);

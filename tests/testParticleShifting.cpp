@@ -22,7 +22,7 @@ CaseConfig jitteredBlock(const std::vector<Vec3>& water, double freeSurfaceThres
     c.control.deltaT = 1e-4;
     c.schemes.kernel = "wendlandC2";
     c.schemes.density.model = "continuity";
-    c.schemes.shifting.model = ShiftingModel::fickian;
+    c.schemes.shifting.model = "fickian";
     c.schemes.shifting.freeSurfaceThreshold = freeSurfaceThreshold;
     c.particles.dimension = 2;
     c.particles.spacing = dp;

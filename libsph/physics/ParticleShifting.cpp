@@ -15,7 +15,7 @@ Registry<ShiftingConfig, Dictionary&> shiftingRegistry() {
     r.add("none", [](Dictionary&) { return ShiftingConfig{}; });
     r.add("fickian", [](Dictionary& d) {
         ShiftingConfig c;
-        c.model = ShiftingModel::fickian;
+        c.model = "fickian";
         c.coefficient = d.requirePositive("coefficient", d.getScalar("coefficient", c.coefficient));
         if (c.coefficient > 10.0) d.fail("coefficient", "must be at most 10 (DualSPHysics uses 2)");
         if (d.has("freeSurfaceThreshold")) {
@@ -115,6 +115,52 @@ void shiftingVelocity(ParticleSet& fluid, const std::vector<Interaction>& with,
         fluid.sy[i] = scale * sy;
         fluid.sz[i] = scale * sz;
     }
+}
+
+namespace {
+// fickian: grad C and div r of every fluid set, their div r to the ghosts, then the velocity
+// with the free-surface treatment (above), each set with its targets' div r.
+class Fickian final : public Shifting {
+public:
+    Fickian(const ShiftingConfig& c, const ShiftingContext& x)
+        : config_(c), kernel_(x.kernel), spacing_(x.spacing), h_(x.smoothingLength), dim_(x.dim) {}
+    bool needsNeighbourLists() const override { return true; }
+    void velocities(std::vector<ParticleSet>& sets,
+                    const std::vector<std::vector<Interaction>>& with, Halo& halo,
+                    const std::function<double()>& vMax) override {
+        divR_.resize(sets.size());
+        for (std::size_t q = 0; q < sets.size(); ++q)
+            if (!sets[q].isWall())
+                concentrationGradient(sets[q], with[q], kernel_, spacing_, divR_[q]);
+        halo.refresh(sets, ParticleKind::fluid, divR_);
+        const double fastest = vMax();
+        divROf_.resize(sets.size());
+        for (std::size_t q = 0; q < sets.size(); ++q) {
+            if (sets[q].isWall()) continue;
+            divROf_[q].clear();
+            for (const Interaction& w : with[q])
+                divROf_[q].push_back(
+                    w.target.isWall()
+                        ? nullptr
+                        : divR_[static_cast<std::size_t>(&w.target - sets.data())].data());
+            shiftingVelocity(sets[q], with[q], divR_[q], divROf_[q], config_, dim_, h_, fastest);
+        }
+    }
+
+private:
+    ShiftingConfig config_;
+    Kernel kernel_;
+    double spacing_, h_;
+    int dim_;
+    std::vector<std::vector<double>> divR_;          // per set (fluid only): div r
+    std::vector<std::vector<const double*>> divROf_; // [query]: div r of each target, or null
+};
+} // namespace
+
+std::unique_ptr<Shifting> makeShifting(const ShiftingConfig& config,
+                                       const ShiftingContext& context) {
+    if (config.model == "fickian") return std::make_unique<Fickian>(config, context);
+    return std::make_unique<Shifting>(); // none (readShifting knows no other name)
 }
 
 } // namespace sph

@@ -17,8 +17,11 @@
 // over the time a particle takes to cross dp.
 
 #include "kernels/Kernels.hpp"
+#include "parallel/Halo.hpp"
 #include "physics/Interaction.hpp"
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,10 +29,8 @@ namespace sph {
 
 class Dictionary;
 
-enum class ShiftingModel { none, fickian };
-
 struct ShiftingConfig {
-    ShiftingModel model = ShiftingModel::none;
+    std::string model = "none";        ///< none | fickian
     double coefficient = 2.0;          ///< A (DualSPHysics' ShiftCoef, with the sign of a gain)
     double freeSurfaceThreshold = 0.0; ///< div r below it: free surface; 0: 1.5 (2D), 2.75 (3D)
 
@@ -41,6 +42,34 @@ struct ShiftingConfig {
 /// system/sphSchemes.yaml's `shifting` block: `model`, and with fickian its coefficient and
 /// freeSurfaceThreshold; anything else is an error naming the file and line.
 ShiftingConfig readShifting(Dictionary& shifting);
+
+/// What a shifting model may derive its constants from.
+struct ShiftingContext { // copied from: the models keep no reference
+    const Kernel& kernel;
+    double spacing;         ///< dp
+    double smoothingLength; ///< h_s
+    int dim;
+};
+
+/// A shifting model as the step uses it, built once from its configuration: `none` (this
+/// class: no shift, and no neighbour lists), `fickian` (ParticleShifting.cpp).
+class Shifting {
+public:
+    virtual ~Shifting() = default;
+    /// Whether it reads the fluid's neighbour lists (built by the search for it).
+    virtual bool needsNeighbourLists() const { return false; }
+    /// The shifting velocity (sx, sy, sz) of every owned fluid particle at the current
+    /// positions; `with[q]`: what set q sees; `halo` refreshes the ghosts' copies of what the
+    /// model finds before it reads its neighbours' (parallel runs); `vMax()`, the fastest
+    /// fluid particle's speed over every process.
+    virtual void velocities(std::vector<ParticleSet>& /*sets*/,
+                            const std::vector<std::vector<Interaction>>& /*with*/, Halo& /*halo*/,
+                            const std::function<double()>& /*vMax*/) {}
+};
+
+/// The model `config.model` names, built for this run.
+std::unique_ptr<Shifting> makeShifting(const ShiftingConfig& config,
+                                       const ShiftingContext& context);
 
 /// div r_i into `divR`, and grad C_i (with Lind's term) into the set's shifting velocity
 /// sx, sy, sz, summed over every target set (fluid and walls).

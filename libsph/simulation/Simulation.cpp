@@ -44,6 +44,9 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
           config_.schemes.density,
           {kernel_, eos_, config_.particles.smoothingLength(), config_.physics.g})),
       wallModel_(makeWallModel(config_.schemes.wallModel, {kernel_, eos_, config_.physics.g})),
+      shifting_(
+          makeShifting(config_.schemes.shifting, {kernel_, config_.particles.spacing,
+                                                  config_.particles.smoothingLength(), dim_})),
       previousDeltaT_(config_.control.deltaT) {
     const double mass = eos_.rho0() / latticeKernelSum(kernel_, config_.particles.spacing, dim_);
     std::int64_t nextId = 0;
@@ -87,12 +90,9 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
     search_ = NeighbourSearch(std::move(sees), h_, dim_);
     for (std::size_t s = 0; s < sets_.size(); ++s) {
         fixed_.push_back(!comm_.parallel() && sets_[s].isWall() && !motionOfSet_[s]);
-        withLists_.push_back(!sets_[s].isWall() &&
-                             config_.schemes.shifting.model != ShiftingModel::none);
+        withLists_.push_back(!sets_[s].isWall() && shifting_->needsNeighbourLists());
     }
     interactions_.resize(sets_.size());
-    divR_.resize(sets_.size());
-    divROf_.resize(sets_.size());
     countFluid();
     if (comm_.parallel()) {
         if (!config_.decomposition || config_.decomposition->numberOfSubdomains != comm_.size())
@@ -335,27 +335,7 @@ void Simulation::evaluate(Rebin rebin, StepReport* report) {
                             config_.physics.g, pairScratch_);
         if (rateHere) density_->rate(sets_[q], search_.cells(q), interactions_[q], pairScratch_);
     }
-    shiftingVelocities();
-}
-
-void Simulation::shiftingVelocities() {
-    const ShiftingConfig& shifting = config_.schemes.shifting;
-    if (shifting.model == ShiftingModel::none) return;
-    for (std::size_t q = 0; q < sets_.size(); ++q)
-        if (!sets_[q].isWall())
-            concentrationGradient(sets_[q], interactions_[q], kernel_, config_.particles.spacing,
-                                  divR_[q]);
-    halo_.refresh(sets_, ParticleKind::fluid, divR_);
-    const double vMax = computeStatistics().vMax;
-    for (std::size_t q = 0; q < sets_.size(); ++q) {
-        if (sets_[q].isWall()) continue;
-        divROf_[q].clear();
-        for (const std::size_t t : search_.targets(q))
-            if (!sets_[t].empty())
-                divROf_[q].push_back(sets_[t].isWall() ? nullptr : divR_[t].data());
-        shiftingVelocity(sets_[q], interactions_[q], divR_[q], divROf_[q], shifting, dim_,
-                         config_.particles.smoothingLength(), vMax);
-    }
+    shifting_->velocities(sets_, interactions_, halo_, [this] { return computeStatistics().vMax; });
 }
 
 void Simulation::densityRates() {

@@ -13,6 +13,7 @@
 #include "physics/EquationOfState.hpp"
 #include "physics/Interaction.hpp"
 #include "physics/PairFields.hpp"
+#include "physics/ParticleShifting.hpp"
 #include "physics/Viscosity.hpp"
 #include "physics/density/DensityModel.hpp"
 #include "time/Integrator.hpp"
@@ -135,8 +136,6 @@ private:
     /// `report`: the step's, when a step evaluates (it may repartition, and says so there).
     void evaluate(Rebin rebin, StepReport* report = nullptr);
     void searchNeighbours(Rebin rebin);
-    /// The particle-shifting velocity of every fluid particle at the current positions.
-    void shiftingVelocities();
     /// d rho/dt by continuity at the current positions, with the current velocities and the
     /// neighbour lists of the last evaluation; nothing with density summation.
     void densityRates();
@@ -187,6 +186,7 @@ private:
     PairScratch pairScratch_; // the sweeps' single-precision copies (physics/PairFields.hpp)
     std::unique_ptr<DensityScheme> density_; // summation or continuity (physics/density/)
     std::unique_ptr<WallModel> wallModel_;   // adami (boundary/WallModel.hpp)
+    std::unique_ptr<Shifting> shifting_;     // none, fickian (physics/ParticleShifting.hpp)
     struct MovingWall {
         std::size_t set;
         RigidMotion motion;
@@ -194,9 +194,7 @@ private:
         std::vector<Vec3> x0; // positions at t = 0, by id - firstId
     };
     std::vector<MovingWall> movingWalls_;
-    std::vector<std::vector<double>> divR_;          // per set (fluid only): shifting's div r
-    std::vector<std::vector<const double*>> divROf_; // [query]: div r of each target, or null
-    std::vector<const RigidMotion*> motionOfSet_;    // per set, for function objects' frames
+    std::vector<const RigidMotion*> motionOfSet_; // per set, for function objects' frames
     double time_ = 0.0;
     double previousDeltaT_;
     std::size_t steps_ = 0;
