@@ -12,25 +12,34 @@ NeighbourSearch::NeighbourSearch(std::vector<std::vector<std::size_t>> sees, dou
         for (const std::size_t t : sees_[q]) targetCells_[q].push_back(&cells_[t]);
 }
 
-void NeighbourSearch::updateGrid(const std::vector<ParticleSet>& sets, Rebin rebin) {
-    double lx = std::numeric_limits<double>::max(), ly = lx, lz = lx;
-    double hx = -lx, hy = -lx, hz = -lx;
+void NeighbourSearch::updateGrid(const std::vector<ParticleSet>& sets, Rebin rebin,
+                                 const std::vector<char>& fixed) {
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
     std::size_t n = 0;
-    for (const ParticleSet& s : sets) {
+    bounds_.resize(sets.size());
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+        const ParticleSet& s = sets[k];
         const std::size_t m = s.size();
         n += m;
+        // A fixed set's bounds from its last start (it has not moved since).
+        if (!fixed[k] || rebin == Rebin::everything) {
+            double lx = std::numeric_limits<double>::max(), ly = lx, lz = lx;
+            double hx = -lx, hy = -lx, hz = -lx;
 #pragma omp parallel for schedule(static) reduction(min : lx, ly, lz) reduction(max : hx, hy, hz)
-        for (std::size_t i = 0; i < m; ++i) {
-            lx = std::min(lx, s.x[i]);
-            ly = std::min(ly, s.y[i]);
-            lz = std::min(lz, s.z[i]);
-            hx = std::max(hx, s.x[i]);
-            hy = std::max(hy, s.y[i]);
-            hz = std::max(hz, s.z[i]);
+            for (std::size_t i = 0; i < m; ++i) {
+                lx = std::min(lx, s.x[i]);
+                ly = std::min(ly, s.y[i]);
+                lz = std::min(lz, s.z[i]);
+                hx = std::max(hx, s.x[i]);
+                hy = std::max(hy, s.y[i]);
+                hz = std::max(hz, s.z[i]);
+            }
+            bounds_[k] = {Vec3(lx, ly, lz), Vec3(hx, hy, hz)};
         }
+        lo = lo.cwiseMin(bounds_[k].first);
+        hi = hi.cwiseMax(bounds_[k].second);
     }
     if (n == 0) return;
-    const Vec3 lo(lx, ly, lz), hi(hx, hy, hz);
     if (grid_.covers(lo, hi)) return;
     // A grid clipped to the bulk leaves a few particles outside, in its edge cells; look again
     // only when the particles are next reordered, not at every search.
@@ -76,7 +85,7 @@ void NeighbourSearch::updateGrid(const std::vector<ParticleSet>& sets, Rebin reb
 void NeighbourSearch::update(std::vector<ParticleSet>& sets, Rebin rebin,
                              const std::vector<char>& fixed, bool reorder,
                              const std::vector<char>& lists) {
-    updateGrid(sets, rebin);
+    updateGrid(sets, rebin, fixed);
     for (std::size_t s = 0; s < sets.size(); ++s) {
         if (fixed[s] && cellsVersion_[s] == gridVersion_ && rebin != Rebin::everything) continue;
         if (reorder && (rebin != Rebin::moving || fixed[s]))

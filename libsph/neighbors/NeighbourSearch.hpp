@@ -16,6 +16,7 @@
 #include "neighbors/NeighbourList.hpp"
 #include "particles/ParticleSet.hpp"
 
+#include <utility>
 #include <vector>
 
 namespace sph {
@@ -65,14 +66,16 @@ public:
 
 private:
     /// Make the grid cover every particle (kept while it does).
-    void updateGrid(const std::vector<ParticleSet>& sets, Rebin rebin);
+    void updateGrid(const std::vector<ParticleSet>& sets, Rebin rebin,
+                    const std::vector<char>& fixed);
 
     std::vector<std::vector<std::size_t>> sees_;
     double radius_ = 0.0;
     int dim_ = 3;
     CellGrid grid_;
-    bool gridClipped_ = false;        // the grid covers the bulk, not every particle
-    std::vector<double> coordinates_; // scratch for the bulk's quantiles
+    bool gridClipped_ = false;                  // the grid covers the bulk, not every particle
+    std::vector<double> coordinates_;           // scratch for the bulk's quantiles
+    std::vector<std::pair<Vec3, Vec3>> bounds_; // per set: its particles' box, last found
     int gridVersion_ = 0;
     std::vector<int> cellsVersion_; // per set: the grid version it is binned on
     std::vector<CellList> cells_;   // per set; not resized after construction

@@ -29,41 +29,6 @@ void addLanes(double* total, FloatLanes sum, const PairCluster& c) {
 }
 } // namespace
 
-void sumDensity(ParticleSet& fluid, const CellList& cells, const std::vector<Interaction>& with,
-                const Kernel& kernel, PairScratch& scratch) {
-    std::vector<PairFields>& copies = scratch.forTargets(with);
-    std::visit(
-        [&](const auto& kernelRef) {
-            const auto W = kernelRef; // a local copy: its constants stay in registers
-#pragma omp parallel
-            {
-                // A wall counts at rest (rho0 V_w): its own density follows from the fluid's
-                // pressure, which follows from this sum.
-                copyPairFields(with, scratch, 1u, [&](std::size_t k, std::size_t j, float* v) {
-                    v[0] = static_cast<float>(with[k].target.mass[j]);
-                });
-                scratch.clusters().forEach(
-                    cells, fluid.owned(), scratch.targetCells(), W.supportRadius(),
-                    [&](const PairCluster& c) {
-                        double rho[laneCount] = {};
-                        for (std::size_t t = 0; t < with.size(); ++t) {
-                            const float* m = copies[t].f[0].data();
-                            FloatLanes sum;
-                            for (std::uint32_t k = c.begin[t]; k < c.begin[t + 1]; ++k) {
-                                const FloatLanes dx = c.x - c.cx[k], dy = c.y - c.cy[k],
-                                                 dz = c.z - c.cz[k];
-                                sum += densityTerm<FloatLanes>(
-                                    m[c.cj[k]], W.W(sqrtOf(dx * dx + dy * dy + dz * dz)));
-                            }
-                            addLanes(rho, sum, c);
-                        }
-                        for (std::uint32_t l = 0; l < c.n; ++l) fluid.rho[c.i[l]] = rho[l];
-                    });
-            }
-        },
-        kernel);
-}
-
 ContinuityCoefficients::ContinuityCoefficients(const DensityConfig& density,
                                                const EquationOfState& eos, double h, const Vec3& g)
     : rho0(eos.rho0()) {
@@ -204,10 +169,19 @@ accelerationPair(const Term& K, const AccelerationLanes& i, const TargetCopies& 
 }
 
 /// x_ij and r_ij^2 of candidate k, and F_ij: what every pair term of a sweep shares.
+/// What a target's loop reads of the cluster, copied to locals (registers) before it.
+struct ClusterView {
+    FloatLanes x, y, z;
+    const float *cx, *cy, *cz;
+    const std::uint32_t* cj;
+    explicit ClusterView(const PairCluster& c)
+        : x(c.x), y(c.y), z(c.z), cx(c.cx), cy(c.cy), cz(c.cz), cj(c.cj) {}
+};
+
 struct PairGeometry {
     FloatLanes dx, dy, dz, r2, F;
     template <class W>
-    [[gnu::always_inline]] PairGeometry(const W& kernel, const PairCluster& c, std::uint32_t k)
+    [[gnu::always_inline]] PairGeometry(const W& kernel, const ClusterView& c, std::uint32_t k)
         : dx(c.x - c.cx[k]), dy(c.y - c.cy[k]), dz(c.z - c.cz[k]), r2(dx * dx + dy * dy + dz * dz),
           F(kernel.F(sqrtOf(r2))) {}
 };
@@ -234,15 +208,17 @@ struct ContinuityTerms {
         float diffuse(std::size_t t) const {
             return terms.with[t].target.isWall() ? 0.0f : terms.k.diffusion;
         }
-        template <class W> void target(std::size_t t, const W& kernel) {
+        template <class W> [[gnu::always_inline]] void target(std::size_t t, const W& kernel) {
             const ContinuityLanes li = i;
             const ContinuityCoefficients k = terms.k;
             const TargetCopies f(terms.copies[t]);
             const float d = diffuse(t);
+            const ClusterView cv(c);
+            const W w = kernel;
             FloatLanes sum;
-            for (std::uint32_t n = c.begin[t]; n < c.begin[t + 1]; ++n) {
-                const PairGeometry g(kernel, c, n);
-                sum += continuityPair(li, f, c.cj[n], g.dx, g.dy, g.dz, g.r2, g.F, d, k);
+            for (std::uint32_t n = c.begin[t], e = c.begin[t + 1]; n < e; ++n) {
+                const PairGeometry g(w, cv, n);
+                sum += continuityPair(li, f, cv.cj[n], g.dx, g.dy, g.dz, g.r2, g.F, d, k);
             }
             addLanes(rate, sum, c);
         }
@@ -277,15 +253,17 @@ template <class Term> struct AccelerationTerms {
             addLanes(ay, sy, c);
             addLanes(az, sz, c);
         }
-        template <class W> void target(std::size_t t, const W& kernel) {
+        template <class W> [[gnu::always_inline]] void target(std::size_t t, const W& kernel) {
             const AccelerationLanes li = i;
             const Term K = terms.K;
             const TargetCopies f(terms.copies[t]);
             const float v = viscous(t); // slip: none
+            const ClusterView cv(c);
+            const W w = kernel;
             FloatLanes sx, sy, sz;
-            for (std::uint32_t n = c.begin[t]; n < c.begin[t + 1]; ++n) {
-                const PairGeometry g(kernel, c, n);
-                accelerationPair(K, li, f, c.cj[n], g.dx, g.dy, g.dz, g.r2, g.F, v, sx, sy, sz);
+            for (std::uint32_t n = c.begin[t], e = c.begin[t + 1]; n < e; ++n) {
+                const PairGeometry g(w, cv, n);
+                accelerationPair(K, li, f, cv.cj[n], g.dx, g.dy, g.dz, g.r2, g.F, v, sx, sy, sz);
             }
             add(sx, sy, sz);
         }
@@ -307,17 +285,19 @@ template <class Term> struct FusedTerms {
     struct Body {
         ContinuityTerms::Body rate;
         typename AccelerationTerms<Term>::Body a;
-        template <class W> void target(std::size_t t, const W& kernel) {
+        template <class W> [[gnu::always_inline]] void target(std::size_t t, const W& kernel) {
             const ContinuityLanes ri = rate.i;
             const AccelerationLanes ai = a.i;
             const ContinuityCoefficients k = rate.terms.k;
             const Term K = a.terms.K;
             const TargetCopies f(rate.terms.copies[t]);
             const float d = rate.diffuse(t), v = a.viscous(t);
+            const ClusterView cv(a.c);
+            const W w = kernel;
             FloatLanes sum, sx, sy, sz;
-            for (std::uint32_t n = a.c.begin[t]; n < a.c.begin[t + 1]; ++n) {
-                const PairGeometry g(kernel, a.c, n);
-                const std::uint32_t j = a.c.cj[n];
+            for (std::uint32_t n = a.c.begin[t], e = a.c.begin[t + 1]; n < e; ++n) {
+                const PairGeometry g(w, cv, n);
+                const std::uint32_t j = cv.cj[n];
                 sum += continuityPair(ri, f, j, g.dx, g.dy, g.dz, g.r2, g.F, d, k);
                 accelerationPair(K, ai, f, j, g.dx, g.dy, g.dz, g.r2, g.F, v, sx, sy, sz);
             }
@@ -332,27 +312,99 @@ template <class Term> struct FusedTerms {
     Body body(const PairCluster& c) const { return {continuity.body(c), acceleration.body(c)}; }
 };
 
-/// The sweep of `terms` over the fluid's clusters, after copying the first `fields`
-/// CopiedFields of every target; the copies, then the clusters, in one parallel region.
-template <class W, class Terms>
+/// The sweep of `terms` over the fluid's clusters, after copying the `fields` (a mask of
+/// PairFields' arrays) that copy(target, j, values) gives of every target's particle j; the
+/// copies, then the clusters, in one parallel region. (A function template, not a generic
+/// lambda, around the region: clang 14 compiles no lambda inside `omp parallel` inside one.)
+template <class W, class Copy, class Terms>
 void sweep(ParticleSet& fluid, const CellList& cells, const std::vector<Interaction>& with,
-           const W& kernel, double rho0, ParticleField diffused, std::uint32_t fields,
-           PairScratch& scratch, const Terms& terms) {
+           const W& kernel, std::uint32_t fields, const Copy& copy, PairScratch& scratch,
+           const Terms& terms) {
 #pragma omp parallel
     {
-        copyPairFields(with, scratch, fields, [&](std::size_t k, std::size_t j, float* v) {
-            copyFields(with[k], j, rho0, diffused, fields, v);
-        });
-        scratch.clusters().forEach(cells, fluid.owned(), scratch.targetCells(),
-                                   kernel.supportRadius(), [&](const PairCluster& c) {
+        const W w = kernel; // each thread's own copy: its constants stay in registers
+        copyPairFields(with, scratch, fields,
+                       [&](std::size_t k, std::size_t j, float* v) { copy(with[k], j, v); });
+        scratch.clusters().forEach(cells, fluid.owned(), scratch.targetCells(), w.supportRadius(),
+                                   [&](const PairCluster& c) {
                                        auto b = terms.body(c);
-                                       for (std::size_t t = 0; t < with.size(); ++t)
-                                           b.target(t, kernel);
+                                       for (std::size_t t = 0; t < with.size(); ++t) b.target(t, w);
                                        b.done(fluid);
                                    });
     }
 }
+/// What the continuity and acceleration sweeps copy: copyFields with these.
+struct CopyFields {
+    double rho0;
+    ParticleField diffused;
+    std::uint32_t fields;
+    void operator()(const Interaction& w, std::size_t j, float* v) const {
+        copyFields(w, j, rho0, diffused, fields, v);
+    }
+};
+
+/// Density summation: rho_i = sum_j m_j W_ij; a wall counts at rest (rho0 V_w, its own mass):
+/// its density follows from the fluid's pressure, which follows from this sum.
+struct SummationTerms {
+    const std::vector<PairFields>& copies;
+    struct Body {
+        const SummationTerms& terms;
+        const PairCluster& c;
+        double rho[laneCount] = {};
+        template <class W> [[gnu::always_inline]] void target(std::size_t t, const W& kernel) {
+            const float* m = terms.copies[t].f[mass].data();
+            FloatLanes sum;
+            for (std::uint32_t n = c.begin[t]; n < c.begin[t + 1]; ++n) {
+                const FloatLanes dx = c.x - c.cx[n], dy = c.y - c.cy[n], dz = c.z - c.cz[n];
+                sum += densityTerm<FloatLanes>(m[c.cj[n]],
+                                               kernel.W(sqrtOf(dx * dx + dy * dy + dz * dz)));
+            }
+            addLanes(rho, sum, c);
+        }
+        void done(ParticleSet& fluid) const {
+            for (std::uint32_t l = 0; l < c.n; ++l) fluid.rho[c.i[l]] = rho[l];
+        }
+    };
+    Body body(const PairCluster& c) const { return {*this, c}; }
+};
 } // namespace
+
+namespace {
+template <class W>
+void sumDensityWith(const W& kernelRef, ParticleSet& fluid, const CellList& cells,
+                    const std::vector<Interaction>& with, PairScratch& scratch) {
+    const std::vector<PairFields>& copies = scratch.targets();
+    const W kernel = kernelRef;
+#pragma omp parallel
+    {
+        copyPairFields(with, scratch, bits({mass}), [&](std::size_t k, std::size_t j, float* v) {
+            v[mass] = static_cast<float>(with[k].target.mass[j]);
+        });
+        scratch.clusters().forEach(
+            cells, fluid.owned(), scratch.targetCells(), kernel.supportRadius(),
+            [&](const PairCluster& c) {
+                double rho[laneCount] = {};
+                for (std::size_t t = 0; t < with.size(); ++t) {
+                    const float* m = copies[t].f[mass].data();
+                    FloatLanes sum;
+                    for (std::uint32_t k = c.begin[t]; k < c.begin[t + 1]; ++k) {
+                        const FloatLanes dx = c.x - c.cx[k], dy = c.y - c.cy[k], dz = c.z - c.cz[k];
+                        sum += densityTerm<FloatLanes>(
+                            m[c.cj[k]], kernel.W(sqrtOf(dx * dx + dy * dy + dz * dz)));
+                    }
+                    addLanes(rho, sum, c);
+                }
+                for (std::uint32_t l = 0; l < c.n; ++l) fluid.rho[c.i[l]] = rho[l];
+            });
+    }
+}
+} // namespace
+
+void sumDensity(ParticleSet& fluid, const CellList& cells, const std::vector<Interaction>& with,
+                const Kernel& kernel, PairScratch& scratch) {
+    scratch.forTargets(with);
+    std::visit([&](const auto& W) { sumDensityWith(W, fluid, cells, with, scratch); }, kernel);
+}
 
 void continuityRate(ParticleSet& fluid, const CellList& cells, const std::vector<Interaction>& with,
                     const Kernel& kernel, const ContinuityCoefficients& coefficients,
@@ -361,8 +413,9 @@ void continuityRate(ParticleSet& fluid, const CellList& cells, const std::vector
     std::visit(
         [&](const auto& kernelRef) {
             const auto W = kernelRef; // a local copy: its constants stay in registers
-            sweep(fluid, cells, with, W, coefficients.rho0, &ParticleSet::rho, continuityFields,
-                  scratch, ContinuityTerms{fluid, with, copies, coefficients, &ParticleSet::rho});
+            sweep(fluid, cells, with, W, continuityFields,
+                  CopyFields{coefficients.rho0, &ParticleSet::rho, continuityFields}, scratch,
+                  ContinuityTerms{fluid, with, copies, coefficients, &ParticleSet::rho});
         },
         kernel);
 }
@@ -381,7 +434,8 @@ void computeAcceleration(ParticleSet& fluid, const CellList& cells,
         [&](const auto& kernelRef) {
             viscosity.visit([&](const auto& term) {
                 const auto W = kernelRef; // a local copy: its constants stay in registers
-                sweep(fluid, cells, with, W, 0.0, &ParticleSet::rho, accelerationFields, scratch,
+                sweep(fluid, cells, with, W, accelerationFields,
+                      CopyFields{0.0, &ParticleSet::rho, accelerationFields}, scratch,
                       AccelerationTerms<std::remove_cvref_t<decltype(term)>>{fluid, with, copies,
                                                                              term, g});
             });
@@ -400,8 +454,9 @@ void continuityRateAndAcceleration(ParticleSet& fluid, const CellList& cells,
             viscosity.visit([&](const auto& term) {
                 const auto W = kernelRef;
                 using Term = std::remove_cvref_t<decltype(term)>;
-                sweep(fluid, cells, with, W, coefficients.rho0, diffused,
-                      continuityFields | accelerationFields, scratch,
+                constexpr std::uint32_t both = continuityFields | accelerationFields;
+                sweep(fluid, cells, with, W, both, CopyFields{coefficients.rho0, diffused, both},
+                      scratch,
                       FusedTerms<Term>{{fluid, with, copies, coefficients, diffused},
                                        {fluid, with, copies, term, g}});
             });

@@ -58,18 +58,21 @@ template <class Field>
 void copyPairFields(const std::vector<Interaction>& with, PairScratch& scratch,
                     std::uint32_t fields, Field&& field) {
     std::vector<PairFields>& copies = scratch.targets();
+    int which[maxPairFields], n = 0; // the arrays of `fields`
+    for (int a = 0; a < maxPairFields; ++a)
+        if (fields >> a & 1u) which[n++] = a;
     for (std::size_t k = 0; k < with.size(); ++k) {
         PairFields& c = copies[k];
-        const std::size_t n = with[k].target.size();
+        const std::size_t size = with[k].target.size();
 #pragma omp single
-        for (int a = 0; a < maxPairFields; ++a)
-            if (fields >> a & 1u) c.f[a].resize(n);
+        for (int b = 0; b < n; ++b) c.f[which[b]].resize(size);
+        float* to[maxPairFields];
+        for (int b = 0; b < n; ++b) to[b] = c.f[which[b]].data();
+        float values[maxPairFields] = {};
 #pragma omp for schedule(static)
-        for (std::size_t j = 0; j < n; ++j) {
-            float values[maxPairFields] = {};
+        for (std::size_t j = 0; j < size; ++j) {
             field(k, j, values);
-            for (int a = 0; a < maxPairFields; ++a)
-                if (fields >> a & 1u) c.f[a][j] = values[a];
+            for (int b = 0; b < n; ++b) to[b][j] = values[which[b]];
         }
     }
 }

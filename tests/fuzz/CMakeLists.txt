@@ -1,13 +1,11 @@
 # libFuzzer target on the case reader: configured by bin/fuzzCheck (CXX=clang++, SPH_FUZZ=ON).
 #
-# It links its own library of the sources the reader can reach rather than sph: clang 14 cannot
-# compile physics/FluidEquations.cpp with OpenMP (a lambda inside an omp parallel for inside a
-# generic lambda: "reference to local variable declared in enclosing function"), and the
-# equations and the time loop are not the reader's. The wall models are: the reader checks the
-# wallModel name against their registry (boundary/WallModel.cpp).
-file(GLOB readerSources ${PROJECT_SOURCE_DIR}/libsph/*/*.cpp)
+# It links its own library of the sources the reader can reach rather than sph (the time loop
+# is not the reader's): every folder of libsph but simulation/. The models are: the reader checks
+# the names and reads the blocks of the density and wall models through their registries
+# (physics/density/DensityModels.cpp, boundary/WallModel.cpp), which make them too.
+file(GLOB readerSources ${PROJECT_SOURCE_DIR}/libsph/*/*.cpp ${PROJECT_SOURCE_DIR}/libsph/*/*/*.cpp)
 list(FILTER readerSources EXCLUDE REGEX "/libsph/simulation/")
-list(FILTER readerSources EXCLUDE REGEX "/libsph/physics/FluidEquations.cpp$")
 add_library(sphReader STATIC ${readerSources})
 target_include_directories(sphReader PUBLIC ${PROJECT_SOURCE_DIR}/libsph)
 target_link_libraries(sphReader PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX ${VTK_LIBRARIES})
