@@ -46,12 +46,10 @@ public:
 
     const CellGrid& grid() const { return grid_; }
     const CellList& cells(std::size_t s) const { return cells_[s]; }
-    const std::vector<CellList>& cells() const { return cells_; }
     /// The sets that q sees, and their cell lists, in the same order.
     const std::vector<std::size_t>& targets(std::size_t q) const { return sees_[q]; }
     const std::vector<const CellList*>& targetCells(std::size_t q) const { return targetCells_[q]; }
     const NeighbourLists& lists(std::size_t q) const { return lists_[q]; }
-    double radius() const { return radius_; }
 
     /// fn(j, dx, dy, dz, r) for every particle j of set t (`target`, at the positions it was
     /// binned at) within the support radius of p, d = p - x_j.

@@ -73,18 +73,19 @@ constexpr std::uint32_t accelerationFields =
     bits({mass, density, pOverRho2, uxGhost, uyGhost, uzGhost});
 
 /// Target particle j's fields, those of `fields` (a mask of CopiedField bits).
-void copyFields(const Interaction& w, std::size_t j, double rho0, ParticleField diffused,
-                std::uint32_t fields, float* v) {
+template <std::uint32_t fields>
+[[gnu::always_inline]] inline void copyFields(const Interaction& w, std::size_t j, double rho0,
+                                              ParticleField diffused, float* v) {
     const ParticleSet& t = w.target;
     v[mass] = static_cast<float>(w.m[j]);
-    if (fields & continuityFields & ~bits({mass})) {
+    if constexpr ((fields & continuityFields & ~bits({mass})) != 0) {
         v[dRho] = static_cast<float>((t.*diffused)[j] - rho0);
         v[volume] = static_cast<float>(w.m[j] / t.rho[j]);
         v[vxOwn] = static_cast<float>(t.vx[j]);
         v[vyOwn] = static_cast<float>(t.vy[j]);
         v[vzOwn] = static_cast<float>(t.vz[j]);
     }
-    if (fields & accelerationFields & ~bits({mass})) {
+    if constexpr ((fields & accelerationFields & ~bits({mass})) != 0) {
         v[density] = static_cast<float>(t.rho[j]);
         v[pOverRho2] = static_cast<float>(t.p[j] / (t.rho[j] * t.rho[j]));
         v[uxGhost] = static_cast<float>(w.ux[j]);
@@ -168,208 +169,104 @@ accelerationPair(const Term& K, const AccelerationLanes& i, const TargetCopies& 
     }
 }
 
-/// x_ij and r_ij^2 of candidate k, and F_ij: what every pair term of a sweep shares.
-/// What a target's loop reads of the cluster, copied to locals (registers) before it.
-struct ClusterView {
-    FloatLanes x, y, z;
-    const float *cx, *cy, *cz;
-    const std::uint32_t* cj;
-    explicit ClusterView(const PairCluster& c)
-        : x(c.x), y(c.y), z(c.z), cx(c.cx), cy(c.cy), cz(c.cz), cj(c.cj) {}
-};
+// Each sweep below is a function template around its parallel region (clang 14 compiles no
+// lambda inside `omp parallel` inside a generic lambda): the copies of its fields, then the
+// clusters, each target's candidates summed in a loop whose invariants are locals (the
+// cluster's lanes, the copies' arrays, the kernel and the viscous term), which the compiler
+// keeps in registers. (A shared sweep over per-cluster term objects cost 10 % of the force
+// sweep with the seed's 29 neighbours.) The pair terms are the functions above.
 
-struct PairGeometry {
-    FloatLanes dx, dy, dz, r2, F;
-    template <class W>
-    [[gnu::always_inline]] PairGeometry(const W& kernel, const ClusterView& c, std::uint32_t k)
-        : dx(c.x - c.cx[k]), dy(c.y - c.cy[k]), dz(c.z - c.cz[k]), r2(dx * dx + dy * dy + dz * dz),
-          F(kernel.F(sqrtOf(r2))) {}
-};
-
-// A sweep's terms, each as a factory of per-cluster bodies: body(c) loads the cluster's lanes;
-// the body's target(t, kernel) sums target t's candidates into the particles' double sums,
-// done() writes them. Each target's loop works on locals (the lanes, the copies' arrays, a
-// float sum), which the compiler keeps in registers.
-
-/// d rho/dt by continuity with the density diffusion.
-struct ContinuityTerms {
-    const ParticleSet& fluid;
-    const std::vector<Interaction>& with;
-    const std::vector<PairFields>& copies;
-    ContinuityCoefficients k;
-    ParticleField diffused; // the density the diffusion reads
-    struct Body {
-        Body(const ContinuityTerms& t, const PairCluster& cluster)
-            : terms(t), c(cluster), i(t.fluid, cluster, t.k.rho0, t.diffused) {}
-        const ContinuityTerms& terms;
-        const PairCluster& c;
-        ContinuityLanes i;
-        double rate[laneCount] = {};
-        float diffuse(std::size_t t) const {
-            return terms.with[t].target.isWall() ? 0.0f : terms.k.diffusion;
-        }
-        template <class W> [[gnu::always_inline]] void target(std::size_t t, const W& kernel) {
-            const ContinuityLanes li = i;
-            const ContinuityCoefficients k = terms.k;
-            const TargetCopies f(terms.copies[t]);
-            const float d = diffuse(t);
-            const ClusterView cv(c);
-            const W w = kernel;
-            FloatLanes sum;
-            for (std::uint32_t n = c.begin[t], e = c.begin[t + 1]; n < e; ++n) {
-                const PairGeometry g(w, cv, n);
-                sum += continuityPair(li, f, cv.cj[n], g.dx, g.dy, g.dz, g.r2, g.F, d, k);
-            }
-            addLanes(rate, sum, c);
-        }
-        void done(ParticleSet& fluid) const {
-            for (std::uint32_t l = 0; l < c.n; ++l) fluid.drho[c.i[l]] = rate[l];
-        }
-    };
-    Body body(const PairCluster& c) const { return {*this, c}; }
-};
-
-/// The accelerations: gravity, pressure and the viscosity model K.
-template <class Term> struct AccelerationTerms {
-    const ParticleSet& fluid;
-    const std::vector<Interaction>& with;
-    const std::vector<PairFields>& copies;
-    Term K;
-    Vec3 g;
-    struct Body {
-        Body(const AccelerationTerms& t, const PairCluster& cluster)
-            : terms(t), c(cluster), i(t.fluid, cluster) {
-            std::fill(ax, ax + laneCount, t.g.x());
-            std::fill(ay, ay + laneCount, t.g.y());
-            std::fill(az, az + laneCount, t.g.z());
-        }
-        const AccelerationTerms& terms;
-        const PairCluster& c;
-        AccelerationLanes i;
-        double ax[laneCount], ay[laneCount], az[laneCount];
-        float viscous(std::size_t t) const { return terms.with[t].viscous ? 1.0f : 0.0f; }
-        void add(FloatLanes sx, FloatLanes sy, FloatLanes sz) {
-            addLanes(ax, sx, c);
-            addLanes(ay, sy, c);
-            addLanes(az, sz, c);
-        }
-        template <class W> [[gnu::always_inline]] void target(std::size_t t, const W& kernel) {
-            const AccelerationLanes li = i;
-            const Term K = terms.K;
-            const TargetCopies f(terms.copies[t]);
-            const float v = viscous(t); // slip: none
-            const ClusterView cv(c);
-            const W w = kernel;
-            FloatLanes sx, sy, sz;
-            for (std::uint32_t n = c.begin[t], e = c.begin[t + 1]; n < e; ++n) {
-                const PairGeometry g(w, cv, n);
-                accelerationPair(K, li, f, cv.cj[n], g.dx, g.dy, g.dz, g.r2, g.F, v, sx, sy, sz);
-            }
-            add(sx, sy, sz);
-        }
-        void done(ParticleSet& fluid) const {
-            for (std::uint32_t l = 0; l < c.n; ++l) {
-                fluid.ax[c.i[l]] = ax[l];
-                fluid.ay[c.i[l]] = ay[l];
-                fluid.az[c.i[l]] = az[l];
-            }
-        }
-    };
-    Body body(const PairCluster& c) const { return {*this, c}; }
-};
-
-/// Both in one sweep: each pair's geometry and kernel gradient once for the two.
-template <class Term> struct FusedTerms {
-    ContinuityTerms continuity;
-    AccelerationTerms<Term> acceleration;
-    struct Body {
-        ContinuityTerms::Body rate;
-        typename AccelerationTerms<Term>::Body a;
-        template <class W> [[gnu::always_inline]] void target(std::size_t t, const W& kernel) {
-            const ContinuityLanes ri = rate.i;
-            const AccelerationLanes ai = a.i;
-            const ContinuityCoefficients k = rate.terms.k;
-            const Term K = a.terms.K;
-            const TargetCopies f(rate.terms.copies[t]);
-            const float d = rate.diffuse(t), v = a.viscous(t);
-            const ClusterView cv(a.c);
-            const W w = kernel;
-            FloatLanes sum, sx, sy, sz;
-            for (std::uint32_t n = a.c.begin[t], e = a.c.begin[t + 1]; n < e; ++n) {
-                const PairGeometry g(w, cv, n);
-                const std::uint32_t j = cv.cj[n];
-                sum += continuityPair(ri, f, j, g.dx, g.dy, g.dz, g.r2, g.F, d, k);
-                accelerationPair(K, ai, f, j, g.dx, g.dy, g.dz, g.r2, g.F, v, sx, sy, sz);
-            }
-            addLanes(rate.rate, sum, rate.c);
-            a.add(sx, sy, sz);
-        }
-        void done(ParticleSet& fluid) const {
-            rate.done(fluid);
-            a.done(fluid);
-        }
-    };
-    Body body(const PairCluster& c) const { return {continuity.body(c), acceleration.body(c)}; }
-};
-
-/// The sweep of `terms` over the fluid's clusters, after copying the `fields` (a mask of
-/// PairFields' arrays) that copy(target, j, values) gives of every target's particle j; the
-/// copies, then the clusters, in one parallel region. (A function template, not a generic
-/// lambda, around the region: clang 14 compiles no lambda inside `omp parallel` inside one.)
-template <class W, class Copy, class Terms>
-void sweep(ParticleSet& fluid, const CellList& cells, const std::vector<Interaction>& with,
-           const W& kernel, std::uint32_t fields, const Copy& copy, PairScratch& scratch,
-           const Terms& terms) {
+/// d rho/dt by continuity with the density diffusion (which reads `diffused`, rho here).
+template <class W>
+void continuityWith(const W& kernelRef, ParticleSet& fluid, const CellList& cells,
+                    const std::vector<Interaction>& with, const ContinuityCoefficients& k,
+                    PairScratch& scratch) {
+    const std::vector<PairFields>& copies = scratch.targets();
+    const W kernel = kernelRef;
+    const ContinuityCoefficients coefficients = k;
 #pragma omp parallel
     {
-        const W w = kernel; // each thread's own copy: its constants stay in registers
-        copyPairFields(with, scratch, fields,
-                       [&](std::size_t k, std::size_t j, float* v) { copy(with[k], j, v); });
-        scratch.clusters().forEach(cells, fluid.owned(), scratch.targetCells(), w.supportRadius(),
-                                   [&](const PairCluster& c) {
-                                       auto b = terms.body(c);
-                                       for (std::size_t t = 0; t < with.size(); ++t) b.target(t, w);
-                                       b.done(fluid);
-                                   });
+        copyPairFields(
+            with, scratch, continuityFields, [&](std::size_t t, std::size_t j, float* v) {
+                copyFields<continuityFields>(with[t], j, coefficients.rho0, &ParticleSet::rho, v);
+            });
+        scratch.clusters().forEach(
+            cells, fluid.owned(), scratch.targetCells(), kernel.supportRadius(),
+            [&](const PairCluster& c) {
+                const ContinuityLanes li(fluid, c, coefficients.rho0, &ParticleSet::rho);
+                double rate[laneCount] = {};
+                for (std::size_t t = 0; t < with.size(); ++t) {
+                    const TargetCopies f(copies[t]);
+                    const float d = with[t].target.isWall() ? 0.0f : coefficients.diffusion;
+                    FloatLanes sum;
+                    for (std::uint32_t n = c.begin[t]; n < c.begin[t + 1]; ++n) {
+                        const FloatLanes dx = c.x - c.cx[n], dy = c.y - c.cy[n], dz = c.z - c.cz[n];
+                        const FloatLanes r2 = dx * dx + dy * dy + dz * dz;
+                        const FloatLanes F = kernel.F(sqrtOf(r2));
+                        sum += continuityPair(li, f, c.cj[n], dx, dy, dz, r2, F, d, coefficients);
+                    }
+                    addLanes(rate, sum, c);
+                }
+                for (std::uint32_t l = 0; l < c.n; ++l) fluid.drho[c.i[l]] = rate[l];
+            });
     }
 }
-/// What the continuity and acceleration sweeps copy: copyFields with these.
-struct CopyFields {
-    double rho0;
-    ParticleField diffused;
-    std::uint32_t fields;
-    void operator()(const Interaction& w, std::size_t j, float* v) const {
-        copyFields(w, j, rho0, diffused, fields, v);
+
+/// Both in one sweep: each pair's x_ij, r_ij and F_ij once for the two.
+template <class W, class Term>
+void fusedWith(const W& kernelRef, const Term& term, ParticleSet& fluid, const CellList& cells,
+               const std::vector<Interaction>& with, const ContinuityCoefficients& k, const Vec3& g,
+               ParticleField diffused, PairScratch& scratch) {
+    constexpr std::uint32_t both = continuityFields | accelerationFields;
+    const std::vector<PairFields>& copies = scratch.targets();
+    const W kernel = kernelRef;
+    const Term K = term;
+    const ContinuityCoefficients coefficients = k;
+#pragma omp parallel
+    {
+        copyPairFields(with, scratch, both, [&](std::size_t t, std::size_t j, float* v) {
+            copyFields<both>(with[t], j, coefficients.rho0, diffused, v);
+        });
+        scratch.clusters().forEach(
+            cells, fluid.owned(), scratch.targetCells(), kernel.supportRadius(),
+            [&](const PairCluster& c) {
+                const ContinuityLanes ri(fluid, c, coefficients.rho0, diffused);
+                const AccelerationLanes ai(fluid, c);
+                double rate[laneCount] = {}, ax[laneCount], ay[laneCount], az[laneCount];
+                std::fill(ax, ax + laneCount, g.x());
+                std::fill(ay, ay + laneCount, g.y());
+                std::fill(az, az + laneCount, g.z());
+                for (std::size_t t = 0; t < with.size(); ++t) {
+                    const TargetCopies f(copies[t]);
+                    const float d = with[t].target.isWall() ? 0.0f : coefficients.diffusion;
+                    const float v = with[t].viscous ? 1.0f : 0.0f; // slip: none
+                    FloatLanes sum, sx, sy, sz;
+                    for (std::uint32_t n = c.begin[t]; n < c.begin[t + 1]; ++n) {
+                        const std::uint32_t j = c.cj[n];
+                        const FloatLanes dx = c.x - c.cx[n], dy = c.y - c.cy[n], dz = c.z - c.cz[n];
+                        const FloatLanes r2 = dx * dx + dy * dy + dz * dz;
+                        const FloatLanes F = kernel.F(sqrtOf(r2));
+                        sum += continuityPair(ri, f, j, dx, dy, dz, r2, F, d, coefficients);
+                        accelerationPair(K, ai, f, j, dx, dy, dz, r2, F, v, sx, sy, sz);
+                    }
+                    addLanes(rate, sum, c);
+                    addLanes(ax, sx, c);
+                    addLanes(ay, sy, c);
+                    addLanes(az, sz, c);
+                }
+                for (std::uint32_t l = 0; l < c.n; ++l) {
+                    const std::uint32_t i = c.i[l];
+                    fluid.drho[i] = rate[l];
+                    fluid.ax[i] = ax[l];
+                    fluid.ay[i] = ay[l];
+                    fluid.az[i] = az[l];
+                }
+            });
     }
-};
+}
 
-/// Density summation: rho_i = sum_j m_j W_ij; a wall counts at rest (rho0 V_w, its own mass):
-/// its density follows from the fluid's pressure, which follows from this sum.
-struct SummationTerms {
-    const std::vector<PairFields>& copies;
-    struct Body {
-        const SummationTerms& terms;
-        const PairCluster& c;
-        double rho[laneCount] = {};
-        template <class W> [[gnu::always_inline]] void target(std::size_t t, const W& kernel) {
-            const float* m = terms.copies[t].f[mass].data();
-            FloatLanes sum;
-            for (std::uint32_t n = c.begin[t]; n < c.begin[t + 1]; ++n) {
-                const FloatLanes dx = c.x - c.cx[n], dy = c.y - c.cy[n], dz = c.z - c.cz[n];
-                sum += densityTerm<FloatLanes>(m[c.cj[n]],
-                                               kernel.W(sqrtOf(dx * dx + dy * dy + dz * dz)));
-            }
-            addLanes(rho, sum, c);
-        }
-        void done(ParticleSet& fluid) const {
-            for (std::uint32_t l = 0; l < c.n; ++l) fluid.rho[c.i[l]] = rho[l];
-        }
-    };
-    Body body(const PairCluster& c) const { return {*this, c}; }
-};
-} // namespace
-
-namespace {
+/// rho_i = sum_j m_j W_ij; a wall counts at rest (rho0 V_w, its own mass): its density follows
+/// from the fluid's pressure, which follows from this sum.
 template <class W>
 void sumDensityWith(const W& kernelRef, ParticleSet& fluid, const CellList& cells,
                     const std::vector<Interaction>& with, PairScratch& scratch) {
@@ -409,15 +306,9 @@ void sumDensity(ParticleSet& fluid, const CellList& cells, const std::vector<Int
 void continuityRate(ParticleSet& fluid, const CellList& cells, const std::vector<Interaction>& with,
                     const Kernel& kernel, const ContinuityCoefficients& coefficients,
                     PairScratch& scratch) {
-    const std::vector<PairFields>& copies = scratch.forTargets(with);
-    std::visit(
-        [&](const auto& kernelRef) {
-            const auto W = kernelRef; // a local copy: its constants stay in registers
-            sweep(fluid, cells, with, W, continuityFields,
-                  CopyFields{coefficients.rho0, &ParticleSet::rho, continuityFields}, scratch,
-                  ContinuityTerms{fluid, with, copies, coefficients, &ParticleSet::rho});
-        },
-        kernel);
+    scratch.forTargets(with);
+    std::visit([&](const auto& W) { continuityWith(W, fluid, cells, with, coefficients, scratch); },
+               kernel);
 }
 
 void applyEquationOfState(ParticleSet& fluid, const EquationOfState& eos) {
@@ -426,18 +317,60 @@ void applyEquationOfState(ParticleSet& fluid, const EquationOfState& eos) {
     for (std::size_t i = 0; i < n; ++i) fluid.p[i] = eos.pressure(fluid.rho[i]);
 }
 
+namespace {
+template <class W, class Term>
+void accelerationsWith(const W& kernelRef, const Term& term, ParticleSet& fluid,
+                       const CellList& cells, const std::vector<Interaction>& with, const Vec3& g,
+                       PairScratch& scratch) {
+    const std::vector<PairFields>& copies = scratch.targets();
+    const W kernel = kernelRef;
+    const Term K = term;
+#pragma omp parallel
+    {
+        copyPairFields(with, scratch, accelerationFields,
+                       [&](std::size_t k, std::size_t j, float* v) {
+                           copyFields<accelerationFields>(with[k], j, 0.0, &ParticleSet::rho, v);
+                       });
+        scratch.clusters().forEach(
+            cells, fluid.owned(), scratch.targetCells(), kernel.supportRadius(),
+            [&](const PairCluster& c) {
+                const AccelerationLanes li(fluid, c);
+                double ax[laneCount], ay[laneCount], az[laneCount];
+                std::fill(ax, ax + laneCount, g.x());
+                std::fill(ay, ay + laneCount, g.y());
+                std::fill(az, az + laneCount, g.z());
+                for (std::size_t t = 0; t < with.size(); ++t) {
+                    const TargetCopies f(copies[t]);
+                    const float v = with[t].viscous ? 1.0f : 0.0f; // slip: none
+                    FloatLanes sx, sy, sz;
+                    for (std::uint32_t n = c.begin[t]; n < c.begin[t + 1]; ++n) {
+                        const FloatLanes dx = c.x - c.cx[n], dy = c.y - c.cy[n], dz = c.z - c.cz[n];
+                        const FloatLanes r2 = dx * dx + dy * dy + dz * dz;
+                        const FloatLanes F = kernel.F(sqrtOf(r2));
+                        accelerationPair(K, li, f, c.cj[n], dx, dy, dz, r2, F, v, sx, sy, sz);
+                    }
+                    addLanes(ax, sx, c);
+                    addLanes(ay, sy, c);
+                    addLanes(az, sz, c);
+                }
+                for (std::uint32_t l = 0; l < c.n; ++l) {
+                    fluid.ax[c.i[l]] = ax[l];
+                    fluid.ay[c.i[l]] = ay[l];
+                    fluid.az[c.i[l]] = az[l];
+                }
+            });
+    }
+}
+} // namespace
+
 void computeAcceleration(ParticleSet& fluid, const CellList& cells,
                          const std::vector<Interaction>& with, const Kernel& kernel,
                          const ViscosityModel& viscosity, const Vec3& g, PairScratch& scratch) {
-    const std::vector<PairFields>& copies = scratch.forTargets(with);
+    scratch.forTargets(with);
     std::visit(
-        [&](const auto& kernelRef) {
+        [&](const auto& W) {
             viscosity.visit([&](const auto& term) {
-                const auto W = kernelRef; // a local copy: its constants stay in registers
-                sweep(fluid, cells, with, W, accelerationFields,
-                      CopyFields{0.0, &ParticleSet::rho, accelerationFields}, scratch,
-                      AccelerationTerms<std::remove_cvref_t<decltype(term)>>{fluid, with, copies,
-                                                                             term, g});
+                accelerationsWith(W, term, fluid, cells, with, g, scratch);
             });
         },
         kernel);
@@ -448,17 +381,11 @@ void continuityRateAndAcceleration(ParticleSet& fluid, const CellList& cells,
                                    const ContinuityCoefficients& coefficients,
                                    const ViscosityModel& viscosity, const Vec3& g,
                                    ParticleField diffused, PairScratch& scratch) {
-    const std::vector<PairFields>& copies = scratch.forTargets(with);
+    scratch.forTargets(with);
     std::visit(
-        [&](const auto& kernelRef) {
+        [&](const auto& W) {
             viscosity.visit([&](const auto& term) {
-                const auto W = kernelRef;
-                using Term = std::remove_cvref_t<decltype(term)>;
-                constexpr std::uint32_t both = continuityFields | accelerationFields;
-                sweep(fluid, cells, with, W, both, CopyFields{coefficients.rho0, diffused, both},
-                      scratch,
-                      FusedTerms<Term>{{fluid, with, copies, coefficients, diffused},
-                                       {fluid, with, copies, term, g}});
+                fusedWith(W, term, fluid, cells, with, coefficients, g, diffused, scratch);
             });
         },
         kernel);
