@@ -12,8 +12,11 @@
 #include "simulation/Simulation.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <gtest/gtest.h>
 #include <map>
+#include <omp.h>
 #include <random>
 #include <set>
 
@@ -249,6 +252,52 @@ TEST_P(NeighbourSearch, ClustersHaveEveryNeighbourAmongTheirCandidates) {
     EXPECT_EQ(clusterPairs(a, b, h, dim), bruteForce(a, b, h));
     EXPECT_EQ(clusterPairs(a, b, h, dim, GridKind::bulk), bruteForce(a, b, h));
     EXPECT_EQ(clusterPairs(a, a, h, dim, GridKind::bulk), bruteForce(a, a, h));
+}
+
+// The threads' ranges of cells follow their speed: a thread made several times slower (it does
+// its clusters' work eight more times over) is left about a fifth of the work after a few
+// sweeps (0.21-0.22 here; 0.24-0.25 beside a busy process), and every query particle is still
+// in exactly one cluster of every sweep. The bound, the slow thread's share below 0.35 where
+// equal ranges give 0.5, holds however the two threads are scheduled unless the fast one runs
+// at less than half the slow one's speed.
+TEST(ClusterPairsThreads, ShareTheCellsByTheThreadsSpeeds) {
+    ParticleSet a = randomSet("a", 20000, 3, 43);
+    const double h = 0.06;
+    const CellGrid grid = sharedGrid(a, a, h, 3, GridKind::bulk);
+    CellList cells;
+    cells.sortAndBuild(a, grid);
+    ClusterPairs clusters;
+    std::array<double, 2> work{};
+    int team = 0;
+    for (int sweep = 0; sweep < 12; ++sweep) {
+        std::size_t visited = 0;
+        work = {};
+#pragma omp parallel num_threads(2) reduction(+ : visited)
+        {
+#pragma omp single
+            team = omp_get_num_threads();
+            const int me = omp_get_thread_num();
+            clusters.forEach(cells, a.size(), {&cells}, h, [&](const PairCluster& c) {
+                visited += c.n;
+                const int repeats = me == 0 ? 9 : 1;
+                double sum = 0.0;
+                for (int r = 0; r < repeats; ++r)
+                    for (std::uint32_t k = c.begin[0]; k < c.begin[1]; ++k)
+                        for (std::uint32_t l = 0; l < c.n; ++l) {
+                            const double dx = c.x[static_cast<int>(l)] - c.cx[k];
+                            sum += std::sqrt(dx * dx + r + 1.0);
+                        }
+                work[static_cast<std::size_t>(me)] += c.begin[1] - c.begin[0];
+                volatile double keep = sum;
+                (void)keep;
+            });
+        }
+        ASSERT_EQ(visited, a.size()) << "sweep " << sweep;
+    }
+    if (team < 2) GTEST_SKIP() << "one thread only";
+    const double slowShare = work[0] / (work[0] + work[1]);
+    EXPECT_LT(slowShare, 0.35);
+    EXPECT_GT(slowShare, 0.05); // never starved (no share below a quarter of an equal one)
 }
 
 INSTANTIATE_TEST_SUITE_P(Dimensions, NeighbourSearch, ::testing::Values(2, 3),

@@ -20,6 +20,23 @@ int teamSize() {
     return omp_get_num_threads();
 }
 
+double wallTime() {
+    return omp_get_wtime();
+}
+
+void ClusterPairs::timed(Scratch& s, const std::uint32_t* start, std::uint32_t b, std::uint32_t e,
+                         double seconds) const {
+    std::uint64_t work = 0; // as measured in this sweep: the cells with query particles
+    for (std::uint32_t c = b; c < e; ++c)
+        if (start[c + 1] > start[c]) work += work_[c];
+    // Too short a range to time (a small case, a thread with no cells): keep what was known.
+    if (work < 4096 || !(seconds > 0.0)) return;
+    const double now = static_cast<double>(work) / seconds;
+    // A running mean over some four sweeps: a thread that was preempted once (a few
+    // milliseconds of a sweep) moves its share a quarter of the way, not all of it.
+    s.speed = s.speed > 0.0 ? 0.75 * s.speed + 0.25 * now : now;
+}
+
 void ClusterPairs::prepare() {
 #pragma omp single
     {
@@ -58,11 +75,29 @@ void ClusterPairs::share(const CellList& query, const std::vector<const CellList
         for (std::size_t c = 0; c < nCells; ++c)
             cumulative_[c + 1] = cumulative_[c] + (start[c + 1] > start[c] ? work[c] + 1u : 0u);
         const std::uint64_t total = cumulative_[nCells];
-        rangeBegin_.resize(nThreads + 1);
+        // Each thread's share of the work, in proportion to its speed; equal shares until every
+        // thread has been timed. No share below a quarter of an equal one, so that one bad
+        // measurement cannot leave a thread idle.
+        share_.resize(nThreads);
+        const double equal = 1.0 / static_cast<double>(nThreads);
+        double speeds = 0.0, shares = 0.0;
+        bool timedAll = true;
+        for (std::size_t t = 0; t < nThreads; ++t) {
+            timedAll = timedAll && scratch_[t].speed > 0.0;
+            speeds += scratch_[t].speed;
+        }
         for (std::size_t t = 0; t < nThreads; ++t)
+            shares += share_[t] =
+                timedAll ? std::max(0.25 * equal, scratch_[t].speed / speeds) : equal;
+        rangeBegin_.resize(nThreads + 1);
+        double before = 0.0; // the work of the threads before t, a fraction of the total
+        for (std::size_t t = 0; t < nThreads; ++t) {
+            const auto goal = static_cast<std::uint64_t>(static_cast<double>(total) * before);
             rangeBegin_[t] = static_cast<std::uint32_t>(
-                std::lower_bound(cumulative_.begin(), cumulative_.end(), total * t / nThreads) -
+                std::lower_bound(cumulative_.begin(), cumulative_.end(), std::min(goal, total)) -
                 cumulative_.begin());
+            before += share_[t] / shares;
+        }
         rangeBegin_[nThreads] = static_cast<std::uint32_t>(nCells);
     } // the barrier: every thread sees the ranges
 }

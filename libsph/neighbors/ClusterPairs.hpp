@@ -58,6 +58,8 @@ private:
         std::vector<float> kx, ky, kz; // a cluster's candidates
         std::vector<std::uint32_t> kj;
         std::vector<std::uint32_t> kBegin;
+        /// This thread's speed in the last sweeps: work a second, a running mean (0: unknown).
+        double speed = 0.0;
         /// The candidates of cell c in every target, relative to its corner.
         void gather(const std::vector<const CellList*>& targets, const CellGrid& grid,
                     const std::array<std::int64_t, 3>& c, std::int64_t reach);
@@ -66,11 +68,16 @@ private:
     };
     /// Prepare one Scratch a thread (inside the parallel region, before the omp for).
     void prepare();
-    /// The threads' ranges of the query's cells, rangeBegin_[t] .. rangeBegin_[t + 1], of equal
-    /// work: as measured in the last sweep over the same query on the same grid (the cells'
-    /// work changes little from one step to the next), else estimated from each cell's
-    /// clusters and the candidates of its row. One thread finds them, the others wait for it.
+    /// The threads' ranges of the query's cells, rangeBegin_[t] .. rangeBegin_[t + 1], each of
+    /// the work its thread does in the same time: the cells' work as measured in the last sweep
+    /// over the same query on the same grid (it changes little from one step to the next), else
+    /// estimated from each cell's clusters and the candidates of its row, shared in proportion
+    /// to each thread's speed in the last sweeps (a virtual machine's cores need not be equally
+    /// fast, nor equally free). One thread finds them, the others wait for it.
     void share(const CellList& query, const std::vector<const CellList*>& targets);
+    /// The thread's speed, from the work of cells [b, e) that it did in `seconds`.
+    void timed(Scratch& s, const std::uint32_t* start, std::uint32_t b, std::uint32_t e,
+               double seconds) const;
     /// The clusters of cell c's owned query particles, fn for each.
     template <class Fn>
     void cell(Scratch& s, const CellList& query, std::size_t owned, std::uint32_t c,
@@ -87,9 +94,11 @@ private:
     std::uint32_t* work_ = nullptr; // this sweep's query's
     std::vector<std::uint64_t> cumulative_;
     std::vector<std::uint32_t> rangeBegin_;
+    std::vector<double> share_; // each thread's share of the work, before normalising
 };
 
-int teamSize(); // omp_get_num_threads, kept out of the header
+int teamSize();    // omp_get_num_threads, kept out of the header
+double wallTime(); // omp_get_wtime, kept out of the header
 
 template <class Fn>
 void ClusterPairs::forEach(const CellList& query, std::size_t owned,
@@ -105,20 +114,23 @@ void ClusterPairs::forEach(const CellList& query, std::size_t owned,
     // cache, and the copies a sweep made just before (PairFields.hpp, split the same way by
     // the set's order, which is the cells') are mostly its own. Chunks of a few cells dealt
     // out on demand scaled 1.66 times on two threads; ranges of equal particle counts 1.78
-    // (the free surface's cells have less work); these, about 1.9.
+    // (the free surface's cells have less work); ranges of equal work about 1.9 where the two
+    // cores were equally fast; these, of the work each thread does in the same time.
     const std::uint32_t* start = query.cellStart();
     share(query, targets);
 #pragma omp for schedule(static)
     for (int t = 0; t < teamSize(); ++t) {
         Scratch& s = scratch_[static_cast<std::size_t>(t)];
-        for (std::uint32_t c = rangeBegin_[static_cast<std::size_t>(t)],
-                           e = rangeBegin_[static_cast<std::size_t>(t) + 1];
-             c < e; ++c) {
+        const double began = wallTime();
+        const std::uint32_t b = rangeBegin_[static_cast<std::size_t>(t)],
+                            e = rangeBegin_[static_cast<std::size_t>(t) + 1];
+        for (std::uint32_t c = b; c < e; ++c) {
             if (start[c] == start[c + 1]) continue;
             const CellList::Binned& first = query.binned()[start[c]];
             s.gather(targets, grid, grid.cellOf(first.x, first.y, first.z), reach);
             cell(s, query, owned, c, targets.size(), keepRadius, fn);
         }
+        timed(s, start, b, e, wallTime() - began);
     }
 }
 

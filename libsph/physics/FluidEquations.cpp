@@ -176,6 +176,24 @@ accelerationPair(const Term& K, const AccelerationLanes& i, const TargetCopies& 
 // keeps in registers. (A shared sweep over per-cluster term objects cost 10 % of the force
 // sweep with the seed's 29 neighbours.) The pair terms are the functions above.
 
+/// One target's candidates in the continuity sweep, added to the cluster's rates. A function
+/// of its own, as fusedTarget below (inlined into the cluster loop, the sweep was 8 % slower).
+template <class W>
+[[gnu::noinline]] void continuityTarget(const W& kernelRef, const PairCluster& c, std::size_t t,
+                                        const ContinuityLanes& li, const TargetCopies& f, float d,
+                                        const ContinuityCoefficients& k, double* rate) {
+    const W kernel = kernelRef;
+    const ContinuityCoefficients coefficients = k;
+    FloatLanes sum;
+    for (std::uint32_t n = c.begin[t]; n < c.begin[t + 1]; ++n) {
+        const FloatLanes dx = c.x - c.cx[n], dy = c.y - c.cy[n], dz = c.z - c.cz[n];
+        const FloatLanes r2 = dx * dx + dy * dy + dz * dz;
+        const FloatLanes F = kernel.F(sqrtOf(r2));
+        sum += continuityPair(li, f, c.cj[n], dx, dy, dz, r2, F, d, coefficients);
+    }
+    addLanes(rate, sum, c);
+}
+
 /// d rho/dt by continuity with the density diffusion (which reads `diffused`, rho here).
 template <class W>
 void continuityWith(const W& kernelRef, ParticleSet& fluid, const CellList& cells,
@@ -195,18 +213,10 @@ void continuityWith(const W& kernelRef, ParticleSet& fluid, const CellList& cell
             [&](const PairCluster& c) {
                 const ContinuityLanes li(fluid, c, coefficients.rho0, &ParticleSet::rho);
                 double rate[laneCount] = {};
-                for (std::size_t t = 0; t < with.size(); ++t) {
-                    const TargetCopies f(copies[t]);
-                    const float d = with[t].target.isWall() ? 0.0f : coefficients.diffusion;
-                    FloatLanes sum;
-                    for (std::uint32_t n = c.begin[t]; n < c.begin[t + 1]; ++n) {
-                        const FloatLanes dx = c.x - c.cx[n], dy = c.y - c.cy[n], dz = c.z - c.cz[n];
-                        const FloatLanes r2 = dx * dx + dy * dy + dz * dz;
-                        const FloatLanes F = kernel.F(sqrtOf(r2));
-                        sum += continuityPair(li, f, c.cj[n], dx, dy, dz, r2, F, d, coefficients);
-                    }
-                    addLanes(rate, sum, c);
-                }
+                for (std::size_t t = 0; t < with.size(); ++t)
+                    continuityTarget(kernel, c, t, li, TargetCopies(copies[t]),
+                                     with[t].target.isWall() ? 0.0f : coefficients.diffusion,
+                                     coefficients, rate);
                 for (std::uint32_t l = 0; l < c.n; ++l) fluid.drho[c.i[l]] = rate[l];
             });
     }
