@@ -45,6 +45,7 @@ add_library(sph
   physics/ParticleShifting.cpp
   physics/Viscosity.cpp
   boundary/AdamiWall.cpp
+  boundary/WallVolume.cpp
   boundary/WallModel.cpp
   simulation/Simulation.cpp
   simulation/TimeLoop.cpp

@@ -46,6 +46,7 @@ add_executable(validationTests
   testWorkflow.cpp
   testForces.cpp
   testSets.cpp
+  testWallPenetration.cpp
 )
 target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE

@@ -9,10 +9,10 @@
 #include "motion/RigidMotion.hpp"
 #include "parallel/Decomposition.hpp"
 #include "particles/ParticleSet.hpp"
-#include "physics/density/DensityModel.hpp"
 #include "physics/EquationOfState.hpp"
 #include "physics/ParticleShifting.hpp"
 #include "physics/Viscosity.hpp"
+#include "physics/density/DensityModel.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -54,6 +54,9 @@ struct SphSchemes {
     std::string kernel = "cubicSpline";
     std::string integrator = "symplecticEuler";
     std::string wallModel = "adami";
+    /// No fluid particle's centre inside a wall (boundary/WallVolume.hpp); false: the walls
+    /// hold the fluid by their pressure alone
+    bool noPenetration = true;
     ViscosityConfig viscosity;
     DensityConfig density;
     ShiftingConfig shifting;

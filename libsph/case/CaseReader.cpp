@@ -302,6 +302,7 @@ SphSchemes readSphSchemes(const fs::path& file) {
     s.kernel = d.getChoice("kernel", words(kernelNames()), s.kernel);
     s.integrator = d.getChoice("integrator", words(integratorNames()), s.integrator);
     s.wallModel = d.getChoice("wallModel", wallModelNames(), s.wallModel);
+    s.noPenetration = d.getBool("noPenetration", s.noPenetration);
     if (auto v = d.optionalSubDict("viscosity")) s.viscosity = readViscosity(*v);
     if (auto rho = d.optionalSubDict("density")) s.density = readDensity(*rho);
     if (auto sh = d.optionalSubDict("shifting")) s.shifting = readShifting(*sh);

@@ -183,6 +183,10 @@ Vec3 RigidMotion::rotate(const RigidPose& pose, const Vec3& direction) const {
     return Eigen::AngleAxisd(pose.angle, c_.axis) * direction;
 }
 
+Eigen::Matrix3d RigidMotion::rotation(const RigidPose& pose) const {
+    return Eigen::AngleAxisd(pose.angle, c_.axis).toRotationMatrix();
+}
+
 void RigidMotion::move(const RigidPose& pose, const Vec3& x0, Vec3& x, Vec3& v, Vec3& a) const {
     const Vec3 r = rotate(pose, x0 - c_.origin);
     const Vec3 w = pose.angularVelocity * c_.axis;

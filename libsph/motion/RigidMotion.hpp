@@ -86,6 +86,11 @@ public:
     void move(const RigidPose& pose, const Vec3& x0, Vec3& x, Vec3& v, Vec3& a) const;
     /// A direction fixed in the body (such as its "up"), rotated to this pose.
     Vec3 rotate(const RigidPose& pose, const Vec3& direction) const;
+    /// The rotation of this pose, R(theta) about the axis.
+    Eigen::Matrix3d rotation(const RigidPose& pose) const;
+    /// The rotation centre at t = 0 and the rotation axis.
+    const Vec3& origin() const { return c_.origin; }
+    const Vec3& axis() const { return c_.axis; }
 
 private:
     RigidPose unrampedPose(double t) const; ///< the sum of the components, without the ramp

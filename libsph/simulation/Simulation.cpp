@@ -67,6 +67,17 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
                                     nextId - static_cast<std::int64_t>(spec.positions.size()),
                                     spec.positions});
     }
+    // The walls' volumes, from their particles at t = 0 (every process the whole walls').
+    std::vector<WallBody> bodies;
+    for (std::size_t s = 0; s < config_.sets.size(); ++s) {
+        const ParticleSetSpec& spec = config_.sets[s];
+        if (spec.kind != ParticleKind::wall || spec.positions.empty()) continue;
+        const auto moving = std::find_if(movingWalls_.begin(), movingWalls_.end(),
+                                         [&](const MovingWall& m) { return m.set == s; });
+        bodies.push_back({WallVolume(spec.positions, config_.particles.spacing, dim_),
+                          moving == movingWalls_.end() ? nullptr : &moving->motion, spec.velocity});
+    }
+    walls_ = NoPenetration(std::move(bodies));
     // The sets hold the particles now: the specification's copy of their positions would cost
     // 24 bytes a particle for the whole run.
     for (ParticleSetSpec& spec : config_.sets) std::vector<Vec3>().swap(spec.positions);
@@ -374,6 +385,9 @@ StepReport Simulation::step(double dt) {
     time_ += dt;
     ++steps_;
     checkFinite();
+    // 3b. No fluid inside a wall: a particle whose centre crossed a wall's surface goes back
+    //     to it, its velocity into the wall removed (boundary/WallVolume.hpp).
+    if (config_.schemes.noPenetration) stoppedAtWalls_ += walls_.apply(sets_, time_).stopped;
     // 4. Fluid that left the domain is removed; the walls move to t_n+1.
     dropGhosts(); // in parallel: made anew at the new positions in 5
     removed_ += removeEscaped(report);
@@ -406,6 +420,15 @@ TimeStepBounds Simulation::stableDeltaT(double maxCo) const {
     const FluidStatistics st = statistics();
     return timeStepBounds(maxCo, config_.particles.smoothingLength(), eos_.soundSpeed(), st.vMax,
                           st.aMax, viscosity_.effectiveNu());
+}
+
+std::size_t Simulation::stoppedAtWalls() const {
+    return static_cast<std::size_t>(comm_.sum(static_cast<std::int64_t>(stoppedAtWalls_)));
+}
+
+std::size_t Simulation::insideWalls() const {
+    return static_cast<std::size_t>(
+        comm_.sum(static_cast<std::int64_t>(walls_.countInside(sets_, time_))));
 }
 
 double Simulation::meanNeighbourCount() const {

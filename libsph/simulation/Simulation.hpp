@@ -4,6 +4,7 @@
 // algorithm). The run around it (write times, time directories, the log) is in TimeLoop.hpp.
 
 #include "boundary/WallModel.hpp"
+#include "boundary/WallVolume.hpp"
 #include "case/CaseConfig.hpp"
 #include "functionObjects/FunctionObject.hpp"
 #include "kernels/Kernels.hpp"
@@ -108,6 +109,11 @@ public:
     double previousDeltaT() const { return previousDeltaT_; }
     /// Fluid particles removed since the start, for leaving the domain.
     std::size_t removed() const { return removed_; }
+    /// Fluid particles put back outside a wall since the start (noPenetration), over every
+    /// process; and those inside a wall now (zero unless noPenetration is off or a particle
+    /// found no way out).
+    std::size_t stoppedAtWalls() const;
+    std::size_t insideWalls() const;
 
     /// The three bounds on the time step at the current state.
     TimeStepBounds stableDeltaT(double maxCo) const;
@@ -195,6 +201,8 @@ private:
     };
     std::vector<MovingWall> movingWalls_;
     std::vector<const RigidMotion*> motionOfSet_; // per set, for function objects' frames
+    NoPenetration walls_; // the walls' volumes, kept out of (noPenetration) and counted in
+    std::size_t stoppedAtWalls_ = 0; // this process's, since the start
     double time_ = 0.0;
     double previousDeltaT_;
     std::size_t steps_ = 0;

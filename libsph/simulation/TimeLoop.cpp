@@ -461,7 +461,9 @@ RunSummary TimeLoop::run() {
                  << "  |U| max: " << now.vMax << " m/s\n"
                  << "Compression max (rho/rho0 - 1): " << now.compression
                  << "  free-surface density deficit max (1 - rho/rho0): " << now.deficit << "\n"
-                 << "Fluid particles: " << now.nParticles << "\n"
+                 << "Fluid particles: " << now.nParticles
+                 << "  inside walls: " << sim_.insideWalls()
+                 << "  stopped at a wall since the start: " << sim_.stoppedAtWalls() << "\n"
                  << "Threads: " << omp_get_max_threads() << "\n";
             if (comm.parallel())
                 log_ << "Work imbalance (largest/mean): " << sim_.imbalance() << "\n";

@@ -1,0 +1,174 @@
+// No fluid particle inside a wall (boundary/WallVolume.hpp), checked at every step of the
+// solver's own time loop against the walls' geometry written out here, not against the
+// solver's own wall volumes: the damBreak, damBreak3D and sloshing tutorials (coarsened, and
+// shortened where a whole run would take minutes) and a violent case, a 1 m water column
+// thrown at the far wall of a closed tank, whose splash hits the roof. A wall's surface is where
+// its particles make it: a face of a box on the lattice exactly, an obstacle whose faces are
+// not on the lattice at the faces of the lattice cells of its particles (the lattice points
+// inside it), which the test finds from its box.
+//
+// Measured with noPenetration off (the walls' pressure alone), before this condition: the
+// damBreak3D tutorial at dp = 0.025 had 258-272 particles inside its walls from 1.1 s on (the
+// solver's log at every write), with the condition none.
+
+#include "CaseFixture.hpp"
+#include "case/CaseConfig.hpp"
+#include "motion/RigidMotion.hpp"
+#include "simulation/Simulation.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <iostream>
+
+namespace fs = std::filesystem;
+using namespace sph;
+using sph::test::copyCaseForThisTest;
+using sph::test::replaceInFile;
+
+namespace {
+
+/// A box as its wall particles make it: the lattice cells (i dp .. (i + 1) dp) whose centres
+/// (i + 1/2) dp lie in [lo, hi].
+struct CellBox {
+    Vec3 lo, hi;
+    CellBox(const Vec3& boxLo, const Vec3& boxHi, double dp, int dim) {
+        lo = hi = Vec3::Zero();
+        for (int a = 0; a < dim; ++a) {
+            lo[a] = dp * std::ceil(boxLo[a] / dp - 0.5);
+            hi[a] = dp * (std::floor(boxHi[a] / dp - 0.5) + 1.0);
+        }
+        for (int a = dim; a < 3; ++a) lo[a] = -1.0, hi[a] = 1.0;
+    }
+    bool inside(const Vec3& x) const {
+        return (x.array() > lo.array()).all() && (x.array() < hi.array()).all();
+    }
+};
+
+/// What a run did against its walls.
+struct Count {
+    std::size_t steps = 0, inside = 0, removed = 0, removedBelowTop = 0;
+    Vec3 worst = Vec3::Zero();
+};
+
+/// Step the case to endTime, and after every step count the fluid particles for which
+/// `insideWall(x, t)` holds; a particle removed for leaving the domain must have left over
+/// the top (`top`: its coordinate along `up` above which the tank is open).
+template <class InsideWall>
+Count stepAndCount(const fs::path& dir, InsideWall insideWall, int up, double top) {
+    const CaseConfig config = readCase(dir);
+    Simulation sim(config);
+    Count c;
+    const double end = config.control.endTime;
+    while (sim.time() < end - 1e-12) {
+        const StepReport r = sim.advance(end, end);
+        ++c.steps;
+        c.removed += r.removed;
+        if (r.removed && r.lastRemovedPosition[up] < top) ++c.removedBelowTop;
+        for (const ParticleSet& s : sim.sets()) {
+            if (s.isWall()) continue;
+            for (std::size_t i = 0; i < s.owned(); ++i)
+                if (insideWall(s.position(i), sim.time())) {
+                    ++c.inside;
+                    c.worst = s.position(i);
+                }
+        }
+    }
+    EXPECT_EQ(sim.insideWalls(), 0u) << "the solver's own count";
+    std::cout << dir.filename().string() << ": " << c.steps << " steps, " << sim.stoppedAtWalls()
+              << " particle-steps stopped at a wall, " << c.removed << " removed\n";
+    return c;
+}
+
+void expectNoneInside(const Count& c) {
+    EXPECT_GT(c.steps, 100u);
+    EXPECT_EQ(c.inside, 0u) << "particle-steps inside a wall, the last at " << c.worst.transpose();
+    EXPECT_EQ(c.removedBelowTop, 0u) << "a particle left the domain below the tank's top";
+}
+
+} // namespace
+
+// The 2D dam break (OpenFOAM's damBreak) at twice its spacing to 1 s: the surge over the
+// obstacle, up the far wall and back. Tank [0, 0.584]^2 open at the top, obstacle
+// [0.292, 0.316] x [0, 0.048].
+TEST(WallPenetration, NoneInTheDamBreakTutorial) {
+    const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/tutorials/damBreak", "np");
+    const double dp = 0.0073;
+    replaceInFile(dir / "constant/particleProperties.yaml", "spacing: 0.00365", "spacing: 0.0073");
+    const CellBox obstacle(Vec3(0.292, 0.0, 0.0), Vec3(0.316, 0.048, 0.0), dp, 2);
+    const Count c = stepAndCount(
+        dir,
+        [&](const Vec3& x, double) {
+            const bool inTankColumn = x.x() > 0.0 && x.x() < 0.584;
+            return !inTankColumn ? x.y() < 0.584 : x.y() < 0.0 || obstacle.inside(x);
+        },
+        1, 0.584);
+    expectNoneInside(c);
+    fs::remove_all(dir);
+}
+
+// The 3D dam break (SPHERIC test 2) at twice its spacing to 1.2 s: the surge hits the box at
+// 0.4 s, runs up the far wall and falls back over the box. Tank [0, 3.22] x [0, 1] x [0, 1]
+// open at the top; box [2.42, 2.58] x [0.3, 0.7] x [0, 0.161] (its STL).
+TEST(WallPenetration, NoneInTheDamBreak3DTutorial) {
+    const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/tutorials/damBreak3D", "np");
+    const double dp = 0.05;
+    replaceInFile(dir / "constant/particleProperties.yaml", "spacing: 0.025", "spacing: 0.05");
+    replaceInFile(dir / "system/controlDict.yaml", "\nendTime: 2", "\nendTime: 1.2");
+    const CellBox obstacle(Vec3(2.42, 0.3, 0.0), Vec3(2.58, 0.7, 0.161), dp, 3);
+    const Count c = stepAndCount(
+        dir,
+        [&](const Vec3& x, double) {
+            const bool inTankColumn = x.x() > 0.0 && x.x() < 3.22 && x.y() > 0.0 && x.y() < 1.0;
+            return !inTankColumn ? x.z() < 1.0 : x.z() < 0.0 || obstacle.inside(x);
+        },
+        2, 1.0);
+    expectNoneInside(c);
+    fs::remove_all(dir);
+}
+
+// The sloshing tutorial (a closed 1 x 0.6 m tank rolled at its first mode's frequency about
+// (0.5, 0.3)) at twice its spacing over 4 s, three periods: checked in the tank's own frame.
+TEST(WallPenetration, NoneInTheRollingSloshingTank) {
+    const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/tutorials/sloshing", "np");
+    replaceInFile(dir / "constant/particleProperties.yaml", "spacing: 0.01", "spacing: 0.02");
+    replaceInFile(dir / "system/controlDict.yaml", "\nendTime: 8", "\nendTime: 4");
+    const CaseConfig config = readCase(dir);
+    const RigidMotion motion(*config.sets[1].motion);
+    const Count c = stepAndCount(
+        dir,
+        [&](const Vec3& x, double t) {
+            const RigidPose pose = motion.pose(t);
+            const Vec3 o = motion.origin();
+            const Vec3 x0 = o + motion.rotation(pose).transpose() * (x - o - pose.displacement);
+            return x0.x() < 0.0 || x0.x() > 1.0 || x0.y() < 0.0 || x0.y() > 0.6;
+        },
+        1, 1e30);
+    expectNoneInside(c);
+    fs::remove_all(dir);
+}
+
+// Violent: a column of water 0.5 m wide and 1 m high collapses in a closed tank 1.6 x 1.2 m,
+// hits the far wall at some 4.4 m/s (2 sqrt(g H)), runs up it to the roof and falls back, over
+// 2 s at dp = 0.02 (the damBreak tutorial's setup otherwise).
+TEST(WallPenetration, NoneWhenAWaterColumnHitsTheWallAndTheRoof) {
+    const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/tutorials/damBreak", "np");
+    replaceInFile(dir / "constant/particleProperties.yaml", "spacing: 0.00365", "spacing: 0.02");
+    replaceInFile(dir / "system/controlDict.yaml", "\nendTime: 1", "\nendTime: 2");
+    std::ofstream(dir / "0/particles.yaml")
+        << "water:\n  type: fluid\n  initialPressure: hydrostatic\n"
+           "  shapes:\n    - box: {min: [0, 0], max: [0.5, 1]}\n"
+           "walls:\n  type: wall\n"
+           "  shapes:\n    - boxWalls: {min: [0, 0], max: [1.6, 1.2]}\n";
+    const Count c = stepAndCount(
+        dir,
+        [](const Vec3& x, double) {
+            return x.x() < 0.0 || x.x() > 1.6 || x.y() < 0.0 || x.y() > 1.2;
+        },
+        1, 1e30);
+    expectNoneInside(c);
+    EXPECT_EQ(c.removed, 0u) << "a closed tank loses nothing";
+    fs::remove_all(dir);
+}
