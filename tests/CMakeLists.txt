@@ -9,6 +9,7 @@ add_executable(unitTests
   testParticleShifting.cpp
   testDensityAndState.cpp
   testAdamiWall.cpp
+  testWallVolume.cpp
   testViscosity.cpp
   testCaseReading.cpp
   testCaseReadingErrors.cpp

@@ -97,11 +97,17 @@ std::optional<Vec3> WallVolume::nearestOutside(const Vec3& x, int reach) const {
             for (std::int64_t di = -reach; di <= reach; ++di) {
                 const std::array<std::int64_t, 3> n = {c[0] + di, c[1] + dj, c[2] + dk};
                 if (occupied(n[0], n[1], n[2])) continue;
-                Vec3 p = x;
+                // The cell's nearest point: x itself along the axes where x lies within the
+                // cell's extent (a tangential coordinate stays bit for bit), else the face a
+                // hair inside; the hair along every axis where the first lies in a wall's cell
+                // (x on a face between this cell and one of the wall's).
+                Vec3 p = x, q = x;
                 for (int a = 0; a < dim_; ++a) {
                     const double lo = static_cast<double>(n[a]) * dp_;
-                    p[a] = std::clamp(x[a], lo + hair, lo + dp_ - hair);
+                    q[a] = std::clamp(x[a], lo + hair, lo + dp_ - hair);
+                    if (x[a] < lo || x[a] > lo + dp_) p[a] = q[a];
                 }
+                if (contains(p)) p = q;
                 const double d = (p - x).squaredNorm();
                 if (d < bestDistance) {
                     bestDistance = d;
