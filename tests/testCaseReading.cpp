@@ -499,5 +499,30 @@ TEST(CaseReading, WallMotionReadsEveryComponentAndTheRamp) {
                        "tank.motion.interpolation", "applies to a motion table");
 }
 
+TEST(CaseReading, WarnsOfAProbeInsideAWall) {
+    // The minimal case's tank: two floor layers below y = 0 (dp = 0.01). A probe on the floor's
+    // face and one in the water are fine; one 1.5 cm down in the floor is named, with how far
+    // it is from the floor's nearest face (its underside, 0.5 cm away).
+    TempCase c("cr");
+    writeMinimalCase(c);
+    c.write("system/controlDict.yaml",
+            std::string(minimalControlDict) +
+                "functions:\n"
+                "  floor:\n"
+                "    type: probes\n"
+                "    fields: [p]\n"
+                "    probeLocations: [[0.025, 0], [0.025, 0.05], [0.025, -0.015]]\n");
+    const CaseConfig config = readCase(c.dir());
+    std::vector<std::string> probes;
+    for (const std::string& w : config.warnings)
+        if (w.find("functions.floor") != std::string::npos) probes.push_back(w);
+    ASSERT_EQ(probes.size(), 1u);
+    EXPECT_NE(probes[0].find("controlDict.yaml:6: functions.floor: probe 2 at ("),
+              std::string::npos)
+        << probes[0];
+    EXPECT_NE(probes[0].find(") lies inside wall set 'walls' (0.005"), std::string::npos)
+        << probes[0];
+}
+
 } // namespace
 } // namespace sph

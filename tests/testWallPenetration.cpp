@@ -7,9 +7,10 @@
 // not on the lattice at the faces of the lattice cells of its particles (the lattice points
 // inside it), which the test finds from its box.
 //
-// Measured with noPenetration off (the walls' pressure alone), before this condition: the
-// damBreak3D tutorial at dp = 0.025 had 258-272 particles inside its walls from 1.1 s on (the
-// solver's log at every write), with the condition none.
+// Measured with noPenetration off (the walls' pressure alone), as before this condition: these
+// tests found 43 883, 116 261, 0 and 35 456 particle-steps inside a wall; the damBreak3D
+// tutorial as shipped (dp = 0.025) had 258-272 particles inside its walls from 1.1 s on (the
+// solver's log at every write). With the condition none, in every test.
 
 #include "CaseFixture.hpp"
 #include "case/CaseConfig.hpp"
@@ -54,7 +55,9 @@ struct Count {
 };
 
 /// Step the case to endTime, and after every step count the fluid particles for which
-/// `insideWall(x, t)` holds; a particle removed for leaving the domain must have left over
+/// `insideWall(x, t)` holds (in the tutorials' tanks: in a wall, or beside the tank below its
+/// top, which a particle can reach only through a wall over these times: none splashes over
+/// the top before they end); a particle removed for leaving the domain must have left over
 /// the top (`top`: its coordinate along `up` above which the tank is open).
 template <class InsideWall>
 Count stepAndCount(const fs::path& dir, InsideWall insideWall, int up, double top) {

@@ -33,7 +33,7 @@ ParticleSet oneFluidParticle(const Vec3& x, const Vec3& v) {
 } // namespace
 
 TEST(WallVolume, IsTheLayersOutsideATanksFaces) {
-    const WallVolume v(tankWalls(), dp, 3);
+    const WallVolume v(tankWalls(), {}, dp, 3);
     EXPECT_FALSE(v.contains(Vec3(0.5, 0.5, 0.001))) << "the water's side of the floor";
     EXPECT_TRUE(v.contains(Vec3(0.5, 0.5, -0.001))) << "just under the floor";
     EXPECT_TRUE(v.contains(Vec3(0.5, 0.5, -0.199)));
@@ -45,8 +45,53 @@ TEST(WallVolume, IsTheLayersOutsideATanksFaces) {
     EXPECT_FALSE(v.contains(Vec3(1e300, 0.5, 0.5)));
 }
 
+TEST(WallVolume, StartsAtAFaceThatIsNotOnTheLattice) {
+    // boxWalls lays the layers beyond a max face from the face: a tank 1.03 long has them at
+    // 1.03 + (l + 1/2) dp, off the case's lattice; the volume is theirs, from x = 1.03 on.
+    const WallVolume v(boxWalls(Vec3::Zero(), Vec3(1.03, 1.0, 1.0), dp, 2,
+                                {true, true, true, true, true, false}, 3),
+                       {}, dp, 3);
+    EXPECT_EQ(v.lattices(), 2u);
+    EXPECT_FALSE(v.contains(Vec3(1.0299, 0.5, 0.5)));
+    EXPECT_TRUE(v.contains(Vec3(1.0301, 0.5, 0.5)));
+    EXPECT_TRUE(v.contains(Vec3(1.2299, 0.5, 0.5)));
+    EXPECT_FALSE(v.contains(Vec3(1.2301, 0.5, 0.5)));
+    EXPECT_TRUE(v.contains(Vec3(1.1, 0.5, -0.05))) << "the floor's corner beyond the face";
+    const auto out = v.nearestOutside(Vec3(1.04, 0.5, 0.5), 2);
+    ASSERT_TRUE(out);
+    EXPECT_NEAR(out->x(), 1.03, 1e-6);
+    EXPECT_LT(out->x(), 1.03);
+}
+
+TEST(WallVolume, HasNoSlotWhereTheLatticeLeavesOne) {
+    // A tank 1.03 long at dp = 0.1: the back wall's particles along x stop at the lattice's
+    // tenth cell (x = 1.0), the far wall's layers start at its face (1.03): their cubes leave a
+    // slot 0.03 wide at the corner, through which water could leave. The boxWalls' solid closes
+    // it at the geometry's faces.
+    const Vec3 max(1.03, 1.0, 1.0);
+    const BoxFaces faces = {true, true, true, true, true, false};
+    const std::vector<Vec3> walls = boxWalls(Vec3::Zero(), max, dp, 2, faces, 3);
+    const Vec3 inSlot(1.015, 1.05, 0.5);
+    EXPECT_FALSE(WallVolume(walls, {}, dp, 3).contains(inSlot)) << "the cubes alone";
+    const WallVolume v(walls, {boxWallsSolid(Vec3::Zero(), max, dp, 2, faces, 3)}, dp, 3);
+    EXPECT_TRUE(v.contains(inSlot));
+    EXPECT_TRUE(v.contains(Vec3(1.015, 1.19, 0.5)));
+    EXPECT_FALSE(v.contains(Vec3(1.015, 1.21, 0.5))) << "beyond the two layers";
+    EXPECT_FALSE(v.contains(Vec3(1.015, 0.99, 0.5))) << "inside the tank";
+    EXPECT_FALSE(v.contains(Vec3(1.015, 1.05, 1.01))) << "above the open top";
+    const auto out = v.nearestOutside(inSlot, 2);
+    ASSERT_TRUE(out);
+    EXPECT_NEAR((*out - Vec3(1.015, 1.0, 0.5)).norm(), 0.0, 1e-6) << "back across the face";
+    // A box wall whose top is not on the lattice (0.148 at dp = 0.1: its cubes reach 0.1) is
+    // the box.
+    const WallVolume box(fillBox(Vec3(0.3, 0.0, 0.0), Vec3(0.5, 0.2, 0.148), dp, 3),
+                         {boxSolid(Vec3(0.3, 0.0, 0.0), Vec3(0.5, 0.2, 0.148))}, dp, 3);
+    EXPECT_TRUE(box.contains(Vec3(0.4, 0.1, 0.147)));
+    EXPECT_FALSE(box.contains(Vec3(0.4, 0.1, 0.149)));
+}
+
 TEST(WallVolume, TheWayOutIsTheNearestPointOutside) {
-    const WallVolume v(tankWalls(), dp, 3);
+    const WallVolume v(tankWalls(), {}, dp, 3);
     // Under the floor: straight up through it.
     auto out = v.nearestOutside(Vec3(0.33, 0.44, -0.01), 2);
     ASSERT_TRUE(out);
@@ -59,14 +104,14 @@ TEST(WallVolume, TheWayOutIsTheNearestPointOutside) {
     EXPECT_FALSE(v.contains(*out));
     // Deep in a thick wall, nothing outside within reach.
     const WallVolume thick(
-        boxWalls(Vec3::Zero(), Vec3::Ones(), dp, 8, {true, true, true, true, true, true}, 3), dp,
-        3);
+        boxWalls(Vec3::Zero(), Vec3::Ones(), dp, 8, {true, true, true, true, true, true}, 3), {},
+        dp, 3);
     EXPECT_FALSE(thick.nearestOutside(Vec3(0.5, 0.5, -0.45), 2));
 }
 
 TEST(WallVolume, FarApartParticlesKeepTheirCellsInASparseSet) {
     const std::vector<Vec3> walls = {Vec3(0.05, 0.05, 0.05), Vec3(1000.05, 0.05, 0.05)};
-    const WallVolume v(walls, dp, 3);
+    const WallVolume v(walls, {}, dp, 3);
     EXPECT_TRUE(v.contains(Vec3(1000.01, 0.09, 0.01)));
     EXPECT_TRUE(v.contains(Vec3(0.01, 0.01, 0.01)));
     EXPECT_FALSE(v.contains(Vec3(500.0, 0.05, 0.05)));
@@ -75,7 +120,7 @@ TEST(WallVolume, FarApartParticlesKeepTheirCellsInASparseSet) {
 
 TEST(NoPenetration, StopsAParticleAtAFixedFloorAndTakesItsVelocityIntoIt) {
     std::vector<WallBody> walls;
-    walls.push_back({WallVolume(tankWalls(), dp, 3), nullptr, Vec3::Zero()});
+    walls.push_back({WallVolume(tankWalls(), {}, dp, 3), nullptr, Vec3::Zero()});
     const NoPenetration np(std::move(walls));
     std::vector<ParticleSet> sets;
     sets.push_back(oneFluidParticle(Vec3(0.3, 0.4, -0.01), Vec3(1.0, 0.5, -2.0)));
@@ -105,7 +150,7 @@ TEST(NoPenetration, AWallsOwnVelocityIsWhatTheParticleKeeps) {
     // A floor sliding down at 1 m/s (a wall's own velocity): a particle under it going down at
     // 2 m/s keeps going down with it, at 1 m/s.
     std::vector<WallBody> walls;
-    walls.push_back({WallVolume(tankWalls(), dp, 3), nullptr, Vec3(0.0, 0.0, -1.0)});
+    walls.push_back({WallVolume(tankWalls(), {}, dp, 3), nullptr, Vec3(0.0, 0.0, -1.0)});
     const NoPenetration np(std::move(walls));
     std::vector<ParticleSet> sets;
     sets.push_back(oneFluidParticle(Vec3(0.3, 0.4, -0.01), Vec3(0.0, 0.0, -2.0)));
@@ -123,7 +168,7 @@ TEST(NoPenetration, FollowsARotatingTank) {
     m.table = MotionTable{{0.0, 2.0}, {Vec3::Zero(), Vec3::Zero()}, {0.0, std::numbers::pi}, {}};
     const RigidMotion motion(m);
     std::vector<WallBody> walls;
-    walls.push_back({WallVolume(tankWalls(), dp, 3), &motion, Vec3::Zero()});
+    walls.push_back({WallVolume(tankWalls(), {}, dp, 3), &motion, Vec3::Zero()});
     const NoPenetration np(std::move(walls));
     std::vector<ParticleSet> sets;
     sets.push_back(oneFluidParticle(Vec3(0.7, -0.01, 0.5), Vec3(0.0, -3.0, 0.0)));
@@ -137,4 +182,24 @@ TEST(NoPenetration, FollowsARotatingTank) {
     EXPECT_NEAR(sets[0].vy[0], 0.1 * std::numbers::pi, 1e-9);
     EXPECT_NEAR(sets[0].vx[0], 0.0, 1e-12) << "the tangential velocity kept";
     EXPECT_EQ(np.countInside(sets, 1.0), 0u);
+}
+
+TEST(NoPenetration, PutsAParticleOutOfAnObstacleOnTheFloorIntoTheWater) {
+    // A block [0.4, 0.6]^2 x [0, 0.2] standing on the tank's floor, a wall set of its own: a
+    // particle 5 mm into its bottom corner is nearest the block's underside, but that is the
+    // floor; it goes out through the block's side (1 cm) instead.
+    std::vector<WallBody> walls;
+    walls.push_back({WallVolume(tankWalls(), {}, dp, 3), nullptr, Vec3::Zero()});
+    walls.push_back(
+        {WallVolume(fillBox(Vec3(0.4, 0.4, 0.0), Vec3(0.6, 0.6, 0.2), dp, 3), {}, dp, 3), nullptr,
+         Vec3::Zero()});
+    const NoPenetration np(std::move(walls));
+    std::vector<ParticleSet> sets;
+    sets.push_back(oneFluidParticle(Vec3(0.41, 0.5, 0.005), Vec3(1.0, 0.0, -1.0)));
+    np.apply(sets, 0.0);
+    EXPECT_EQ(np.countInside(sets, 0.0), 0u);
+    EXPECT_NEAR(sets[0].x[0], 0.4, 1e-6);
+    EXPECT_LT(sets[0].x[0], 0.4);
+    EXPECT_EQ(sets[0].z[0], 0.005);
+    EXPECT_EQ(sets[0].velocity(0), Vec3(0.0, 0.0, -1.0)) << "its velocity into the block gone";
 }

@@ -10,47 +10,60 @@ namespace sph {
 
 namespace {
 
-/// The lattice cell along one axis that holds coordinate x: floor(x / dp).
-std::int64_t cellOf(double x, double dp) {
-    return static_cast<std::int64_t>(std::floor(x / dp));
-}
-
 /// Beyond this many cells from the origin along an axis a coordinate is refused (the keys and
 /// the bitmap's indices would overflow); a case's domain is far smaller.
 constexpr double maxCells = 1e15;
 
+/// A particle's offset from the case's lattice along each axis, in spacings, in [-1/2, 1/2),
+/// rounded to a millionth so that the particles of one lattice agree.
+Vec3 latticeOffset(const Vec3& x, double dp, int dim) {
+    Vec3 o = Vec3::Zero();
+    for (int a = 0; a < dim; ++a) {
+        const double u = x[a] / dp - 0.5;
+        double f = u - std::floor(u + 0.5); // in [-1/2, 1/2)
+        f = std::round(f * 1e6) * 1e-6;
+        o[a] = f >= 0.5 ? f - 1.0 : f;
+    }
+    return o;
+}
+
 } // namespace
 
-WallVolume::WallVolume(const std::vector<Vec3>& positions, double dp, int dim)
-    : dp_(dp), dim_(dim) {
-    if (positions.empty()) return;
+LatticeCells::LatticeCells(const std::vector<Vec3>& centres, const Vec3& offset, double dp, int dim)
+    : offset_(offset), dp_(dp), dim_(dim) {
+    if (centres.empty()) return;
     std::array<std::int64_t, 3> hi{};
-    lo_ = {std::numeric_limits<std::int64_t>::max(), std::numeric_limits<std::int64_t>::max(),
-           std::numeric_limits<std::int64_t>::max()};
-    hi = {std::numeric_limits<std::int64_t>::min(), std::numeric_limits<std::int64_t>::min(),
-          std::numeric_limits<std::int64_t>::min()};
-    for (const Vec3& x : positions)
-        for (int a = 0; a < 3; ++a) {
-            const double c = a < dim ? std::floor(x[a] / dp) : 0.0;
-            if (!(std::abs(c) < maxCells))
+    lo_.fill(std::numeric_limits<std::int64_t>::max());
+    hi.fill(std::numeric_limits<std::int64_t>::min());
+    std::vector<std::array<std::int64_t, 3>> cells;
+    cells.reserve(centres.size());
+    for (const Vec3& x : centres) {
+        std::array<std::int64_t, 3> c{};
+        for (int a = 0; a < dim; ++a) {
+            const double f = cellCoordinate(x, a);
+            if (!(std::abs(f) < maxCells))
                 throw std::invalid_argument("a wall particle lies too far from the origin for "
                                             "its cell to be counted (" +
                                             std::to_string(x[a]) + " m)");
-            lo_[a] = std::min(lo_[a], static_cast<std::int64_t>(c));
-            hi[a] = std::max(hi[a], static_cast<std::int64_t>(c));
+            c[a] = static_cast<std::int64_t>(f);
         }
-    double cells = 1.0;
+        for (int a = 0; a < 3; ++a) {
+            lo_[a] = std::min(lo_[a], c[a]);
+            hi[a] = std::max(hi[a], c[a]);
+        }
+        cells.push_back(c);
+    }
+    double count = 1.0;
     for (int a = 0; a < 3; ++a) {
         n_[a] = hi[a] - lo_[a] + 1;
-        cells *= static_cast<double>(n_[a]);
+        count *= static_cast<double>(n_[a]);
     }
     // A bitmap while it costs at most 64 bits a particle (a tank's walls: a few bits each),
     // else the cells' keys (a wall of a few particles spread far apart).
-    dense_ = cells <= 64.0 * static_cast<double>(positions.size()) + 4096.0;
-    if (dense_) bits_.assign(static_cast<std::size_t>(cells) / 64 + 1, 0);
-    for (const Vec3& x : positions) {
-        const std::int64_t k =
-            key(cellOf(x[0], dp), cellOf(x[1], dp), dim == 3 ? cellOf(x[2], dp) : 0);
+    dense_ = count <= 64.0 * static_cast<double>(centres.size()) + 4096.0;
+    if (dense_) bits_.assign(static_cast<std::size_t>(count) / 64 + 1, 0);
+    for (const auto& c : cells) {
+        const std::int64_t k = key(c);
         if (dense_)
             bits_[static_cast<std::size_t>(k) / 64] |= std::uint64_t{1} << (k % 64);
         else
@@ -58,67 +71,125 @@ WallVolume::WallVolume(const std::vector<Vec3>& positions, double dp, int dim)
     }
 }
 
-std::int64_t WallVolume::key(std::int64_t i, std::int64_t j, std::int64_t k) const {
-    return ((k - lo_[2]) * n_[1] + (j - lo_[1])) * n_[0] + (i - lo_[0]);
+double LatticeCells::cellCoordinate(const Vec3& x, int a) const {
+    return std::floor(x[a] / dp_ - offset_[a]);
 }
 
-bool WallVolume::occupied(std::int64_t i, std::int64_t j, std::int64_t k) const {
-    if (i < lo_[0] || j < lo_[1] || k < lo_[2] || i >= lo_[0] + n_[0] || j >= lo_[1] + n_[1] ||
-        k >= lo_[2] + n_[2])
-        return false;
-    const std::int64_t c = key(i, j, k);
-    return dense_ ? (bits_[static_cast<std::size_t>(c) / 64] >> (c % 64)) & 1u
-                  : sparse_.count(c) != 0;
+std::int64_t LatticeCells::key(const std::array<std::int64_t, 3>& c) const {
+    return ((c[2] - lo_[2]) * n_[1] + (c[1] - lo_[1])) * n_[0] + (c[0] - lo_[0]);
 }
 
-bool WallVolume::contains(const Vec3& x) const {
+bool LatticeCells::occupied(const std::array<std::int64_t, 3>& c) const {
+    for (int a = 0; a < 3; ++a)
+        if (c[a] < lo_[a] || c[a] >= lo_[a] + n_[a]) return false;
+    const std::int64_t k = key(c);
+    return dense_ ? (bits_[static_cast<std::size_t>(k) / 64] >> (k % 64)) & 1u
+                  : sparse_.count(k) != 0;
+}
+
+bool LatticeCells::contains(const Vec3& x) const {
     if (n_[0] == 0) return false;
     // Outside the box of cells (or not a finite number): not inside; only then the cell index.
     std::array<std::int64_t, 3> c{};
     for (int a = 0; a < dim_; ++a) {
-        const double f = std::floor(x[a] / dp_);
+        const double f = cellCoordinate(x, a);
         if (!(f >= static_cast<double>(lo_[a]) && f < static_cast<double>(lo_[a] + n_[a])))
             return false;
         c[a] = static_cast<std::int64_t>(f);
     }
-    return occupied(c[0], c[1], c[2]);
+    return occupied(c);
 }
 
-std::optional<Vec3> WallVolume::nearestOutside(const Vec3& x, int reach) const {
+template <class Fn> void LatticeCells::forEachFreeNear(const Vec3& x, int reach, Fn&& fn) const {
     std::array<std::int64_t, 3> c{};
-    for (int a = 0; a < 3; ++a) c[a] = a < dim_ ? cellOf(x[a], dp_) : 0;
+    for (int a = 0; a < dim_; ++a) {
+        const double f = cellCoordinate(x, a);
+        if (!(std::abs(f) < maxCells)) return;
+        c[a] = static_cast<std::int64_t>(f);
+    }
     // A hair inside the free cell: a millionth of a spacing from its faces.
     const double hair = 1e-6 * dp_;
-    std::optional<Vec3> best;
-    double bestDistance = std::numeric_limits<double>::infinity();
     const std::int64_t rz = dim_ == 3 ? reach : 0;
     for (std::int64_t dk = -rz; dk <= rz; ++dk)
         for (std::int64_t dj = -reach; dj <= reach; ++dj)
             for (std::int64_t di = -reach; di <= reach; ++di) {
                 const std::array<std::int64_t, 3> n = {c[0] + di, c[1] + dj, c[2] + dk};
-                if (occupied(n[0], n[1], n[2])) continue;
+                if (occupied(n)) continue;
                 // The cell's nearest point: x itself along the axes where x lies within the
                 // cell's extent (a tangential coordinate stays bit for bit), else the face a
-                // hair inside; the hair along every axis where the first lies in a wall's cell
-                // (x on a face between this cell and one of the wall's).
+                // hair inside; and the hair along every axis as well, for the case where the
+                // first lies on a face of a wall's cell.
                 Vec3 p = x, q = x;
                 for (int a = 0; a < dim_; ++a) {
-                    const double lo = static_cast<double>(n[a]) * dp_;
+                    const double lo = (static_cast<double>(n[a]) + offset_[a]) * dp_;
                     q[a] = std::clamp(x[a], lo + hair, lo + dp_ - hair);
                     if (x[a] < lo || x[a] > lo + dp_) p[a] = q[a];
                 }
-                if (contains(p)) p = q;
-                const double d = (p - x).squaredNorm();
-                if (d < bestDistance) {
-                    bestDistance = d;
-                    best = p;
-                }
+                fn(p);
+                fn(q);
             }
+}
+
+std::size_t LatticeCells::bytes() const {
+    return bits_.capacity() * sizeof(std::uint64_t) + sparse_.size() * 3 * sizeof(std::int64_t);
+}
+
+WallVolume::WallVolume(const std::vector<Vec3>& positions, const std::vector<WallSolid>& solids,
+                       double dp, int dim)
+    : solids_(solids), dp_(dp), dim_(dim) {
+    // The particles by lattice, in the order the lattices first appear.
+    std::vector<Vec3> offsets;
+    std::vector<std::vector<Vec3>> members;
+    for (const Vec3& x : positions) {
+        const Vec3 o = latticeOffset(x, dp, dim);
+        std::size_t g = 0;
+        while (g < offsets.size() && offsets[g] != o) ++g;
+        if (g == offsets.size()) {
+            if (offsets.size() == maxLattices) {
+                // Not a wall generated on lattices: every particle on the case's lattice.
+                cells_.emplace_back(positions, Vec3::Zero(), dp, dim);
+                return;
+            }
+            offsets.push_back(o);
+            members.emplace_back();
+        }
+        members[g].push_back(x);
+    }
+    for (std::size_t g = 0; g < offsets.size(); ++g)
+        cells_.emplace_back(members[g], offsets[g], dp, dim);
+}
+
+bool WallVolume::contains(const Vec3& x) const {
+    for (const LatticeCells& c : cells_)
+        if (c.contains(x)) return true;
+    for (const WallSolid& s : solids_)
+        if (s.contains(x, dim_)) return true;
+    return false;
+}
+
+template <class Fn> void WallVolume::forEachWayOut(const Vec3& x, int reach, Fn&& fn) const {
+    for (const LatticeCells& c : cells_) c.forEachFreeNear(x, reach, fn);
+    for (const WallSolid& s : solids_) s.forEachWayOut(x, dim_, dp_, fn);
+}
+
+std::optional<Vec3> WallVolume::nearestOutside(const Vec3& x, int reach) const {
+    std::optional<Vec3> best;
+    double bestDistance = std::numeric_limits<double>::infinity();
+    const auto consider = [&](const Vec3& p) {
+        const double d = (p - x).squaredNorm();
+        if (d < bestDistance && !contains(p)) {
+            bestDistance = d;
+            best = p;
+        }
+    };
+    forEachWayOut(x, reach, consider);
     return best;
 }
 
 std::size_t WallVolume::bytes() const {
-    return bits_.capacity() * sizeof(std::uint64_t) + sparse_.size() * 3 * sizeof(std::int64_t);
+    std::size_t b = 0;
+    for (const LatticeCells& c : cells_) b += c.bytes();
+    return b;
 }
 
 namespace {
@@ -177,39 +248,47 @@ WallContacts NoPenetration::apply(std::vector<ParticleSet>& sets, double t) cons
         std::size_t stopped = 0, inside = 0;
 #pragma omp parallel for schedule(static) reduction(+ : stopped, inside)
         for (std::size_t i = 0; i < n; ++i) {
-            // A particle at a corner of two walls may be put out of one into the other: a few
-            // rounds over the walls, each round only while it is inside one.
-            bool moved = false, stuck = false;
-            for (int round = 0; round < 3; ++round) {
-                bool again = false;
-                for (const PlacedWall& w : placed) {
-                    const Vec3 x = s.position(i);
-                    const Vec3 x0 = w.toBody(x);
-                    if (!w.wall.volume.contains(x0)) continue;
-                    const std::optional<Vec3> out = w.wall.volume.nearestOutside(x0, reach);
-                    if (!out) {
-                        stuck = true;
-                        continue;
-                    }
-                    const Vec3 back = w.fromBody(*out);
-                    const Vec3 step = back - x;
-                    const double length = step.norm();
-                    s.x[i] = back.x();
-                    s.y[i] = back.y();
-                    s.z[i] = back.z();
-                    if (length > 0.0) {
-                        const Vec3 normal = step / length;
-                        const Vec3 vWall = w.velocityAt(back);
-                        removeInward(s.vx[i], s.vy[i], s.vz[i], normal, vWall);
-                        if (lagged)
-                            removeInward(s.vxPrev[i], s.vyPrev[i], s.vzPrev[i], normal, vWall);
-                    }
-                    moved = again = true;
+            const Vec3 x = s.position(i);
+            const PlacedWall* in = nullptr; // the first wall it is inside
+            for (const PlacedWall& w : placed)
+                if (w.wall.volume.contains(w.toBody(x))) {
+                    in = &w;
+                    break;
                 }
-                if (!again) break;
+            if (!in) continue;
+            // The way out: the nearest of every wall's candidates that is in no wall (at the
+            // corner of two walls, or of a wall and an obstacle on it, out of both at once).
+            const auto insideAny = [&](const Vec3& p) {
+                for (const PlacedWall& w : placed)
+                    if (w.wall.volume.contains(w.toBody(p))) return true;
+                return false;
+            };
+            std::optional<Vec3> back;
+            double nearest = std::numeric_limits<double>::infinity();
+            for (const PlacedWall& w : placed)
+                w.wall.volume.forEachWayOut(w.toBody(x), reach, [&](const Vec3& out0) {
+                    const Vec3 out = w.fromBody(out0);
+                    const double d = (out - x).squaredNorm();
+                    if (d < nearest && !insideAny(out)) {
+                        nearest = d;
+                        back = out;
+                    }
+                });
+            if (!back) {
+                ++inside;
+                continue;
             }
-            if (moved) ++stopped;
-            if (stuck) ++inside;
+            ++stopped;
+            const Vec3 step = *back - x;
+            s.x[i] = back->x();
+            s.y[i] = back->y();
+            s.z[i] = back->z();
+            if (const double length = step.norm(); length > 0.0) {
+                const Vec3 normal = step / length;
+                const Vec3 vWall = in->velocityAt(*back);
+                removeInward(s.vx[i], s.vy[i], s.vz[i], normal, vWall);
+                if (lagged) removeInward(s.vxPrev[i], s.vyPrev[i], s.vzPrev[i], normal, vWall);
+            }
         }
         total.stopped += stopped;
         total.inside += inside;

@@ -24,6 +24,7 @@
 // box is mostly empty); the search for the way out only for a particle found inside.
 
 #include "core/Vector.hpp"
+#include "geometry/Shapes.hpp"
 #include "motion/RigidMotion.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -35,29 +36,66 @@
 
 namespace sph {
 
-/// The cells a wall's particles stand for, in its frame at t = 0.
-class WallVolume {
+/// Cubes of side dp on one lattice: cell (i, j, k) is [(i + o) dp, (i + 1 + o) dp] along each
+/// axis, o the lattice's offset (0 for the case's lattice, whose points are at (i + 1/2) dp).
+class LatticeCells {
 public:
-    /// The cells of `positions` (a wall's particles at t = 0) on the lattice of spacing dp.
-    WallVolume(const std::vector<Vec3>& positions, double dp, int dim);
+    /// The cells centred on `centres`, all on the lattice of offset `offset` (in spacings).
+    LatticeCells(const std::vector<Vec3>& centres, const Vec3& offset, double dp, int dim);
 
-    /// Whether the point (in the frame of t = 0) lies in one of the cells.
+    const Vec3& offset() const { return offset_; }
     bool contains(const Vec3& x) const;
-    /// The point nearest x that lies in none of the cells, among the cells within `reach` cells
-    /// of x's (a hair inside that cell, never on a face); none when all of them are the wall's.
-    std::optional<Vec3> nearestOutside(const Vec3& x, int reach) const;
-    /// The memory the cells take [bytes].
+    /// Each free cell within `reach` cells of x's, its nearest point to x: fn(point), the point
+    /// x itself along the axes where x lies within the cell, else a hair inside the face.
+    template <class Fn> void forEachFreeNear(const Vec3& x, int reach, Fn&& fn) const;
     std::size_t bytes() const;
 
 private:
-    bool occupied(std::int64_t i, std::int64_t j, std::int64_t k) const;
-    std::int64_t key(std::int64_t i, std::int64_t j, std::int64_t k) const;
+    bool occupied(const std::array<std::int64_t, 3>& c) const;
+    std::int64_t key(const std::array<std::int64_t, 3>& c) const;
+    /// The cell of x along axis a, as a real number (floor((x / dp) - offset)).
+    double cellCoordinate(const Vec3& x, int a) const;
+    Vec3 offset_;
     double dp_;
     int dim_;
     std::array<std::int64_t, 3> lo_{}, n_{}; // the cells' bounding box: lo_ .. lo_ + n_ - 1
     bool dense_ = true;
     std::vector<std::uint64_t> bits_;         // dense: one bit a cell of the box
     std::unordered_set<std::int64_t> sparse_; // else: the keys of the cells
+};
+
+/// What a wall stands for, in its frame at t = 0: the cubes of its particles, one LatticeCells
+/// for each lattice they lie on (boxWalls lays the layers beyond a box's max faces from the
+/// faces, so a box whose sides are not multiples of dp has its walls on up to eight lattices;
+/// a wall read from a file whose particles lie on more than eight is taken on the case's
+/// lattice), and the solids of its box-shaped parts (geometry/Shapes.hpp's WallSolid), whose
+/// faces are the geometry's where the lattice's cubes fall short of them or leave a slot (the
+/// corner of two walls of a box whose sides are not multiples of dp).
+class WallVolume {
+public:
+    WallVolume(const std::vector<Vec3>& positions, const std::vector<WallSolid>& solids, double dp,
+               int dim);
+
+    /// Whether the point (in the frame of t = 0) lies in one of the cubes.
+    bool contains(const Vec3& x) const;
+    /// The point nearest x that lies in none of the cubes, among the cells within `reach` of
+    /// x's on each lattice (never on a face); none when there is none within reach.
+    std::optional<Vec3> nearestOutside(const Vec3& x, int reach) const;
+    /// The candidates for it: fn(point) for the nearest point of every free cell within reach
+    /// on each lattice and every way out of each solid (some of them in other cubes).
+    template <class Fn> void forEachWayOut(const Vec3& x, int reach, Fn&& fn) const;
+    /// The memory the cells take [bytes].
+    std::size_t bytes() const;
+    std::size_t lattices() const { return cells_.size(); }
+
+    /// Most lattices a wall's particles may lie on before they are taken on the case's.
+    static constexpr std::size_t maxLattices = 8;
+
+private:
+    std::vector<LatticeCells> cells_;
+    std::vector<WallSolid> solids_;
+    double dp_;
+    int dim_;
 };
 
 /// A wall whose volume the fluid must stay out of, and how it moves.

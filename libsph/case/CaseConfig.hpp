@@ -5,6 +5,7 @@
 #include "boundary/AdamiWall.hpp"
 #include "core/Vector.hpp"
 #include "functionObjects/FunctionObjectConfig.hpp"
+#include "geometry/Shapes.hpp"
 #include "io/VtkParticleIO.hpp"
 #include "motion/RigidMotion.hpp"
 #include "parallel/Decomposition.hpp"
@@ -92,6 +93,9 @@ struct ParticleSetSpec {
     bool hydrostatic = false;
     int hydrostaticLine = 0;     ///< where the file asked for it
     std::vector<Vec3> positions; ///< at t = 0
+    /// wall only: the solids its box and boxWalls shapes stand for (the wall's surface where
+    /// their sides are not on the lattice; boundary/WallVolume.hpp)
+    std::vector<WallSolid> solids;
 };
 
 struct CaseConfig {

@@ -1,4 +1,5 @@
 #include "boundary/WallModel.hpp"
+#include "boundary/WallVolume.hpp"
 #include "case/CaseConfig.hpp"
 #include "case/ReaderSupport.hpp"
 #include "core/Dictionary.hpp"
@@ -432,6 +433,41 @@ void addWarnings(CaseConfig& c) {
             " s is above the acoustic (CFL) bound " + std::to_string(bound) + " s" +
             (c.control.adjustTimeStep ? " (adjustTimeStep lowers it)" : ": the run may blow up"));
 }
+/// A probe inside a wall reads the wall particles' extrapolated pressure, not the water's (a
+/// probe 2 cm inside a tank's floor read 910 Pa where the water above it had 1079 Pa): a
+/// warning for every probe inside a wall's volume further than a quarter of a spacing from its
+/// faces (a probe on a wall's face, as the tutorials' wall probes, is not inside).
+void warnProbesInWalls(CaseConfig& c) {
+    const double dp = c.particles.spacing;
+    std::vector<std::pair<const ParticleSetSpec*, WallVolume>> walls;
+    for (const FunctionObjectConfig& f : c.control.functions) {
+        const auto* probes = std::get_if<ProbesConfig>(&f.settings);
+        if (!probes) continue;
+        if (walls.empty())
+            for (const ParticleSetSpec& s : c.sets)
+                if (s.kind == ParticleKind::wall && !s.positions.empty())
+                    walls.emplace_back(
+                        &s, WallVolume(s.positions, s.solids, dp, c.particles.dimension));
+        for (std::size_t k = 0; k < probes->locations.size(); ++k) {
+            const Vec3& x = probes->locations[k];
+            for (const auto& [set, volume] : walls) {
+                if (!volume.contains(x)) continue;
+                const auto out = volume.nearestOutside(x, 2);
+                const double depth = out ? (*out - x).norm() : 2.0 * dp;
+                if (depth <= 0.25 * dp) continue;
+                std::ostringstream w;
+                w << (c.caseDir / "system" / "controlDict.yaml").string() << ":" << f.line
+                  << ": functions." << f.name << ": probe " << k << " at (" << x.transpose()
+                  << ") lies inside wall set '" << set->name << "' (" << (out ? "" : "more than ")
+                  << depth
+                  << " m from its nearest face): it reads the wall particles' extrapolated "
+                     "pressure, not the fluid's; "
+                     "put it on the wall's face or in the fluid";
+                c.warnings.push_back(w.str());
+            }
+        }
+    }
+}
 } // namespace
 
 CaseConfig readCase(const fs::path& caseDir, const ReadLimits& limits) {
@@ -472,6 +508,7 @@ CaseConfig readCase(const fs::path& caseDir, const ReadLimits& limits) {
                              "density: {model: continuity}); density summation makes the density "
                              "from the positions, which start on a uniform lattice");
     addWarnings(c);
+    warnProbesInWalls(c);
     // A function object's frame, and the patches of forces, must be wall sets.
     std::string walls;
     for (const ParticleSetSpec& s : c.sets)

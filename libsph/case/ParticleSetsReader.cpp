@@ -225,10 +225,12 @@ std::vector<Vec3> readSurfaceWalls(Dictionary& d, const ParticleProperties& pp,
     return surfaceWalls(*surface, side, layers, lattice);
 }
 
-/// `budget`: how many particles the case may still hold (ReadLimits), lowered by this shape's.
+/// `budget`: how many particles the case may still hold (ReadLimits), lowered by this shape's;
+/// `solids`: a box's or boxWalls' solid is added to them.
 std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const ParticleProperties& pp,
                             const fs::path& caseDir, std::vector<std::string>& warnings,
-                            double& budget, const std::string& why) {
+                            double& budget, const std::string& why,
+                            std::vector<WallSolid>& solids) {
     const int dim = pp.dimension;
     const double dp = pp.spacing;
     const std::vector<std::string> keys = entry.keys();
@@ -297,6 +299,7 @@ std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const Particle
         if (keys[0] == "box") {
             checkCount(particlesInBox(min, max, dp, dim, 0, BoxFaces{}));
             points = fillBox(min, max, dp, dim);
+            solids.push_back(boxSolid(min, max));
         } else {
             const int layers = readLayers(box, pp, warnings);
             const BoxFaces faces = readFaces(box, dim);
@@ -320,6 +323,7 @@ std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const Particle
             }
             checkCount(particlesInBox(min, max, dp, dim, layers, faces));
             points = boxWalls(min, max, dp, layers, faces, dim);
+            solids.push_back(boxWallsSolid(min, max, dp, layers, faces, dim));
         }
         box.finish();
         if (points.empty()) entry.fail(keys[0], "the shape holds no particle at this spacing");
@@ -494,8 +498,11 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
             }
         }
         for (Dictionary& entry : s.subDictList("shapes")) {
+            std::vector<WallSolid> solids;
             std::vector<Vec3> pts =
-                readShape(entry, spec.kind, pp, caseDir, warnings, budget, limits.why);
+                readShape(entry, spec.kind, pp, caseDir, warnings, budget, limits.why, solids);
+            if (spec.kind == ParticleKind::wall)
+                spec.solids.insert(spec.solids.end(), solids.begin(), solids.end());
             if (entry.has("surface"))
                 surfaceWalls.push_back({pts, entry.file() + ":" +
                                                  std::to_string(entry.line("surface")) + ": '" +

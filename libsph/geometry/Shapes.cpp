@@ -1,6 +1,7 @@
 #include "geometry/Shapes.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace sph {
 
@@ -48,6 +49,38 @@ std::vector<Vec3> boxWalls(const Vec3& min, const Vec3& max, double dp, int laye
             for (const auto& [x, wx] : axis[0])
                 if (wx || wy || wz) points.emplace_back(x, y, z);
     return points;
+}
+
+bool WallSolid::contains(const Vec3& x, int dim) const {
+    bool inOuter = true, inInner = true;
+    for (int a = 0; a < dim; ++a) {
+        inOuter = inOuter && x[a] > outerMin[a] && x[a] < outerMax[a];
+        inInner = inInner && x[a] > innerMin[a] && x[a] < innerMax[a];
+    }
+    return inOuter && !inInner;
+}
+
+WallSolid boxWallsSolid(const Vec3& min, const Vec3& max, double dp, int layers,
+                        const BoxFaces& faces, int dim) {
+    const double far = std::numeric_limits<double>::infinity();
+    const double thickness = layers * dp;
+    WallSolid s{min, max, min, max};
+    for (int a = 0; a < dim; ++a) {
+        if (faces[2 * a])
+            s.outerMin[a] -= thickness;
+        else
+            s.innerMin[a] = -far;
+        if (faces[2 * a + 1])
+            s.outerMax[a] += thickness;
+        else
+            s.innerMax[a] = far;
+    }
+    return s;
+}
+
+WallSolid boxSolid(const Vec3& min, const Vec3& max) {
+    const double far = std::numeric_limits<double>::infinity();
+    return {min, max, Vec3::Constant(far), Vec3::Constant(-far)};
 }
 
 } // namespace sph
