@@ -104,6 +104,34 @@ void printDryRun(const sph::Simulation& sim, std::ostream& out) {
         << "  particle mass " << mass << " kg\n"
         << "  c0 " << sim.eos().soundSpeed() << " m/s, acoustic time step bound " << b.courant
         << " s\n";
+    // The geometry as the particles make it: each set's cells (dp^dim around each particle).
+    const double dp = c.particles.spacing;
+    const int dim = c.particles.dimension;
+    out << "  sets, as their particles make them (each the cell of side dp around it):\n";
+    for (const auto& s : sim.sets()) {
+        if (s.empty()) {
+            out << "    " << s.name() << ": no particles\n";
+            continue;
+        }
+        sph::Vec3 lo = s.position(0), hi = lo;
+        double m = 0.0;
+        for (std::size_t i = 0; i < s.owned(); ++i) {
+            lo = lo.cwiseMin(s.position(i));
+            hi = hi.cwiseMax(s.position(i));
+            m += s.mass[i];
+        }
+        const auto corner = [&](const sph::Vec3& x, double shift) {
+            std::ostringstream c;
+            for (int a = 0; a < dim; ++a) c << (a ? " " : "") << x[a] + shift;
+            return c.str();
+        };
+        out << "    " << s.name() << " (" << (s.isWall() ? "wall" : "fluid") << "): " << s.owned()
+            << " particles, from (" << corner(lo, -0.5 * dp) << ") to (" << corner(hi, 0.5 * dp)
+            << "), volume " << static_cast<double>(s.owned()) * std::pow(dp, dim)
+            << (dim == 3 ? " m^3" : " m^2");
+        if (!s.isWall()) out << ", mass " << m << (dim == 3 ? " kg" : " kg/m");
+        out << "\n";
+    }
     const double dt =
         c.control.adjustTimeStep ? std::min(b.min(), c.control.maxDeltaT) : c.control.deltaT;
     const double steps = std::ceil((c.control.endTime - c.control.startTime) / dt);

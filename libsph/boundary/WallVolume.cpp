@@ -233,14 +233,43 @@ void removeInward(double& vx, double& vy, double& vz, const Vec3& n, const Vec3&
     vz -= vn * n.z();
 }
 
+/// The first wall x is inside, if any.
+const PlacedWall* wallAt(const std::vector<PlacedWall>& walls, const Vec3& x) {
+    for (const PlacedWall& w : walls)
+        if (w.wall.volume.contains(w.toBody(x))) return &w;
+    return nullptr;
+}
+
+/// The way out of the walls from x: the nearest of every wall's candidates that is in no wall
+/// (at the corner of two walls, or of a wall and an obstacle on it, out of both at once).
+std::optional<Vec3> wayOut(const std::vector<PlacedWall>& walls, const Vec3& x) {
+    std::optional<Vec3> best;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const PlacedWall& w : walls)
+        w.wall.volume.forEachWayOut(w.toBody(x), NoPenetration::reach, [&](const Vec3& out0) {
+            const Vec3 out = w.fromBody(out0);
+            const double d = (out - x).squaredNorm();
+            if (d < nearest && !wallAt(walls, out)) {
+                nearest = d;
+                best = out;
+            }
+        });
+    return best;
+}
+
+std::vector<PlacedWall> placeWalls(const std::vector<WallBody>& walls, double t) {
+    std::vector<PlacedWall> placed;
+    placed.reserve(walls.size());
+    for (const WallBody& w : walls) placed.emplace_back(w, t);
+    return placed;
+}
+
 } // namespace
 
 WallContacts NoPenetration::apply(std::vector<ParticleSet>& sets, double t) const {
     WallContacts total;
     if (walls_.empty()) return total;
-    std::vector<PlacedWall> placed;
-    placed.reserve(walls_.size());
-    for (const WallBody& w : walls_) placed.emplace_back(w, t);
+    const std::vector<PlacedWall> placed = placeWalls(walls_, t);
     for (ParticleSet& s : sets) {
         if (s.isWall()) continue;
         const std::size_t n = s.owned();
@@ -249,31 +278,9 @@ WallContacts NoPenetration::apply(std::vector<ParticleSet>& sets, double t) cons
 #pragma omp parallel for schedule(static) reduction(+ : stopped, inside)
         for (std::size_t i = 0; i < n; ++i) {
             const Vec3 x = s.position(i);
-            const PlacedWall* in = nullptr; // the first wall it is inside
-            for (const PlacedWall& w : placed)
-                if (w.wall.volume.contains(w.toBody(x))) {
-                    in = &w;
-                    break;
-                }
+            const PlacedWall* in = wallAt(placed, x);
             if (!in) continue;
-            // The way out: the nearest of every wall's candidates that is in no wall (at the
-            // corner of two walls, or of a wall and an obstacle on it, out of both at once).
-            const auto insideAny = [&](const Vec3& p) {
-                for (const PlacedWall& w : placed)
-                    if (w.wall.volume.contains(w.toBody(p))) return true;
-                return false;
-            };
-            std::optional<Vec3> back;
-            double nearest = std::numeric_limits<double>::infinity();
-            for (const PlacedWall& w : placed)
-                w.wall.volume.forEachWayOut(w.toBody(x), reach, [&](const Vec3& out0) {
-                    const Vec3 out = w.fromBody(out0);
-                    const double d = (out - x).squaredNorm();
-                    if (d < nearest && !insideAny(out)) {
-                        nearest = d;
-                        back = out;
-                    }
-                });
+            const std::optional<Vec3> back = wayOut(placed, x);
             if (!back) {
                 ++inside;
                 continue;
@@ -296,22 +303,41 @@ WallContacts NoPenetration::apply(std::vector<ParticleSet>& sets, double t) cons
     return total;
 }
 
+std::size_t NoPenetration::approach(std::vector<ParticleSet>& sets, double dt, double t) const {
+    if (walls_.empty()) return 0;
+    const std::vector<PlacedWall> placed = placeWalls(walls_, t);
+    std::size_t turned = 0;
+    for (ParticleSet& s : sets) {
+        if (s.isWall()) continue;
+        const std::size_t n = s.owned();
+#pragma omp parallel for schedule(static) reduction(+ : turned)
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vec3 next =
+                s.position(i) + dt * (s.velocity(i) + Vec3(s.sx[i], s.sy[i], s.sz[i]));
+            const PlacedWall* in = wallAt(placed, next);
+            if (!in) continue;
+            const std::optional<Vec3> out = wayOut(placed, next);
+            if (!out) continue;
+            const Vec3 step = *out - next;
+            if (const double length = step.norm(); length > 0.0) {
+                removeInward(s.vx[i], s.vy[i], s.vz[i], step / length, in->velocityAt(*out));
+                ++turned;
+            }
+        }
+    }
+    return turned;
+}
+
 std::size_t NoPenetration::countInside(const std::vector<ParticleSet>& sets, double t) const {
     if (walls_.empty()) return 0;
-    std::vector<PlacedWall> placed;
-    placed.reserve(walls_.size());
-    for (const WallBody& w : walls_) placed.emplace_back(w, t);
+    const std::vector<PlacedWall> placed = placeWalls(walls_, t);
     std::size_t inside = 0;
     for (const ParticleSet& s : sets) {
         if (s.isWall()) continue;
         const std::size_t n = s.owned();
 #pragma omp parallel for schedule(static) reduction(+ : inside)
         for (std::size_t i = 0; i < n; ++i)
-            for (const PlacedWall& w : placed)
-                if (w.wall.volume.contains(w.toBody(s.position(i)))) {
-                    ++inside;
-                    break;
-                }
+            if (wallAt(placed, s.position(i))) ++inside;
     }
     return inside;
 }

@@ -120,6 +120,11 @@ public:
     bool empty() const { return walls_.empty(); }
     /// Put every owned fluid particle that is inside a wall at time t back outside it.
     WallContacts apply(std::vector<ParticleSet>& sets, double t) const;
+    /// Before a drift of dt that would take a fluid particle into a wall where it is at t (the
+    /// end of the drift), remove its velocity into the wall (relative to the wall's), so that
+    /// its density rate and its drift do not carry it in; how many. apply() after the drift
+    /// catches what this does not (a shift, a corner).
+    std::size_t approach(std::vector<ParticleSet>& sets, double dt, double t) const;
     /// The owned fluid particles inside a wall at time t.
     std::size_t countInside(const std::vector<ParticleSet>& sets, double t) const;
 

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <sstream>
 
@@ -300,6 +301,28 @@ std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const Particle
             checkCount(particlesInBox(min, max, dp, dim, 0, BoxFaces{}));
             points = fillBox(min, max, dp, dim);
             solids.push_back(boxSolid(min, max));
+            // A box fills round((max - min) / dp) lattice cells along each axis from min: where
+            // that misses max by more than a quarter of a spacing, the set holds more or less
+            // than was asked (0.55 m of water at dp = 0.02: 28 layers, 0.56 m).
+            double asked = 1.0, made = 1.0;
+            std::ostringstream axes;
+            for (int k = 0; k < dim; ++k) {
+                const double L = max[k] - min[k], n = std::round(L / dp);
+                asked *= L;
+                made *= n * dp;
+                if (std::abs(n * dp - L) > 0.25 * dp)
+                    axes << (axes.tellp() > 0 ? ", " : "") << L << " m along "
+                         << "xyz"[k] << " holds " << n << " particles, " << n * dp << " m";
+            }
+            if (axes.tellp() > 0) {
+                std::ostringstream w;
+                w << entry.file() << ":" << entry.line(keys[0]) << ": box: " << axes.str()
+                  << " at the spacing " << dp << " m: the shape holds " << std::showpos
+                  << std::setprecision(3) << 100.0 * (made / asked - 1.0) << std::noshowpos
+                  << " % of the volume asked (" << asked << " against " << made
+                  << "); make max - min a multiple of the spacing";
+                warnings.push_back(w.str());
+            }
         } else {
             const int layers = readLayers(box, pp, warnings);
             const BoxFaces faces = readFaces(box, dim);
