@@ -378,7 +378,8 @@ StepReport Simulation::step(double dt) {
             if (!s.isWall()) kick(s, f1 * dt);
         // 1b. No drift into a wall: the velocity into it of a particle the drift would take in
         //     is removed (boundary/WallVolume.hpp), before its density rate is taken.
-        if (config_.schemes.noPenetration) walls_.approach(sets_, dt, time_ + dt);
+        if (config_.schemes.noPenetration)
+            stoppedAtWalls_ += walls_.approach(sets_, dt, time_ + dt);
         // 2. The density's rate by continuity at x_n with the kicked velocities.
         densityRates();
         // 3. The drift: x += dt v, rho += dt drho, not below the density of p = 0.

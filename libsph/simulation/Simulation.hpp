@@ -109,9 +109,9 @@ public:
     double previousDeltaT() const { return previousDeltaT_; }
     /// Fluid particles removed since the start, for leaving the domain.
     std::size_t removed() const { return removed_; }
-    /// Fluid particles put back outside a wall since the start (noPenetration), over every
-    /// process; and those inside a wall now (zero unless noPenetration is off or a particle
-    /// found no way out).
+    /// Fluid particles stopped at a wall since the start (noPenetration: turned before a drift
+    /// into it, or put back outside after one), over every process; and those inside a wall
+    /// now (zero unless noPenetration is off or a particle found no way out).
     std::size_t stoppedAtWalls() const;
     std::size_t insideWalls() const;
 
