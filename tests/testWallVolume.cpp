@@ -121,7 +121,7 @@ TEST(WallVolume, FarApartParticlesKeepTheirCellsInASparseSet) {
 TEST(NoPenetration, StopsAParticleAtAFixedFloorAndTakesItsVelocityIntoIt) {
     std::vector<WallBody> walls;
     walls.push_back({WallVolume(tankWalls(), {}, dp, 3), nullptr, Vec3::Zero()});
-    const NoPenetration np(std::move(walls));
+    NoPenetration np(std::move(walls));
     std::vector<ParticleSet> sets;
     sets.push_back(oneFluidParticle(Vec3(0.3, 0.4, -0.01), Vec3(1.0, 0.5, -2.0)));
     sets.push_back(oneFluidParticle(Vec3(0.3, 0.4, -0.01), Vec3(1.0, 0.5, 2.0)));
@@ -151,7 +151,7 @@ TEST(NoPenetration, AWallsOwnVelocityIsWhatTheParticleKeeps) {
     // 2 m/s keeps going down with it, at 1 m/s.
     std::vector<WallBody> walls;
     walls.push_back({WallVolume(tankWalls(), {}, dp, 3), nullptr, Vec3(0.0, 0.0, -1.0)});
-    const NoPenetration np(std::move(walls));
+    NoPenetration np(std::move(walls));
     std::vector<ParticleSet> sets;
     sets.push_back(oneFluidParticle(Vec3(0.3, 0.4, -0.01), Vec3(0.0, 0.0, -2.0)));
     np.apply(sets, 0.0);
@@ -169,7 +169,7 @@ TEST(NoPenetration, FollowsARotatingTank) {
     const RigidMotion motion(m);
     std::vector<WallBody> walls;
     walls.push_back({WallVolume(tankWalls(), {}, dp, 3), &motion, Vec3::Zero()});
-    const NoPenetration np(std::move(walls));
+    NoPenetration np(std::move(walls));
     std::vector<ParticleSet> sets;
     sets.push_back(oneFluidParticle(Vec3(0.7, -0.01, 0.5), Vec3(0.0, -3.0, 0.0)));
     EXPECT_EQ(np.countInside(sets, 1.0), 1u);
@@ -193,7 +193,7 @@ TEST(NoPenetration, PutsAParticleOutOfAnObstacleOnTheFloorIntoTheWater) {
     walls.push_back(
         {WallVolume(fillBox(Vec3(0.4, 0.4, 0.0), Vec3(0.6, 0.6, 0.2), dp, 3), {}, dp, 3), nullptr,
          Vec3::Zero()});
-    const NoPenetration np(std::move(walls));
+    NoPenetration np(std::move(walls));
     std::vector<ParticleSet> sets;
     sets.push_back(oneFluidParticle(Vec3(0.41, 0.5, 0.005), Vec3(1.0, 0.0, -1.0)));
     np.apply(sets, 0.0);

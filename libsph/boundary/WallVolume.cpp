@@ -30,7 +30,7 @@ Vec3 latticeOffset(const Vec3& x, double dp, int dim) {
 } // namespace
 
 LatticeCells::LatticeCells(const std::vector<Vec3>& centres, const Vec3& offset, double dp, int dim)
-    : offset_(offset), dp_(dp), dim_(dim) {
+    : offset_(offset), dp_(dp), invDp_(1.0 / dp), dim_(dim) {
     if (centres.empty()) return;
     std::array<std::int64_t, 3> hi{};
     lo_.fill(std::numeric_limits<std::int64_t>::max());
@@ -72,7 +72,7 @@ LatticeCells::LatticeCells(const std::vector<Vec3>& centres, const Vec3& offset,
 }
 
 double LatticeCells::cellCoordinate(const Vec3& x, int a) const {
-    return std::floor(x[a] / dp_ - offset_[a]);
+    return std::floor(x[a] * invDp_ - offset_[a]);
 }
 
 std::int64_t LatticeCells::key(const std::array<std::int64_t, 3>& c) const {
@@ -88,16 +88,16 @@ bool LatticeCells::occupied(const std::array<std::int64_t, 3>& c) const {
 }
 
 bool LatticeCells::contains(const Vec3& x) const {
-    if (n_[0] == 0) return false;
-    // Outside the box of cells (or not a finite number): not inside; only then the cell index.
-    std::array<std::int64_t, 3> c{};
+    // Outside the box of cells (or not a finite number): not inside; only then the cell's key.
+    std::int64_t k = 0, stride = 1;
     for (int a = 0; a < dim_; ++a) {
-        const double f = cellCoordinate(x, a);
-        if (!(f >= static_cast<double>(lo_[a]) && f < static_cast<double>(lo_[a] + n_[a])))
-            return false;
-        c[a] = static_cast<std::int64_t>(f);
+        const double f = cellCoordinate(x, a) - static_cast<double>(lo_[a]);
+        if (!(f >= 0.0 && f < static_cast<double>(n_[a]))) return false;
+        k += static_cast<std::int64_t>(f) * stride;
+        stride *= n_[a];
     }
-    return occupied(c);
+    return dense_ ? (bits_[static_cast<std::size_t>(k) / 64] >> (k % 64)) & 1u
+                  : sparse_.count(k) != 0;
 }
 
 template <class Fn> void LatticeCells::forEachFreeNear(const Vec3& x, int reach, Fn&& fn) const {
@@ -266,17 +266,22 @@ std::vector<PlacedWall> placeWalls(const std::vector<WallBody>& walls, double t)
 
 } // namespace
 
-WallContacts NoPenetration::apply(std::vector<ParticleSet>& sets, double t) const {
+WallContacts NoPenetration::apply(std::vector<ParticleSet>& sets, double t) {
     WallContacts total;
     if (walls_.empty()) return total;
     const std::vector<PlacedWall> placed = placeWalls(walls_, t);
-    for (ParticleSet& s : sets) {
+    const bool onlyMarked = checkMarked_;
+    checkMarked_ = false;
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+        ParticleSet& s = sets[k];
         if (s.isWall()) continue;
         const std::size_t n = s.owned();
         const bool lagged = s.vxPrev.size() >= n;
+        const char* marked = onlyMarked ? marked_[k].data() : nullptr;
         std::size_t stopped = 0, inside = 0;
 #pragma omp parallel for schedule(static) reduction(+ : stopped, inside)
         for (std::size_t i = 0; i < n; ++i) {
+            if (marked && !marked[i]) continue; // the drift took it where approach() found free
             const Vec3 x = s.position(i);
             const PlacedWall* in = wallAt(placed, x);
             if (!in) continue;
@@ -303,18 +308,24 @@ WallContacts NoPenetration::apply(std::vector<ParticleSet>& sets, double t) cons
     return total;
 }
 
-std::size_t NoPenetration::approach(std::vector<ParticleSet>& sets, double dt, double t) const {
+std::size_t NoPenetration::approach(std::vector<ParticleSet>& sets, double dt, double t) {
     if (walls_.empty()) return 0;
     const std::vector<PlacedWall> placed = placeWalls(walls_, t);
     std::size_t turned = 0;
-    for (ParticleSet& s : sets) {
+    marked_.resize(sets.size());
+    for (std::size_t k = 0; k < sets.size(); ++k) {
+        ParticleSet& s = sets[k];
         if (s.isWall()) continue;
         const std::size_t n = s.owned();
+        std::vector<char>& marked = marked_[k];
+        marked.resize(n); // grown, not shrunk: the time loop allocates only while a set grows
 #pragma omp parallel for schedule(static) reduction(+ : turned)
         for (std::size_t i = 0; i < n; ++i) {
-            const Vec3 next =
-                s.position(i) + dt * (s.velocity(i) + Vec3(s.sx[i], s.sy[i], s.sz[i]));
+            // Where the drift takes it, in the drift's own arithmetic.
+            const Vec3 next(s.x[i] + dt * (s.vx[i] + s.sx[i]), s.y[i] + dt * (s.vy[i] + s.sy[i]),
+                            s.z[i] + dt * (s.vz[i] + s.sz[i]));
             const PlacedWall* in = wallAt(placed, next);
+            marked[i] = in != nullptr;
             if (!in) continue;
             const std::optional<Vec3> out = wayOut(placed, next);
             if (!out) continue;
@@ -325,6 +336,7 @@ std::size_t NoPenetration::approach(std::vector<ParticleSet>& sets, double dt, d
             }
         }
     }
+    checkMarked_ = true;
     return turned;
 }
 

@@ -53,10 +53,10 @@ public:
 private:
     bool occupied(const std::array<std::int64_t, 3>& c) const;
     std::int64_t key(const std::array<std::int64_t, 3>& c) const;
-    /// The cell of x along axis a, as a real number (floor((x / dp) - offset)).
+    /// The cell of x along axis a, as a real number (floor(x / dp - offset)).
     double cellCoordinate(const Vec3& x, int a) const;
     Vec3 offset_;
-    double dp_;
+    double dp_, invDp_;
     int dim_;
     std::array<std::int64_t, 3> lo_{}, n_{}; // the cells' bounding box: lo_ .. lo_ + n_ - 1
     bool dense_ = true;
@@ -118,13 +118,15 @@ public:
     explicit NoPenetration(std::vector<WallBody> walls) : walls_(std::move(walls)) {}
 
     bool empty() const { return walls_.empty(); }
-    /// Put every owned fluid particle that is inside a wall at time t back outside it.
-    WallContacts apply(std::vector<ParticleSet>& sets, double t) const;
+    /// Put every owned fluid particle that is inside a wall at time t back outside it. Right
+    /// after approach() and a drift, only the particles whose drift approach() found going
+    /// into a wall are looked at: the others landed where it found no wall.
+    WallContacts apply(std::vector<ParticleSet>& sets, double t);
     /// Before a drift of dt that would take a fluid particle into a wall where it is at t (the
     /// end of the drift), remove its velocity into the wall (relative to the wall's), so that
     /// its density rate and its drift do not carry it in; how many. apply() after the drift
     /// catches what this does not (a shift, a corner).
-    std::size_t approach(std::vector<ParticleSet>& sets, double dt, double t) const;
+    std::size_t approach(std::vector<ParticleSet>& sets, double dt, double t);
     /// The owned fluid particles inside a wall at time t.
     std::size_t countInside(const std::vector<ParticleSet>& sets, double t) const;
 
@@ -133,6 +135,8 @@ public:
 
 private:
     std::vector<WallBody> walls_;
+    std::vector<std::vector<char>> marked_; // per set: approach() found its drift going in
+    bool checkMarked_ = false;              // apply() next looks at the marked ones only
 };
 
 } // namespace sph
