@@ -1,27 +1,32 @@
 #pragma once
 // No fluid inside a wall (system/sphSchemes.yaml `noPenetration`, on by default).
 //
-// A wall's volume is the union of its particles' lattice cells: the cube of side dp around each
-// particle (geometry/Region.hpp's lattice: a particle at (i + 1/2) dp stands for the cell
-// [i dp, (i + 1) dp]), taken at t = 0 and carried along by the wall's rigid motion. Its boundary
-// is the wall's surface as its particles make it: a box tank's faces and a lattice-aligned
-// obstacle's exactly, a surface's to within dp/2 (the lattice's staircase).
+// A wall's volume is the union of the cubes of side dp around its particles (the lattice of
+// geometry/Region.hpp: a particle at (i + 1/2) dp stands for the cell [i dp, (i + 1) dp]) and
+// of the solids of its box and boxWalls shapes, taken at t = 0 and carried along by the
+// wall's rigid motion. Its boundary is the wall's surface: a box tank's faces and a box
+// obstacle's exactly, a surface's as its particles make it, to within dp/2 (the lattice's
+// staircase).
 //
-// The kinematic no-penetration condition, after every drift: a fluid particle whose centre is
-// inside a wall's volume goes back to the nearest point outside it (among the cells within two
-// of its own), and the part of its velocity into the wall, relative to the wall's own velocity
-// there, is removed:
-//   x_out = the nearest point outside,   n = (x_out - x) / |x_out - x|,   x <- x_out,
-//   v <- v - min(0, (v - v_wall) . n) n              (a free-slip, inelastic contact),
-// and the same for the leapfrog's velocity a step back (verlet). Its mass and density stay:
-// nothing is lost; the momentum taken out is the wall's reaction to the contact. The Adami
-// pressure keeps the fluid off the walls; this stops only what gets past it in a violent
-// impact, which one drift (some 0.05 dp at the acoustic time step) takes only a little way in,
-// so that the way back is short and across the face it crossed.
+// The kinematic no-penetration condition, with n the direction from a point inside to the
+// nearest point outside every wall (among the cells within two of its own, and the solids'
+// faces) and v_wall the wall's velocity there:
+//   before the drift (symplecticEuler, approach()): a particle whose drift would end inside
+//     loses its velocity into the wall, v <- v - min(0, (v - v_wall) . n) n, so that its
+//     density rate, taken next, is not that of going in;
+//   after the drift (apply()): a particle still inside goes to the nearest point outside,
+//     x <- x_out, and loses its velocity into the wall the same way (for verlet, its velocity
+//     a step back too).
+// A free-slip, inelastic contact. Mass and density stay: nothing is lost; the momentum taken
+// out is the wall's reaction to the contact. The Adami pressure keeps the fluid off the walls;
+// this stops what gets past it in a violent impact, which one drift (some 0.05 dp at the
+// acoustic time step) takes only a little way in, so that the way back is short and across
+// the face it crossed.
 //
-// Cost: one bit of a bitmap of the wall's cells looked up for each fluid particle, wall and
-// step (a wall of N particles: N bits over its bounding box of cells, or a hash set when that
-// box is mostly empty); the search for the way out only for a particle found inside.
+// Cost: a bit of a bitmap looked up for each fluid particle, wall and step (a wall of N
+// particles: some bits each over its bounding box of cells, or a hash set when that box is
+// mostly empty), twice with symplecticEuler; the search for the way out only for a particle
+// found inside or going in. About 2 % of a step (docs/validation.md).
 
 #include "core/Vector.hpp"
 #include "geometry/Shapes.hpp"
