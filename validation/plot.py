@@ -232,3 +232,64 @@ if rows:
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join(images, "validation_sloshingConvergence.png"), dpi=110)
+
+# 7. SPHERIC test 2 (Kleefsman et al. 2005): P1 on the box's front face, 0.021 m above the
+# floor, against the experiment's digitised series (tests/data/kleefsman-p1.csv), at two
+# spacings: the arrival (the first sample at 20 % of the experiment's peak), the 5 ms and
+# 20 ms mean peaks, and the means over 0.8-1.6 s and 1.6-2.0 s.
+with open(os.path.join(here, "..", "tests", "data", "kleefsman-p1.csv")) as f:
+    exp = np.array([[float(v) for v in line.split(",")] for line in f
+                    if line.strip() and (line[0].isdigit() or line[0] == ".")])
+te, pe = exp[:, 0], exp[:, 1]
+threshold = 0.2 * pe.max()
+k = np.argmax(pe >= threshold)
+arrival_exp = te[k - 1] + (threshold - pe[k - 1]) / (pe[k] - pe[k - 1]) * (te[k] - te[k - 1])
+grid = np.arange(0.09, 2.0, 5e-4)
+pe_grid = np.interp(grid, te, pe)
+
+
+def window_mean(t, p, a, b):
+    m = (t >= a) & (t <= b)
+    return np.nanmean(p[m])
+
+
+def filtered_peaks(t, p):
+    tt = np.arange(t[0], t[-1], 5e-4)
+    pi = np.interp(tt, t, np.nan_to_num(p))
+    return [np.convolve(pi, np.ones(n) / n, mode="valid").max() for n in (10, 40)]
+
+
+runs_p1 = [(r, dp) for r, dp in (("sphericP1-dp0.025", 0.025), ("sphericP1-dp0.02", 0.02))
+           if os.path.exists(os.path.join(runs, r, "postProcessing/boxPressure/0/p"))]
+if runs_p1:
+    fig, ax = plt.subplots(figsize=(7.0, 3.8))
+    ax.plot(te, pe, "ko-", ms=3, lw=1.0, label="experiment (Kleefsman et al. 2005, digitised)")
+    ef = filtered_peaks(grid, pe_grid)
+    print("SPHERIC test 2, P1, experiment: arrival %.4f s, 5 ms / 20 ms mean peaks %.0f / %.0f "
+          "Pa (of the digitised points), mean 0.8-1.6 s %.0f Pa, 1.6-2.0 s %.0f Pa"
+          % (arrival_exp, ef[0], ef[1], window_mean(grid, pe_grid, 0.8, 1.6),
+             window_mean(grid, pe_grid, 1.6, 2.0)))
+    for run, dp in runs_p1:
+        d = columns(os.path.join(runs, run, "postProcessing/boxPressure/0/p"))
+        t, p = d[:, 0], d[:, 1]
+        wet = np.nan_to_num(p) >= threshold
+        arrival = t[np.argmax(wet)] if wet.any() else float("nan")
+        f = filtered_peaks(t, p)
+        m1, m2 = window_mean(t, p, 0.8, 1.6), window_mean(t, p, 1.6, 2.0)
+        e1, e2 = window_mean(grid, pe_grid, 0.8, 1.6), window_mean(grid, pe_grid, 1.6, 2.0)
+        ax.plot(t, p, lw=0.6, label="sphFoam, dp = %g m" % dp)
+        print("SPHERIC test 2, P1, dp = %g m: arrival %.4f s (%+.1f %%), 5 ms / 20 ms mean peaks "
+              "%.0f / %.0f Pa, mean 0.8-1.6 s %.0f Pa (%+.1f %%), 1.6-2.0 s %.0f Pa (%+.1f %%), "
+              "lowest sample %.0f Pa"
+              % (dp, arrival, 100 * (arrival / arrival_exp - 1), f[0], f[1], m1,
+                 100 * (m1 / e1 - 1), m2, 100 * (m2 / e2 - 1), np.nanmin(p)))
+    ax.set_xlim(0.0, 2.0)
+    ax.set_ylim(-5000, 40000)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("p [Pa]")
+    ax.set_title("SPHERIC test 2: pressure at P1")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(images, "validation_sphericP1.png"), dpi=110)
+
