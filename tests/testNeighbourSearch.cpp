@@ -13,7 +13,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <gtest/gtest.h>
 #include <map>
 #include <omp.h>
@@ -254,12 +253,13 @@ TEST_P(NeighbourSearch, ClustersHaveEveryNeighbourAmongTheirCandidates) {
     EXPECT_EQ(clusterPairs(a, a, h, dim, GridKind::bulk), bruteForce(a, a, h));
 }
 
-// The threads' ranges of cells follow their speed: a thread made several times slower (it does
-// its clusters' work eight more times over) is left about a fifth of the work after a few
-// sweeps (0.21-0.22 here; 0.24-0.25 beside a busy process), and every query particle is still
-// in exactly one cluster of every sweep. The bound, the slow thread's share below 0.35 where
-// equal ranges give 0.5, holds however the two threads are scheduled unless the fast one runs
-// at less than half the slow one's speed.
+// The threads' ranges of cells follow their speed. A thread made far slower (it spins 50 us on
+// every cluster: some fifty times a cluster's own work here, a few times under a sanitizer)
+// ends with the least share a thread can have after a few sweeps: a quarter of an equal share
+// in the sweep's measure of work, 0.10 of the candidates here (beside a busy process too).
+// Every query particle is still in exactly one cluster of every sweep. The bound is the slow
+// thread's share below 0.35, where equal ranges give 0.5. It holds however the two threads
+// are scheduled, unless the fast one runs at less than a third of its speed.
 TEST(ClusterPairsThreads, ShareTheCellsByTheThreadsSpeeds) {
     ParticleSet a = randomSet("a", 20000, 3, 43);
     const double h = 0.06;
@@ -269,7 +269,7 @@ TEST(ClusterPairsThreads, ShareTheCellsByTheThreadsSpeeds) {
     ClusterPairs clusters;
     std::array<double, 2> work{};
     int team = 0;
-    for (int sweep = 0; sweep < 12; ++sweep) {
+    for (int sweep = 0; sweep < 8; ++sweep) {
         std::size_t visited = 0;
         work = {};
 #pragma omp parallel num_threads(2) reduction(+ : visited)
@@ -279,17 +279,10 @@ TEST(ClusterPairsThreads, ShareTheCellsByTheThreadsSpeeds) {
             const int me = omp_get_thread_num();
             clusters.forEach(cells, a.size(), {&cells}, h, [&](const PairCluster& c) {
                 visited += c.n;
-                const int repeats = me == 0 ? 9 : 1;
-                double sum = 0.0;
-                for (int r = 0; r < repeats; ++r)
-                    for (std::uint32_t k = c.begin[0]; k < c.begin[1]; ++k)
-                        for (std::uint32_t l = 0; l < c.n; ++l) {
-                            const double dx = c.x[static_cast<int>(l)] - c.cx[k];
-                            sum += std::sqrt(dx * dx + r + 1.0);
-                        }
+                if (me == 0)
+                    for (const double until = omp_get_wtime() + 50e-6; omp_get_wtime() < until;) {
+                    }
                 work[static_cast<std::size_t>(me)] += c.begin[1] - c.begin[0];
-                volatile double keep = sum;
-                (void)keep;
             });
         }
         ASSERT_EQ(visited, a.size()) << "sweep " << sweep;
