@@ -524,5 +524,33 @@ TEST(CaseReading, WarnsOfAProbeInsideAWall) {
         << probes[0];
 }
 
+TEST(CaseReading, WarnsOfAFillLevelOffTheLattice) {
+    // Level 0.057 at dp = 0.01: the lattice's cells fill to 0.06 (0.3 dp over); 0.06 is met.
+    TempCase c("cr");
+    writeMinimalCase(c);
+    const auto particles = [](const std::string& level) {
+        return "water:\n  type: fluid\n  shapes:\n"
+               "    - fill: {inside: [box: {min: [0, 0], max: [0.05, 0.1]}], level: " +
+               level +
+               "}\nwalls:\n  type: wall\n  shapes:\n"
+               "    - boxWalls: {min: [0, 0], max: [0.1, 0.1], faces: [xMin, xMax, yMin]}\n";
+    };
+    const auto levelWarnings = [&](const std::string& level) {
+        c.write("0/particles.yaml", particles(level));
+        std::vector<std::string> found;
+        for (const std::string& w : readCase(c.dir()).warnings)
+            if (w.find("fill: level") != std::string::npos) found.push_back(w);
+        return found;
+    };
+    const std::vector<std::string> off = levelWarnings("0.057");
+    ASSERT_EQ(off.size(), 1u);
+    EXPECT_NE(off[0].find("particles.yaml:4: fill: level 0.057 m at the spacing 0.01 m: the "
+                          "particles fill to 0.06 m"),
+              std::string::npos)
+        << off[0];
+    EXPECT_NE(off[0].find("+5.26 % of the depth asked"), std::string::npos) << off[0];
+    EXPECT_TRUE(levelWarnings("0.06").empty());
+}
+
 } // namespace
 } // namespace sph

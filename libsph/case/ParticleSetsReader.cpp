@@ -226,6 +226,29 @@ std::vector<Vec3> readSurfaceWalls(Dictionary& d, const ParticleProperties& pp,
     return surfaceWalls(*surface, side, layers, lattice);
 }
 
+/// A fill's level lands on the lattice: its particles' cells reach the nearest multiple of dp
+/// (a level of 0.21 m at dp = 0.025 fills to 0.2 m). Where that misses the level by more than a
+/// quarter of a spacing, a warning with the level obtained and, for walls that rise straight
+/// up from the water's lowest cells, the water's volume against that asked.
+void warnLevel(const Dictionary& d, const Region& region, const std::vector<Vec3>& points, int dim,
+               double dp, std::vector<std::string>& warnings) {
+    const int up = dim == 2 ? 1 : 2;
+    const double level = region.below.front().point[up];
+    double lo = points.front()[up], hi = lo;
+    for (const Vec3& x : points) {
+        lo = std::min(lo, x[up]);
+        hi = std::max(hi, x[up]);
+    }
+    const double top = hi + 0.5 * dp, bottom = lo - 0.5 * dp;
+    if (std::abs(top - level) <= 0.25 * dp) return;
+    std::ostringstream w;
+    w << d.file() << ":" << d.line("level") << ": fill: level " << level << " m at the spacing "
+      << dp << " m: the particles fill to " << top << " m (their cells, on the lattice), "
+      << std::showpos << std::setprecision(3) << 100.0 * ((top - bottom) / (level - bottom) - 1.0)
+      << std::noshowpos << " % of the depth asked; make the level a multiple of the spacing";
+    warnings.push_back(w.str());
+}
+
 /// `budget`: how many particles the case may still hold (ReadLimits), lowered by this shape's;
 /// `solids`: a box's or boxWalls' solid is added to them.
 std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const ParticleProperties& pp,
@@ -280,6 +303,7 @@ std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const Particle
             regionBounds(region, dim, lo, hi);
             checkTested(d, "inside", lattice, lo, hi);
             points = fillRegion(region, lattice);
+            if (d.has("level") && !points.empty()) warnLevel(d, region, points, dim, dp, warnings);
         }
         d.finish();
         if (points.empty())
