@@ -85,6 +85,14 @@ Count stepAndCount(const fs::path& dir, InsideWall insideWall, int up, double to
     return c;
 }
 
+/// In a tank [0, top] along `up` and [0, size] across, open at the top, with an obstacle on
+/// its floor: in a wall, in the obstacle, or beside the tank below its top.
+bool insideOpenTank(const Vec3& x, const Vec3& size, int up, const CellBox& obstacle) {
+    for (int a = 0; a < up; ++a)
+        if (!(x[a] > 0.0 && x[a] < size[a])) return x[up] < size[up];
+    return x[up] < 0.0 || obstacle.inside(x);
+}
+
 void expectNoneInside(const Count& c) {
     EXPECT_GT(c.steps, 100u);
     EXPECT_EQ(c.inside, 0u) << "particle-steps inside a wall, the last at " << c.worst.transpose();
@@ -104,8 +112,7 @@ TEST(WallPenetration, NoneInTheDamBreakTutorial) {
     const Count c = stepAndCount(
         dir,
         [&](const Vec3& x, double) {
-            const bool inTankColumn = x.x() > 0.0 && x.x() < 0.584;
-            return !inTankColumn ? x.y() < 0.584 : x.y() < 0.0 || obstacle.inside(x);
+            return insideOpenTank(x, Vec3(0.584, 0.584, 0.0), 1, obstacle);
         },
         1, 0.584);
     expectNoneInside(c);
@@ -123,10 +130,7 @@ TEST(WallPenetration, NoneInTheDamBreak3DTutorial) {
     const CellBox obstacle(Vec3(2.42, 0.3, 0.0), Vec3(2.58, 0.7, 0.161), dp, 3);
     const Count c = stepAndCount(
         dir,
-        [&](const Vec3& x, double) {
-            const bool inTankColumn = x.x() > 0.0 && x.x() < 3.22 && x.y() > 0.0 && x.y() < 1.0;
-            return !inTankColumn ? x.z() < 1.0 : x.z() < 0.0 || obstacle.inside(x);
-        },
+        [&](const Vec3& x, double) { return insideOpenTank(x, Vec3(3.22, 1.0, 1.0), 2, obstacle); },
         2, 1.0);
     expectNoneInside(c);
     fs::remove_all(dir);

@@ -82,7 +82,10 @@ std::int64_t LatticeCells::key(const std::array<std::int64_t, 3>& c) const {
 bool LatticeCells::occupied(const std::array<std::int64_t, 3>& c) const {
     for (int a = 0; a < 3; ++a)
         if (c[a] < lo_[a] || c[a] >= lo_[a] + n_[a]) return false;
-    const std::int64_t k = key(c);
+    return holds(key(c));
+}
+
+bool LatticeCells::holds(std::int64_t k) const {
     return dense_ ? (bits_[static_cast<std::size_t>(k) / 64] >> (k % 64)) & 1u
                   : sparse_.count(k) != 0;
 }
@@ -96,8 +99,7 @@ bool LatticeCells::contains(const Vec3& x) const {
         k += static_cast<std::int64_t>(f) * stride;
         stride *= n_[a];
     }
-    return dense_ ? (bits_[static_cast<std::size_t>(k) / 64] >> (k % 64)) & 1u
-                  : sparse_.count(k) != 0;
+    return holds(k);
 }
 
 template <class Fn> void LatticeCells::forEachFreeNear(const Vec3& x, int reach, Fn&& fn) const {

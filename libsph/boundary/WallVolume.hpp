@@ -57,6 +57,7 @@ public:
 
 private:
     bool occupied(const std::array<std::int64_t, 3>& c) const;
+    bool holds(std::int64_t key) const; ///< the cell of this key is one of them
     std::int64_t key(const std::array<std::int64_t, 3>& c) const;
     /// The cell of x along axis a, as a real number (floor(x / dp - offset)).
     double cellCoordinate(const Vec3& x, int a) const;
