@@ -9,6 +9,7 @@ add_library(sph
   functionObjects/Forces.cpp
   functionObjects/FunctionObject.cpp
   functionObjects/Integrals.cpp
+  functionObjects/PressureSensors.cpp
   functionObjects/Probes.cpp
   functionObjects/Sets.cpp
   functionObjects/SurfaceElevation.cpp

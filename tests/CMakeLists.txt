@@ -20,6 +20,7 @@ add_executable(unitTests
   testDecomposition.cpp
   testFunctionObjectsParallel.cpp
   testThreadGovernor.cpp
+  testPressureSensors.cpp
 )
 target_link_libraries(unitTests PRIVATE sph GTest::gtest_main EXPAT::EXPAT)
 target_compile_definitions(unitTests PRIVATE SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -48,6 +49,7 @@ add_executable(validationTests
   testForces.cpp
   testSets.cpp
   testWallPenetration.cpp
+  testPressureSensorRuns.cpp
 )
 target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE

@@ -524,6 +524,41 @@ TEST(CaseReading, WarnsOfAProbeInsideAWall) {
         << probes[0];
 }
 
+TEST(CaseReading, WarnsOfProbesAndSensorsOutsideTheDomainOrInsideAWall) {
+    // The minimal case's particles span x -0.015..0.115 (two wall layers each side of the
+    // 0.1 m tank, dp = 0.01) and y -0.015..0.095 (the floor's layers to the water's top row):
+    // the default domain grows that by half on each side, to x -0.08..0.18, y -0.07..0.15. A probe
+    // at y = 1 is outside it and reads nan throughout; a pressure sensor beside the tank is outside
+    // it too (it reads 0), one 1.5 cm into the floor is inside a wall, and one on the floor's face
+    // is fine.
+    TempCase c("cr");
+    writeMinimalCase(c);
+    c.write("system/controlDict.yaml",
+            std::string(minimalControlDict) +
+                "functions:\n"
+                "  high:\n"
+                "    type: probes\n"
+                "    probeLocations: [[0.05, 0.05], [0.05, 1]]\n"
+                "  transducers:\n"
+                "    type: pressureSensors\n"
+                "    sensors:\n"
+                "      floor: {centre: [0.025, 0], normal: [0, 1], side: 0.01}\n"
+                "      buried: {centre: [0.025, -0.015], normal: [0, 1], side: 0.01}\n"
+                "      beside: {centre: [0.5, 0.05], normal: [-1, 0], diameter: 0.01}\n");
+    std::vector<std::string> found;
+    for (const std::string& w : readCase(c.dir()).warnings)
+        if (w.find("functions.") != std::string::npos) found.push_back(w);
+    ASSERT_EQ(found.size(), 3u);
+    const auto has = [&](std::size_t k, const std::string& text) {
+        EXPECT_NE(found[k].find(text), std::string::npos) << found[k] << "\nlacks: " << text;
+    };
+    has(0, "controlDict.yaml:6: functions.high: probe 1 at (0.05 1) lies outside the domain, "
+           "(-0.08 -0.07) to (0.18 0.15), where no fluid particle is kept: it reads nan");
+    has(1, "functions.transducers: sensor buried at (0.025 -0.015) lies inside wall set 'walls'");
+    has(2, "functions.transducers: sensor beside at (0.5 0.05) lies outside the domain");
+    has(2, "it reads 0 throughout");
+}
+
 TEST(CaseReading, WarnsOfAFillLevelOffTheLattice) {
     // Level 0.057 at dp = 0.01: the lattice's cells fill to 0.06 (0.3 dp over); 0.06 is met.
     TempCase c("cr");

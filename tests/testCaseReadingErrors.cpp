@@ -585,9 +585,10 @@ TEST(CaseReading, FunctionObjectErrors) {
     TempCase c("cr");
     const std::string head = std::string(minimalControlDict) + "functions:\n  wall:\n";
     c.write("system/controlDict.yaml", head + "    type: probe\n    probeLocations: [[0, 0]]\n");
-    EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml"), 2), "controlDict.yaml", 6,
-                       "functions.wall.type", "did you mean 'probes'?",
-                       "damBreakFront forces integrals probes sets surfaceElevation");
+    EXPECT_INPUT_ERROR(
+        readControlDict(c.path("system/controlDict.yaml"), 2), "controlDict.yaml", 6,
+        "functions.wall.type", "did you mean 'probes'?",
+        "damBreakFront forces integrals pressureSensors probes sets surfaceElevation");
 
     c.write("system/controlDict.yaml",
             head + "    type: probes\n    probeLocations: [[0, 0], [1, 2, 3]]\n");
@@ -606,6 +607,36 @@ TEST(CaseReading, FunctionObjectErrors) {
     c.write("system/controlDict.yaml", head + "    type: integrals\n    fields: [p]\n");
     EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml"), 2), "controlDict.yaml", 7,
                        "functions.wall.fields", "unknown key");
+}
+
+TEST(CaseReading, PressureSensorErrors) {
+    TempCase c("cr");
+    const std::string head = std::string(minimalControlDict) +
+                             "functions:\n  wall:\n    type: pressureSensors\n    sensors:\n";
+    const auto error = [&](const std::string& sensors, int line, const std::string& key,
+                           const std::string& what) {
+        c.write("system/controlDict.yaml", head + sensors);
+        EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml"), 2),
+                           "controlDict.yaml", line, key, what);
+    };
+    error("      P1: {centre: [0, 0], normal: [1, 0]}\n", 8, "functions.wall.sensors.P1.diameter",
+          "diameter (a disc) or side (a square); in 2D either is the length");
+    error("      P1: {centre: [0, 0], normal: [1, 0], diameter: 0.01, side: 0.01}\n", 8,
+          "functions.wall.sensors.P1.side", "not both");
+    error("      P1: {centre: [0, 0], normal: [0, 0], side: 0.01}\n", 8,
+          "functions.wall.sensors.P1.normal", "zero vector");
+    error("      P1: {centre: [0, 0], normal: [1, 0], side: -0.01}\n", 8,
+          "functions.wall.sensors.P1.side", "must be positive");
+    error("      P1: {centre: [0, 0], normal: [1, 0], side: 0.01, radius: 1}\n", 8,
+          "functions.wall.sensors.P1.radius", "unknown key");
+    error("      P1: {centre: [0, 0, 1], normal: [1, 0], side: 0.01}\n", 8,
+          "functions.wall.sensors.P1.centre", "found 3 components");
+    c.write("system/controlDict.yaml", std::string(minimalControlDict) +
+                                           "functions:\n  wall:\n    type: pressureSensors\n"
+                                           "    timeFilter: -1\n    sensors:\n"
+                                           "      P1: {centre: [0, 0], normal: [1, 0], side: 1}\n");
+    EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml"), 2), "controlDict.yaml", 7,
+                       "functions.wall.timeFilter", "must not be negative");
 }
 
 } // namespace

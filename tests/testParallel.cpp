@@ -159,10 +159,11 @@ TEST(Parallel, BadDecompositionsAreClearErrorsThatWriteNothing) {
 }
 
 TEST(Parallel, FunctionObjectsGiveTheSerialAnswerAndAProbeOnACutIsSampledOnce) {
-    // The dam break's function objects, and a probe and a line of points exactly on the plane
-    // between the two subdomains (found as the run finds it, from the initial particles): the
-    // process above the plane owns the point and samples it, once. Probes, sets, gauges and
-    // the front are kernel sums at a point, or maxima: byte for byte the serial files.
+    // The dam break's function objects, and a probe, a line of points and a pressure sensor's
+    // area (filtered at every step) exactly on or across the plane between the two subdomains
+    // (found as the run finds it, from the initial particles): the process above the plane
+    // owns a point on it and samples it, once. Probes, sets, sensors, gauges and the front are
+    // kernel sums at a point, or maxima: byte for byte the serial files.
     // Integrals and forces add up each process's particles, then the processes' sums: the
     // serial sums in another order, so equal to round-off (1e-12 relative; they are written
     // to 8 digits, where they came out identical).
@@ -183,7 +184,10 @@ TEST(Parallel, FunctionObjectsGiveTheSerialAnswerAndAProbeOnACutIsSampledOnce) {
             << "        start: [0, 0.01]\n        end: [0.584, 0.01]\n        nPoints: 41\n"
             << "        axis: x\n"
             << "  wallForces:\n    type: forces\n    writeControl: timeStep\n"
-            << "    writeInterval: 5\n    patches: [walls]\n    CofR: [0, 0]\n";
+            << "    writeInterval: 5\n    patches: [walls]\n    CofR: [0, 0]\n"
+            << "  floorSensor:\n    type: pressureSensors\n    writeControl: timeStep\n"
+            << "    writeInterval: 5\n    timeFilter: 0.005\n    sensors:\n"
+            << "      acrossTheCut: {centre: [" << x << ", 0], normal: [0, 1], side: 0.1}\n";
     ASSERT_EQ(runSolver(SPH_SOLVER, serial, serial / "log"), 0) << readText(serial / "log");
     ASSERT_EQ(runParallel(2, two, two / "log"), 0) << readText(two / "log");
     const std::set<std::string> files = test::filesUnder(serial / "postProcessing");

@@ -90,6 +90,43 @@ SetsConfig readSets(Dictionary& d, int dim, int timePrecision) {
     return c;
 }
 
+/// pressureSensors: each sensor a disc (diameter) or a square (side) on a wall's face.
+PressureSensorsConfig readPressureSensors(Dictionary& d, int dim) {
+    PressureSensorsConfig c;
+    c.dimension = dim;
+    c.frame = d.getWord("frame", "");
+    c.timeFilter = d.requireNonNegative("timeFilter", d.getScalar("timeFilter", 0.0));
+    Dictionary sensors = d.subDict("sensors");
+    if (sensors.keys().empty())
+        d.fail("sensors", "expected at least one sensor, such as {P1: {centre: [2.42, 0.5, "
+                          "0.021], normal: [-1, 0, 0], diameter: 0.01}}");
+    for (const std::string& name : sensors.keys()) {
+        checkName(sensors, name, "sensor");
+        Dictionary s = sensors.subDict(name);
+        PressureSensorsConfig::Sensor sensor;
+        sensor.name = name;
+        sensor.centre = s.getVector("centre", dim);
+        sensor.normal = s.getVector("normal", dim);
+        if (!(sensor.normal.norm() > 0.0))
+            s.fail("normal", "must not be the zero vector: the wall's normal at the sensor");
+        sensor.normal.normalize();
+        const bool disc = s.has("diameter"), square = s.has("side");
+        if (disc == square)
+            s.fail(disc ? "side" : "diameter",
+                   std::string(disc ? "give diameter or side, not both"
+                                    : "expected the sensor's size: diameter (a disc) or side (a "
+                                      "square)") +
+                       (dim == 2 ? "; in 2D either is the length of the wall it covers" : ""));
+        sensor.shape =
+            disc ? PressureSensorsConfig::Shape::disc : PressureSensorsConfig::Shape::square;
+        const std::string key = disc ? "diameter" : "side";
+        sensor.size = s.requirePositive(key, s.getScalar(key));
+        s.finish();
+        c.sensors.push_back(sensor);
+    }
+    return c;
+}
+
 FunctionObjectConfig readFunctionObject(const std::string& name, Dictionary& d, int dim,
                                         int timePrecision) {
     FunctionObjectConfig c;
@@ -131,6 +168,8 @@ FunctionObjectConfig readFunctionObject(const std::string& name, Dictionary& d, 
         c.settings = f;
     } else if (type == "sets") {
         c.settings = readSets(d, dim, timePrecision);
+    } else if (type == "pressureSensors") {
+        c.settings = readPressureSensors(d, dim);
     } else {
         c.settings = IntegralsConfig{};
     }
@@ -433,36 +472,84 @@ void addWarnings(CaseConfig& c) {
             " s is above the acoustic (CFL) bound " + std::to_string(bound) + " s" +
             (c.control.adjustTimeStep ? " (adjustTimeStep lowers it)" : ": the run may blow up"));
 }
-/// A probe inside a wall reads the wall particles' extrapolated pressure, not the water's (a
-/// probe 2 cm inside a tank's floor read 910 Pa where the water above it had 1079 Pa): a
-/// warning for every probe inside a wall's volume further than a quarter of a spacing from its
-/// faces (a probe on a wall's face, as the tutorials' wall probes, is not inside).
-void warnProbesInWalls(CaseConfig& c) {
+/// A point's first dim coordinates, "x y z".
+std::string coordinates(const Vec3& x, int dim) {
+    std::ostringstream s;
+    for (int k = 0; k < dim; ++k) s << (k ? " " : "") << x[k];
+    return s.str();
+}
+
+/// The points a function object reads at one place: probes' locations, pressure sensors'
+/// centres; each with its label for a warning ("probe 0", "sensor P1").
+std::vector<std::pair<std::string, Vec3>> pointsRead(const FunctionObjectConfig& f) {
+    std::vector<std::pair<std::string, Vec3>> points;
+    if (const auto* probes = std::get_if<ProbesConfig>(&f.settings))
+        for (std::size_t k = 0; k < probes->locations.size(); ++k)
+            points.emplace_back("probe " + std::to_string(k), probes->locations[k]);
+    if (const auto* sensors = std::get_if<PressureSensorsConfig>(&f.settings))
+        for (const auto& sensor : sensors->sensors)
+            points.emplace_back("sensor " + sensor.name, sensor.centre);
+    return points;
+}
+
+/// Probes and pressure sensors that cannot read the fluid, a warning each (also in -dry-run):
+/// - inside a wall's volume further than a quarter of a spacing from its faces (on a face, as
+///   the tutorials' wall probes, is not inside): it reads the wall particles' extrapolated
+///   pressure, not the water's (a probe 2 cm inside a tank's floor read 910 Pa where the
+///   water above it had 1079 Pa);
+/// - outside the domain, where no fluid particle is ever kept (Simulation's box: the given
+///   one, or every initial particle's bounds grown by half their size on each side).
+/// A moving frame's points are checked where they start.
+void warnMisplacedProbes(CaseConfig& c) {
     const double dp = c.particles.spacing;
+    const int dim = c.particles.dimension;
     std::vector<std::pair<const ParticleSetSpec*, WallVolume>> walls;
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
+    for (const ParticleSetSpec& s : c.sets)
+        for (const Vec3& x : s.positions) {
+            lo = lo.cwiseMin(x);
+            hi = hi.cwiseMax(x);
+        }
+    const Vec3 grow = 0.5 * (hi - lo);
+    const Vec3 domainMin = c.particles.domainMin.value_or(lo - grow);
+    const Vec3 domainMax = c.particles.domainMax.value_or(hi + grow);
+    const fs::path controlDict = c.caseDir / "system" / "controlDict.yaml";
     for (const FunctionObjectConfig& f : c.control.functions) {
-        const auto* probes = std::get_if<ProbesConfig>(&f.settings);
-        if (!probes) continue;
+        const auto points = pointsRead(f);
+        if (points.empty()) continue;
+        const bool sensor = std::holds_alternative<PressureSensorsConfig>(f.settings);
         if (walls.empty())
             for (const ParticleSetSpec& s : c.sets)
                 if (s.kind == ParticleKind::wall && !s.positions.empty())
-                    walls.emplace_back(
-                        &s, WallVolume(s.positions, s.solids, dp, c.particles.dimension));
-        for (std::size_t k = 0; k < probes->locations.size(); ++k) {
-            const Vec3& x = probes->locations[k];
+                    walls.emplace_back(&s, WallVolume(s.positions, s.solids, dp, dim));
+        for (const auto& [label, x] : points) {
+            const auto where = [&, &label = label, &x = x] {
+                std::ostringstream w;
+                w << controlDict.string() << ":" << f.line << ": functions." << f.name << ": "
+                  << label << " at (" << coordinates(x, dim) << ") ";
+                return w.str();
+            };
+            bool outside = false;
+            for (int k = 0; k < dim; ++k) outside |= x[k] < domainMin[k] || x[k] > domainMax[k];
+            if (outside && !c.sets.empty()) {
+                std::ostringstream w;
+                w << where() << "lies outside the domain, (" << coordinates(domainMin, dim)
+                  << ") to (" << coordinates(domainMax, dim)
+                  << "), where no fluid particle is kept: it reads " << (sensor ? "0" : "nan")
+                  << " throughout";
+                c.warnings.push_back(w.str());
+                continue;
+            }
             for (const auto& [set, volume] : walls) {
                 if (!volume.contains(x)) continue;
                 const auto out = volume.nearestOutside(x, 2);
                 const double depth = out ? (*out - x).norm() : 2.0 * dp;
                 if (depth <= 0.25 * dp) continue;
                 std::ostringstream w;
-                w << (c.caseDir / "system" / "controlDict.yaml").string() << ":" << f.line
-                  << ": functions." << f.name << ": probe " << k << " at (" << x.transpose()
-                  << ") lies inside wall set '" << set->name << "' (" << (out ? "" : "more than ")
-                  << depth
+                w << where() << "lies inside wall set '" << set->name << "' ("
+                  << (out ? "" : "more than ") << depth
                   << " m from its nearest face): it reads the wall particles' extrapolated "
-                     "pressure, not the fluid's; "
-                     "put it on the wall's face or in the fluid";
+                     "pressure, not the fluid's; put it on the wall's face or in the fluid";
                 c.warnings.push_back(w.str());
             }
         }
@@ -508,7 +595,10 @@ CaseConfig readCase(const fs::path& caseDir, const ReadLimits& limits) {
                              "density: {model: continuity}); density summation makes the density "
                              "from the positions, which start on a uniform lattice");
     addWarnings(c);
-    warnProbesInWalls(c);
+    for (FunctionObjectConfig& f : c.control.functions)
+        if (auto* sensors = std::get_if<PressureSensorsConfig>(&f.settings))
+            sensors->spacing = c.particles.spacing;
+    warnMisplacedProbes(c);
     // A function object's frame, and the patches of forces, must be wall sets.
     std::string walls;
     for (const ParticleSetSpec& s : c.sets)
@@ -527,6 +617,7 @@ CaseConfig readCase(const fs::path& caseDir, const ReadLimits& limits) {
         if (auto* p = std::get_if<ProbesConfig>(&f.settings)) frame = p->frame;
         if (auto* g = std::get_if<SurfaceElevationConfig>(&f.settings)) frame = g->frame;
         if (auto* S = std::get_if<SetsConfig>(&f.settings)) frame = S->frame;
+        if (auto* P = std::get_if<PressureSensorsConfig>(&f.settings)) frame = P->frame;
         if (auto* F = std::get_if<ForcesConfig>(&f.settings)) {
             frame = F->frame;
             for (const std::string& p : F->patches) requireWall(f, "patches", p);

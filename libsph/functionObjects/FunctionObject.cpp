@@ -5,6 +5,7 @@
 #include "functionObjects/DamBreakFront.hpp"
 #include "functionObjects/Forces.hpp"
 #include "functionObjects/Integrals.hpp"
+#include "functionObjects/PressureSensors.hpp"
 #include "functionObjects/Probes.hpp"
 #include "functionObjects/Sets.hpp"
 #include "functionObjects/SurfaceElevation.hpp"
@@ -103,13 +104,15 @@ Factory functionObjectRegistry() {
     add<Integrals>(r, "integrals");
     add<Forces>(r, "forces");
     add<Sets>(r, "sets");
+    add<PressureSensors>(r, "pressureSensors");
     return r;
 }
 } // namespace
 
 std::string functionObjectType(const FunctionObjectConfig& config) {
-    static constexpr const char* names[] = {"probes",    "surfaceElevation", "damBreakFront",
-                                            "integrals", "forces",           "sets"};
+    static constexpr const char* names[] = {"probes",         "surfaceElevation", "damBreakFront",
+                                            "integrals",      "forces",           "sets",
+                                            "pressureSensors"};
     return names[config.settings.index()];
 }
 

@@ -67,6 +67,9 @@ public:
     const std::string& name() const { return config_.name; }
     /// Whether this step is one to sample at (each function object on its own schedule).
     bool due(std::size_t step, double time, bool fieldsWritten, double eps);
+    /// At every step, before due(): for function objects that integrate in time (a filter),
+    /// whatever their write schedule. Every process must call it. Nothing by default.
+    virtual void execute(double /*time*/, const FieldView& /*fields*/) {}
     /// Sample the fields at `time` and append a row to each file. Every process must call it
     /// (it reduces over them), with the same time.
     virtual void sample(double time, const FieldView& fields) = 0;
@@ -112,8 +115,8 @@ std::unique_ptr<FunctionObject> makeFunctionObject(const FunctionObjectConfig& c
                                                    const std::filesystem::path& dir,
                                                    std::ostream& log,
                                                    const Communicator& comm = Communicator{});
-/// The registered type names, sorted: damBreakFront forces integrals probes sets
-/// surfaceElevation.
+/// The registered type names, sorted: damBreakFront forces integrals pressureSensors probes
+/// sets surfaceElevation.
 std::string functionObjectTypes();
 /// The type name of a configuration.
 std::string functionObjectType(const FunctionObjectConfig& config);

@@ -58,6 +58,25 @@ struct SetsConfig {
     int timePrecision = 6;           ///< controlDict's: the time directories' names
 };
 
+/// pressureSensors: the pressure on small areas of a wall, as a transducer reads it: the mean
+/// of the probe pressure over a disc (or a square, or in 2D a segment) on the wall's face, and
+/// with `timeFilter` also its trailing mean over that many seconds, taken at every step.
+struct PressureSensorsConfig {
+    enum class Shape { disc, square };
+    struct Sensor {
+        std::string name;
+        Vec3 centre = Vec3::Zero();
+        Vec3 normal = Vec3::UnitX(); ///< the wall's normal there (unit; its sign does not matter)
+        Shape shape = Shape::disc;
+        double size = 0.0; ///< the disc's diameter or the square's side [m]
+    };
+    std::vector<Sensor> sensors;
+    double timeFilter = 0.0; ///< the trailing mean's window [s]; 0: no filtered column
+    std::string frame;       ///< a moving wall set the sensors move with; "" = fixed
+    double spacing = 0.0;    ///< particleProperties': the areas' points are dp/2 apart at most
+    int dimension = 3;
+};
+
 struct FunctionObjectConfig {
     enum class Control { timeStep, runTime, writeTime };
     std::string name;
@@ -65,7 +84,7 @@ struct FunctionObjectConfig {
     Control writeControl = Control::timeStep;
     double writeInterval = 1.0; ///< steps (timeStep) or seconds (runTime)
     std::variant<ProbesConfig, SurfaceElevationConfig, DamBreakFrontConfig, IntegralsConfig,
-                 ForcesConfig, SetsConfig>
+                 ForcesConfig, SetsConfig, PressureSensorsConfig>
         settings;
 };
 

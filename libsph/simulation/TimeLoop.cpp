@@ -345,11 +345,13 @@ void TimeLoop::createFunctionObjects() {
 
 void TimeLoop::executeFunctionObjects(std::size_t step, double time, bool fieldsWritten) {
     const double eps = 1e-9 * std::max(1.0, control_.endTime);
-    for (auto& f : functions_)
+    for (auto& f : functions_) {
+        f->execute(time, sim_.fieldView());
         if (f->due(step, time, fieldsWritten, eps)) {
             f->sample(time, sim_.fieldView());
             f->flush();
         }
+    }
 }
 
 RunSummary TimeLoop::run() {

@@ -26,6 +26,16 @@ functions:
     # particles' (Adami) pressure together with the water's in front of them
     probeLocations: [[2.42, 0.5, 0.021], [2.42, 0.5, 0.061], [2.42, 0.5, 0.101],
                      [2.42, 0.5, 0.141]]
+  transducers:              # P1-P4 as transducers read them: the mean over a 1 cm disc on
+    type: pressureSensors   # the face, and its mean over the last 5 ms (pFiltered)
+    writeControl: runTime
+    writeInterval: 0.001
+    timeFilter: 0.005
+    sensors:
+      P1: {centre: [2.42, 0.5, 0.021], normal: [-1, 0, 0], diameter: 0.01}
+      P2: {centre: [2.42, 0.5, 0.061], normal: [-1, 0, 0], diameter: 0.01}
+      P3: {centre: [2.42, 0.5, 0.101], normal: [-1, 0, 0], diameter: 0.01}
+      P4: {centre: [2.42, 0.5, 0.141], normal: [-1, 0, 0], diameter: 0.01}
   gauges:                   # H1-H4: Kleefsman's x = 0.496, 0.992, 1.488, 2.638 m
     type: surfaceElevation
     writeControl: runTime
