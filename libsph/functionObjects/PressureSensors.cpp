@@ -127,12 +127,12 @@ PressureSensors::PressureSensors(const FunctionObjectConfig& config,
     }
     world_.resize(total);
     packed_.resize(total);
-    header.push_back("A dry point reads 0 (the atmosphere's gauge pressure)");
+    header.push_back("Pressure [Pa]: the mean over each sensor's area, a dry point as 0 (the "
+                     "atmosphere's gauge pressure)");
     std::ostringstream columns;
-    columns << std::setw(14) << "Sensor";
+    columns << std::setw(13) << "Time";
     for (const auto& s : config_.sensors) columns << std::setw(16) << s.name;
     header.push_back(columns.str());
-    header.push_back(std::string(13, ' ') + "Time");
     p_ = &open("p", header);
     if (config_.timeFilter > 0.0) {
         for (std::size_t i = 0; i < config_.sensors.size(); ++i)
