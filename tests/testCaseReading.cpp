@@ -559,6 +559,35 @@ TEST(CaseReading, WarnsOfProbesAndSensorsOutsideTheDomainOrInsideAWall) {
     has(2, "it reads 0 throughout");
 }
 
+TEST(CaseReading, WarnsOfAFillWhoseParticlesMissItsVolume) {
+    // A 0.05 x 0.1 box below a plane rising from (0, 0.05) by 0.2 per metre: 0.00275 m^2. At
+    // dp = 0.01 its lattice points hold 28 cells, +1.8 %: a warning naming both; on the
+    // lattice (below y = 0.05, level) the particles hold it exactly and nothing is said.
+    TempCase c("cr");
+    writeMinimalCase(c);
+    const auto volumeWarnings = [&](const std::string& cut) {
+        c.write("0/particles.yaml",
+                "water:\n  type: fluid\n  shapes:\n"
+                "    - fill: {inside: [box: {min: [0, 0], max: [0.05, 0.1]}], " +
+                    cut +
+                    "}\nwalls:\n  type: wall\n  shapes:\n"
+                    "    - boxWalls: {min: [0, 0], max: [0.1, 0.1], faces: [xMin, xMax, yMin]}\n");
+        std::vector<std::string> found;
+        for (const std::string& w : readCase(c.dir()).warnings)
+            if (w.find("fill: its") != std::string::npos) found.push_back(w);
+        return found;
+    };
+    const auto tilted = volumeWarnings("below: {point: [0, 0.05], normal: [-0.2, 1]}");
+    ASSERT_EQ(tilted.size(), 1u);
+    // (the region's volume as regionVolume estimates it: 0.002753, within its 0.1 %)
+    EXPECT_NE(tilted[0].find("particles.yaml:4: fill: its 28 particles hold 0.0028 m^2 at the "
+                             "spacing 0.01 m, +1.7 % of the region's 0.00275"),
+              std::string::npos)
+        << tilted[0];
+    EXPECT_TRUE(volumeWarnings("below: {point: [0, 0.05], normal: [0, 1]}").empty());
+    EXPECT_TRUE(volumeWarnings("level: 0.05").empty());
+}
+
 TEST(CaseReading, WarnsOfAFillLevelOffTheLattice) {
     // Level 0.057 at dp = 0.01: the lattice's cells fill to 0.06 (0.3 dp over); 0.06 is met.
     TempCase c("cr");

@@ -306,6 +306,36 @@ TEST(Surfaces, RegionIsTheUnionMinusTheSubtractedBelowTheLevel) {
     }
 }
 
+TEST(Surfaces, RegionVolumeIsTheRegionsNotItsParticles) {
+    // regionVolume against exact volumes where the particles hold another: the lattice's
+    // cells whole inside, the cells the boundary may cut sub-sampled (8 x 8 in 2D, 4^3 in 3D).
+    // A box face halfway through a cell and a level a quarter into one are exact (on the
+    // sub-points' grid); a tilted plane and a sphere are within the sub-sampling's error (at
+    // most half a sub-cell's share of each cut cell, and across many cells far less: 0.1 %
+    // bounds, where the particles miss by 1-5 %).
+    TempCase c("surf");
+    const double dp = 0.01;
+    Region box;
+    box.inside.push_back(LatticeBox{Vec3::Zero(), Vec3(0.105, 0.1, 0.0)});
+    box.below.push_back({Vec3(0, 0.0725, 0), Vec3::UnitY()});
+    EXPECT_NEAR(regionVolume(box, Lattice{dp, 2}), 0.105 * 0.0725, 1e-12);
+    const double heldBox = static_cast<double>(fillRegion(box, Lattice{dp, 2}).size()) * dp * dp;
+    EXPECT_GT(std::abs(heldBox / (0.105 * 0.0725) - 1.0), 0.01) << "the particles miss it (+1.1 %)";
+
+    Region tilted; // the box below a plane through (0, 0.06) and (0.105, 0.08)
+    tilted.inside = box.inside;
+    tilted.below.push_back({Vec3(0, 0.06, 0), Vec3(-0.02, 0.105, 0).normalized()});
+    const double exactTilted = 0.105 * 0.07;
+    EXPECT_NEAR(regionVolume(tilted, Lattice{dp, 2}) / exactTilted, 1.0, 1e-3);
+
+    const double R = 0.1;
+    const auto ball = readStl(sphere(R, Vec3(0.013, -0.021, 0.007)), c);
+    Region sphereRegion;
+    sphereRegion.inside.push_back(ball);
+    const double coarse = 2.0 * R / 7.0; // 3.5 spacings a radius: the particles miss by %
+    EXPECT_NEAR(regionVolume(sphereRegion, Lattice{coarse, 3}) / ball->volume(), 1.0, 1e-3);
+}
+
 /// OpenFOAM's sloshingTank2D outline in the x-y plane (OpenFOAM's y-z), extruded 1 m along z:
 /// 40 m wide, y from -10 to 20, chamfers 5 m (45 deg) at the floor and 10 m at the roof.
 vtkSmartPointer<vtkPolyData> chamferedTank() {

@@ -229,8 +229,8 @@ std::vector<Vec3> readSurfaceWalls(Dictionary& d, const ParticleProperties& pp,
 /// A fill's level lands on the lattice: its particles' cells reach the nearest multiple of dp
 /// (a level of 0.21 m at dp = 0.025 fills to 0.2 m). Where that misses the level by more than a
 /// quarter of a spacing, a warning with the level obtained and, for walls that rise straight
-/// up from the water's lowest cells, the water's volume against that asked.
-void warnLevel(const Dictionary& d, const Region& region, const std::vector<Vec3>& points, int dim,
+/// up from the water's lowest cells, the water's volume against that asked; true if so.
+bool warnLevel(const Dictionary& d, const Region& region, const std::vector<Vec3>& points, int dim,
                double dp, std::vector<std::string>& warnings) {
     const int up = dim == 2 ? 1 : 2;
     const double level = region.below.front().point[up];
@@ -240,12 +240,31 @@ void warnLevel(const Dictionary& d, const Region& region, const std::vector<Vec3
         hi = std::max(hi, x[up]);
     }
     const double top = hi + 0.5 * dp, bottom = lo - 0.5 * dp;
-    if (std::abs(top - level) <= 0.25 * dp) return;
+    if (std::abs(top - level) <= 0.25 * dp) return false;
     std::ostringstream w;
     w << d.file() << ":" << d.line("level") << ": fill: level " << level << " m at the spacing "
       << dp << " m: the particles fill to " << top << " m (their cells, on the lattice), "
       << std::showpos << std::setprecision(3) << 100.0 * ((top - bottom) / (level - bottom) - 1.0)
       << std::noshowpos << " % of the depth asked; make the level a multiple of the spacing";
+    warnings.push_back(w.str());
+    return true;
+}
+
+/// A fill whose particles hold (n dp^d) more or less than its region's volume by over 0.5 %:
+/// a warning with both (a surface's fill lands on the lattice, cell by cell).
+void warnVolume(const Dictionary& d, const Region& region, const Lattice& lattice, std::size_t n,
+                std::vector<std::string>& warnings) {
+    const double asked = regionVolume(region, lattice);
+    const double held = static_cast<double>(n) * std::pow(lattice.dp, lattice.dim);
+    if (!(asked > 0.0) || std::abs(held / asked - 1.0) <= 0.005) return;
+    std::ostringstream w;
+    w << d.file() << ":" << d.line("inside") << ": fill: its " << n << " particles hold "
+      << std::setprecision(4) << held << (lattice.dim == 2 ? " m^2" : " m^3") << " at the spacing "
+      << lattice.dp << " m, " << std::showpos << std::setprecision(3)
+      << 100.0 * (held / asked - 1.0) << std::noshowpos << " % of the region's "
+      << std::setprecision(4) << asked << (lattice.dim == 2 ? " m^2" : " m^3")
+      << " (the lattice's cells inside it); a finer spacing, or a region whose faces lie on "
+         "the lattice (its cells' faces, multiples of the spacing), holds it closer";
     warnings.push_back(w.str());
 }
 
@@ -303,7 +322,9 @@ std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const Particle
             regionBounds(region, dim, lo, hi);
             checkTested(d, "inside", lattice, lo, hi);
             points = fillRegion(region, lattice);
-            if (d.has("level") && !points.empty()) warnLevel(d, region, points, dim, dp, warnings);
+            if (!points.empty() &&
+                !(d.has("level") && warnLevel(d, region, points, dim, dp, warnings)))
+                warnVolume(d, region, lattice, points.size(), warnings);
         }
         d.finish();
         if (points.empty())
@@ -326,19 +347,22 @@ std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const Particle
             points = fillBox(min, max, dp, dim);
             solids.push_back(boxSolid(min, max));
             // A box fills round((max - min) / dp) lattice cells along each axis from min: where
-            // that misses max by more than a quarter of a spacing, the set holds more or less
-            // than was asked (0.55 m of water at dp = 0.02: 28 layers, 0.56 m).
+            // that misses max by more than a quarter of a spacing, or the volume by more than
+            // 0.5 %, the set holds more or less than was asked (0.55 m of water at dp = 0.02:
+            // 28 layers, 0.56 m).
             double asked = 1.0, made = 1.0;
+            bool far = false;
             std::ostringstream axes;
             for (int k = 0; k < dim; ++k) {
                 const double L = max[k] - min[k], n = std::round(L / dp);
                 asked *= L;
                 made *= n * dp;
-                if (std::abs(n * dp - L) > 0.25 * dp)
+                far = far || std::abs(n * dp - L) > 0.25 * dp;
+                if (std::abs(n * dp - L) > 1e-9 * L)
                     axes << (axes.tellp() > 0 ? ", " : "") << L << " m along "
                          << "xyz"[k] << " holds " << n << " particles, " << n * dp << " m";
             }
-            if (axes.tellp() > 0) {
+            if (far || std::abs(made / asked - 1.0) > 0.005) {
                 std::ostringstream w;
                 w << entry.file() << ":" << entry.line(keys[0]) << ": box: " << axes.str()
                   << " at the spacing " << dp << " m: the shape holds " << std::showpos

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace sph {
 
@@ -157,6 +158,90 @@ std::vector<Vec3> fillRegion(const Region& region, const Lattice& lattice) {
         filled.insert(filled.end(), kept.begin(), kept.end());
     });
     return filled;
+}
+
+namespace {
+/// Whether each point lies in the region: in one of `inside`, below every plane, in none of
+/// `subtract`.
+std::vector<char> regionContains(const Region& region, const std::vector<Vec3>& points, int dim) {
+    std::vector<char> in(points.size(), 0);
+    for (const Solid& s : region.inside) {
+        const std::vector<char> part = solidContains(s, points, dim);
+        for (std::size_t i = 0; i < points.size(); ++i) in[i] = in[i] || part[i];
+    }
+    for (const HalfSpace& h : region.below)
+        for (std::size_t i = 0; i < points.size(); ++i)
+            in[i] = in[i] && (points[i] - h.point).dot(h.normal) <= 0.0;
+    for (const Solid& s : region.subtract) {
+        const std::vector<char> out = solidContains(s, points, dim);
+        for (std::size_t i = 0; i < points.size(); ++i) in[i] = in[i] && !out[i];
+    }
+    return in;
+}
+} // namespace
+
+double regionVolume(const Region& region, const Lattice& lattice) {
+    const int sub = lattice.dim == 2 ? 8 : 4;
+    Vec3 lo, hi;
+    regionBounds(region, lattice.dim, lo, hi);
+    const double dp = lattice.dp;
+    for (int k = 0; k < lattice.dim; ++k) {
+        lo[k] -= dp; // a ring of outside cells, so that every cell of the region has neighbours
+        hi[k] += dp;
+    }
+    const double cell = std::pow(dp, lattice.dim);
+    // The sub-points of a cell, as offsets from its lattice point.
+    std::vector<Vec3> offsets;
+    const auto at = [&](int i) { return ((i + 0.5) / sub - 0.5) * dp; };
+    for (int i = 0; i < sub; ++i)
+        for (int j = 0; j < sub; ++j)
+            for (int k = 0; k < (lattice.dim == 3 ? sub : 1); ++k)
+                offsets.emplace_back(at(i), at(j), lattice.dim == 3 ? at(k) : 0.0);
+    // Slabs along the last axis, three at a time: a point's face neighbours along that axis
+    // lie in the slabs before and after it.
+    struct Slab {
+        std::vector<Vec3> points;
+        std::vector<char> in;
+    };
+    std::optional<Slab> before, current;
+    std::size_t row = 0;
+    double volume = 0.0;
+    std::vector<Vec3> points;
+    const auto add = [&](const Slab* lower, const Slab& slab, const Slab* upper) {
+        const std::vector<char>& c = slab.in;
+        const std::size_t n = c.size(), rows = row ? n / row : 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::size_t x = i % row, y = i / row;
+            bool cut = false;
+            const auto differs = [&](char other) { cut = cut || other != c[i]; };
+            if (x > 0) differs(c[i - 1]);
+            if (x + 1 < row) differs(c[i + 1]);
+            if (lattice.dim == 3) {
+                if (y > 0) differs(c[i - row]);
+                if (y + 1 < rows) differs(c[i + row]);
+            }
+            if (lower) differs(lower->in[i]);
+            if (upper) differs(upper->in[i]);
+            if (!cut) {
+                if (c[i]) volume += cell;
+                continue;
+            }
+            points.clear();
+            for (const Vec3& o : offsets) points.push_back(slab.points[i] + o);
+            const std::vector<char> in = regionContains(region, points, lattice.dim);
+            volume += cell * static_cast<double>(std::count(in.begin(), in.end(), 1)) /
+                      static_cast<double>(in.size());
+        }
+    };
+    forEachSlab(lo, hi, lattice, [&](const std::vector<Vec3>& slab, std::size_t rowLength) {
+        row = rowLength;
+        Slab next{slab, regionContains(region, slab, lattice.dim)};
+        if (current) add(before ? &*before : nullptr, *current, &next);
+        before = std::move(current);
+        current = std::move(next);
+    });
+    if (current) add(before ? &*before : nullptr, *current, nullptr);
+    return volume;
 }
 
 std::vector<Vec3> surfaceWalls(const Surface& surface, WallSide side, int layers,

@@ -57,6 +57,14 @@ void wallBounds(const Surface& surface, WallSide side, double thickness, Vec3& l
 /// The lattice points inside the region.
 std::vector<Vec3> fillRegion(const Region& region, const Lattice& lattice);
 
+/// The region's volume (its area in 2D), to compare with what its lattice points hold
+/// (n dp^d): the cells of the lattice points, whole where a point and its 2 d face neighbours
+/// lie on one side of the region's boundary, and where they do not (the cells the boundary
+/// may cut) the fraction of 64 points evenly inside the cell (8 x 8 in 2D, 4 x 4 x 4 in 3D)
+/// that the region holds. Features thinner than a spacing, which no lattice point sees, are
+/// not counted.
+double regionVolume(const Region& region, const Lattice& lattice);
+
 /// The lattice points on `side` of the surface closer to it than `layers` spacings: the same
 /// cover as boxWalls' `layers` layers where the surface is a lattice-aligned box face.
 std::vector<Vec3> surfaceWalls(const Surface& surface, WallSide side, int layers,
