@@ -277,12 +277,27 @@ if runs_p1:
         f = filtered_peaks(t, p)
         m1, m2 = window_mean(t, p, 0.8, 1.6), window_mean(t, p, 1.6, 2.0)
         e1, e2 = window_mean(grid, pe_grid, 0.8, 1.6), window_mean(grid, pe_grid, 1.6, 2.0)
-        ax.plot(t, p, lw=0.6, label="sphFoam, dp = %g m" % dp)
+        ax.plot(t, p, lw=0.4, alpha=0.6, label="sphFoam probe, dp = %g m" % dp)
         print("SPHERIC test 2, P1, dp = %g m: arrival %.4f s (%+.1f %%), 5 ms / 20 ms mean peaks "
               "%.0f / %.0f Pa, mean 0.8-1.6 s %.0f Pa (%+.1f %%), 1.6-2.0 s %.0f Pa (%+.1f %%), "
               "lowest sample %.0f Pa"
               % (dp, arrival, 100 * (arrival / arrival_exp - 1), f[0], f[1], m1,
                  100 * (m1 / e1 - 1), m2, 100 * (m2 / e2 - 1), np.nanmin(p)))
+        # The tutorial's transducer P1 (a 1 cm disc) and its 5 ms mean, integrated every step.
+        sensor = os.path.join(runs, run, "postProcessing/transducers/0")
+        if os.path.exists(os.path.join(sensor, "pFiltered")):
+            ds, df = columns(os.path.join(sensor, "p")), columns(os.path.join(sensor, "pFiltered"))
+            ts, ps, pf = ds[:, 0], ds[:, 1], df[:, 1]
+            ax.plot(df[:, 0], pf, lw=1.2, label="sphFoam sensor P1, 5 ms mean, dp = %g m" % dp)
+            wet = ps >= threshold
+            print("SPHERIC test 2, P1 sensor (1 cm disc), dp = %g m: arrival %.4f s (%+.1f %%), "
+                  "5 ms mean peak (pFiltered) %.0f Pa, 20 ms mean peak %.0f Pa, mean 0.8-1.6 s "
+                  "%.0f Pa (%+.1f %%), 1.6-2.0 s %.0f Pa (%+.1f %%), lowest 5 ms mean %.0f Pa"
+                  % (dp, ts[np.argmax(wet)], 100 * (ts[np.argmax(wet)] / arrival_exp - 1),
+                     np.nanmax(pf), filtered_peaks(ts, ps)[1],
+                     window_mean(ts, ps, 0.8, 1.6), 100 * (window_mean(ts, ps, 0.8, 1.6) / e1 - 1),
+                     window_mean(ts, ps, 1.6, 2.0), 100 * (window_mean(ts, ps, 1.6, 2.0) / e2 - 1),
+                     np.nanmin(pf[df[:, 0] > 0.5])))
     ax.set_xlim(0.0, 2.0)
     ax.set_ylim(-5000, 40000)
     ax.set_xlabel("t [s]")
