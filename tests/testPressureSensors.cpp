@@ -79,6 +79,11 @@ TEST(TrailingMean, GapsRepeatsAndNanAreHandled) {
     EXPECT_TRUE(std::isnan(mean.mean()));
     for (double t = 10.6; t < 12.0; t += 0.1) mean.add(t, 2.0);
     EXPECT_NEAR(mean.mean(), 2.0, 1e-12) << "the nan has left the window";
+    // A window so short that the bins' numbers would overflow: it starts anew each time.
+    TrailingMean tiny(1e-300);
+    tiny.add(0.0, 1.0);
+    tiny.add(1.0, 2.0);
+    EXPECT_EQ(tiny.mean(), 2.0);
 }
 
 TEST(PressureSensors, AreaPointsCoverTheAreaEvenly) {

@@ -36,6 +36,11 @@ void TrailingMean::add(double t, double v) {
         return;
     }
     if (!(t > last_)) return;
+    if (!((t - first_) / width_ < 1e15)) { // bin numbers that an int64 could not hold: start anew
+        started_ = false;
+        add(t, v);
+        return;
+    }
     const std::int64_t end = binOf(t);
     // The bins entered now start empty; of a gap longer than the ring, only its end counts.
     for (std::int64_t b = std::max(lastBin_ + 1, end - slots() + 1); b <= end; ++b) bin(b) = 0.0;

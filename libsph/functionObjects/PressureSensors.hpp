@@ -22,7 +22,8 @@ namespace sph {
 /// mean(t) = (1/window) * integral_{t - window}^{t} v dt
 /// (over the time since the first sample while that is shorter than the window). The integral
 /// is kept per bin of window/bins, so that its memory is fixed: a bin cut by the window's start
-/// counts in proportion to its part inside.
+/// counts in proportion to its part inside. After 1e15 bins (a window of 5 ms: 2500 years)
+/// it starts anew from the sample then, as from the first.
 class TrailingMean {
 public:
     explicit TrailingMean(double window, int bins = 64);
