@@ -305,3 +305,33 @@ TEST(HydrostaticStart, CompressesEachColumnByItsDensity) {
     // The bottom particle stays half a (compressed) cell above the floor.
     EXPECT_NEAR(bottom, 0.005 * 1000.0 / (1000.0 + bottomPressure / (c0 * c0)), 1e-9);
 }
+
+TEST(ParticleMass, ContinuityHoldsTheVolumesMassSummationTheLatticesDensity) {
+    // With the density by continuity a particle's mass is its lattice cell's, rho0 dp^d: a box
+    // on the lattice holds rho0 times its volume, to round-off. With summation it is
+    // rho0 / sum_j W: a particle inside the lattice then sums to rho0 (LatticeDensity above),
+    // and the set holds that much less (the Wendland C2's lattice sum at 3 dp in 2D is
+    // 1.0051 / dp^2).
+    for (const std::string model : {"continuity", "summation"}) {
+        SCOPED_TRACE(model);
+        CaseConfig c;
+        c.schemes.kernel = "wendlandC2";
+        c.schemes.density.model = model;
+        c.particles.dimension = 2;
+        c.particles.spacing = 0.01;
+        c.particles.supportRadius = 0.03;
+        c.physics.eos.model = "tait";
+        c.physics.eos.stiffness = EquationOfState::stiffnessFor("tait", 1000.0, 20.0, 7.0);
+        ParticleSetSpec water;
+        water.name = "water";
+        water.positions = fillBox(Vec3(0, 0, 0), Vec3(0.4, 0.3, 0), 0.01, 2);
+        c.sets = {water};
+        const Simulation sim(c);
+        double mass = 0.0;
+        for (double m : sim.sets()[0].mass) mass += m;
+        if (model == "continuity")
+            EXPECT_NEAR(mass, 1000.0 * 0.4 * 0.3, 1e-9);
+        else
+            EXPECT_NEAR(mass / (1000.0 * 0.4 * 0.3), 1.0 / 1.00514, 2e-5);
+    }
+}

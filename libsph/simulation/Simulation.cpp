@@ -48,7 +48,16 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
           makeShifting(config_.schemes.shifting, {kernel_, config_.particles.spacing,
                                                   config_.particles.smoothingLength(), dim_})),
       previousDeltaT_(config_.control.deltaT) {
-    const double mass = eos_.rho0() / latticeKernelSum(kernel_, config_.particles.spacing, dim_);
+    // The particle mass. A density found from the positions (summation) must give rho0 on the
+    // lattice at rest: m = rho0 / sum_j W_ij. A density integrated in time starts at rho0 (or
+    // at the hydrostatic one), and a particle's volume is its lattice cell, m = rho0 dp^d: a
+    // set then holds the mass its volume asks (the kernel sum's mass was 0.3 % (3D) to 0.5 %
+    // (2D) short at 3 dp), and the lattice's gradient moment -sum_j V_j x_ij dW_ij/dx is
+    // nearer 1 (Wendland C2 at 3 dp: 1.0006 against 0.9975 in 3D, 0.9974 against 0.9923 in 2D).
+    const double dp = config_.particles.spacing;
+    const double mass = densityModelType(config_.schemes.density.model).fromPositions
+                            ? eos_.rho0() / latticeKernelSum(kernel_, dp, dim_)
+                            : eos_.rho0() * std::pow(dp, dim_);
     std::int64_t nextId = 0;
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
     Vec3 hi = -lo;
