@@ -511,6 +511,29 @@ TEST(Surfaces, BadSurfaceFilesAreClearErrors) {
     wallsWith("file: constant/geometry/nan.stl, side: both");
     EXPECT_INPUT_ERROR(read(), "nan.stl", 0, "", "not a finite number");
 
+    // A polygon naming a point the file does not have (VTK's filters read past the points and
+    // crashed), here in a legacy .vtk (.vtp and STL polygons pass the same check); an OBJ face
+    // naming a missing vertex (vtkOBJReader dropped it without a word), by number and back
+    // from the end.
+    for (const char* id : {"9", "1000000"}) {
+        c.write("constant/geometry/bad.vtk",
+                std::string("# vtk DataFile Version 3.0\nbad\nASCII\n"
+                            "DATASET POLYDATA\nPOINTS 3 float\n"
+                            "0 0 0 1 0 0 0 1 0\nPOLYGONS 1 4\n3 0 1 ") +
+                    id + "\n");
+        wallsWith("file: constant/geometry/bad.vtk, side: both");
+        EXPECT_INPUT_ERROR(read(), "bad.vtk", 0, "", std::string("polygon 0 names point ") + id,
+                           "the file has 3 points (0 to 2)");
+    }
+    c.write("constant/geometry/bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4 # past\n");
+    wallsWith("file: constant/geometry/bad.obj, side: both");
+    EXPECT_INPUT_ERROR(read(), "bad.obj", 5, "", "a face names vertex 4",
+                       "the file has 3 vertices");
+    c.write("constant/geometry/bad.obj", "v 0 0 0\nv 1 0 0\nf -1 -2 -3\nv 0 1 0\n");
+    EXPECT_INPUT_ERROR(read(), "bad.obj", 3, "", "a face names vertex -3", "-1 to -2");
+    c.write("constant/geometry/bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/2 x\n");
+    EXPECT_INPUT_ERROR(read(), "bad.obj", 4, "", "'x' is not a vertex number");
+
     c.write("constant/geometry/tank.step", "ISO-10303-21;\n");
     wallsWith("file: constant/geometry/tank.step, side: inside");
     EXPECT_INPUT_ERROR(read(), "tank.step", 0, "", "unknown surface format '.step'",

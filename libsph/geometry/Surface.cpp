@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <sstream>
 #include <vtkAlgorithm.h>
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
@@ -73,6 +74,44 @@ void checkStlSize(const fs::path& file) {
                              " (cut short, or not an STL)");
 }
 
+/// InputError at the first face of an OBJ file that names a vertex the file does not have.
+void checkObjFaces(const fs::path& file) {
+    const auto keyword = [](const std::string& line, const char* word) {
+        const auto first = line.find_first_not_of(" \t");
+        return first != std::string::npos && line.compare(first, 2, word) == 0;
+    };
+    long long vertices = 0;
+    {
+        std::ifstream in(file);
+        for (std::string line; std::getline(in, line);) vertices += keyword(line, "v ");
+    }
+    std::ifstream in(file);
+    long long seen = 0;
+    int lineNumber = 0;
+    for (std::string line; std::getline(in, line);) {
+        ++lineNumber;
+        seen += keyword(line, "v ");
+        if (!keyword(line, "f ")) continue;
+        const std::size_t f = line.find('f') + 1;
+        std::istringstream words(line.substr(f, line.find('#') - std::min(f, line.find('#'))));
+        for (std::string w; words >> w;) {
+            long long k = 0;
+            try {
+                k = std::stoll(w.substr(0, w.find('/')));
+            } catch (const std::exception&) {
+                throw InputError(file.string(), lineNumber, "",
+                                 "a face's vertex '" + w + "' is not a vertex number");
+            }
+            if (k == 0 || k > vertices || (k < 0 && -k > seen))
+                throw InputError(
+                    file.string(), lineNumber, "",
+                    "a face names vertex " + std::to_string(k) + ", and the file has " +
+                        std::to_string(vertices) + " vertices (1 to " + std::to_string(vertices) +
+                        ", or -1 to -" + std::to_string(seen) + " back from this line)");
+        }
+    }
+}
+
 /// The file's polygons as VTK reads them, or InputError with the reason.
 vtkSmartPointer<vtkPolyData> readPolygons(const fs::path& file) {
     const std::string name = file.string();
@@ -90,6 +129,10 @@ vtkSmartPointer<vtkPolyData> readPolygons(const fs::path& file) {
         stl->SetFileName(name.c_str());
         reader = stl;
     } else if (extension == ".obj") {
+        // vtkOBJReader drops a face that names a vertex the file does not have, without a
+        // word: each face's vertex numbers (1 to the vertices' count, or negative: back from
+        // the last vertex so far) are checked first.
+        checkObjFaces(file);
         auto obj = vtkSmartPointer<vtkOBJReader>::New();
         obj->SetFileName(name.c_str());
         reader = obj;
@@ -133,6 +176,25 @@ vtkSmartPointer<vtkPolyData> readPolygons(const fs::path& file) {
             throw InputError(name, 0, "",
                              "vertex " + std::to_string(i) +
                                  " has a coordinate that is not a finite number");
+    }
+    // A polygon naming a point the file does not have: VTK's filters would read past the
+    // points (and crash). Every polygon and strip, its point ids within the points.
+    const vtkIdType points = poly->GetNumberOfPoints();
+    vtkIdType cellNumber = 0;
+    for (vtkCellArray* cells : {poly->GetPolys(), poly->GetStrips()}) {
+        auto it = vtk::TakeSmartPointer(cells->NewIterator());
+        vtkIdType n = 0;
+        const vtkIdType* ids = nullptr;
+        for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell(), ++cellNumber) {
+            it->GetCurrentCell(n, ids);
+            for (vtkIdType k = 0; k < n; ++k)
+                if (ids[k] < 0 || ids[k] >= points)
+                    throw InputError(name, 0, "",
+                                     "polygon " + std::to_string(cellNumber) + " names point " +
+                                         std::to_string(ids[k]) + ", and the file has " +
+                                         std::to_string(points) + " points (0 to " +
+                                         std::to_string(points - 1) + ")");
+        }
     }
     return poly;
 }
