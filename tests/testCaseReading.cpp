@@ -2,6 +2,7 @@
 // from shapes and files, function objects. The errors are in testCaseReadingErrors.cpp.
 
 #include "CaseReadingFixture.hpp"
+#include "core/TimeName.hpp"
 #include "functionObjects/FunctionObject.hpp"
 #include "io/VtkParticleIO.hpp"
 #include "particles/ParticleSet.hpp"
@@ -557,6 +558,24 @@ TEST(CaseReading, WarnsOfProbesAndSensorsOutsideTheDomainOrInsideAWall) {
     has(1, "functions.transducers: sensor buried at (0.025 -0.015) lies inside wall set 'walls'");
     has(2, "functions.transducers: sensor beside at (0.5 0.05) lies outside the domain");
     has(2, "it reads 0 throughout");
+}
+
+TEST(TimeName, TimeDirectoryNamesAreNonNegativeDecimalNumbers) {
+    for (const auto& [name, t] : std::vector<std::pair<std::string, double>>{{"0", 0.0},
+                                                                             {"0.05", 0.05},
+                                                                             {"1e-05", 1e-5},
+                                                                             {"1.5E+2", 150.0},
+                                                                             {"2.", 2.0},
+                                                                             {".5", 0.5},
+                                                                             {"0.000", 0.0},
+                                                                             {"10", 10.0}}) {
+        ASSERT_TRUE(timeOfName(name).has_value()) << name;
+        EXPECT_EQ(*timeOfName(name), t) << name;
+        EXPECT_EQ(timeOfName(timeName(t, 6)), t) << "timeName's own names read back";
+    }
+    for (const char* name : {"", ".", "0x10", "-1", "+1", "1e-400", "1e400", "inf", "nan", "1e",
+                             "1e+", "1.2.3", "0.1 ", "constant", "1_0"})
+        EXPECT_FALSE(timeOfName(name).has_value()) << "'" << name << "'";
 }
 
 TEST(CaseReading, WarnsOfAFillWhoseParticlesMissItsVolume) {

@@ -97,6 +97,15 @@ TEST(Workflow, PurgeWriteKeepsTheLastTimesAndTheStart) {
     EXPECT_NE(pvd.find("\"0.05/water.vtp"), std::string::npos) << pvd;
     ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "list", " -listTimes"), 0);
     EXPECT_EQ(readText(dir / "list"), "0\n0.04\n0.05\n");
+    // Directories whose names strtod reads but no time directory has (hexadecimal, signed,
+    // an underflow, inf), each holding a whole time's files: not times.
+    for (const char* name : {"0x10", "-1", "+1", "1e-400", "inf", "1e400"}) {
+        fs::create_directory(dir / name);
+        for (const auto& e : fs::directory_iterator(dir / "0.05"))
+            fs::copy_file(e.path(), dir / name / e.path().filename());
+    }
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "list", " -listTimes"), 0);
+    EXPECT_EQ(readText(dir / "list"), "0\n0.04\n0.05\n");
     fs::remove_all(dir);
 }
 

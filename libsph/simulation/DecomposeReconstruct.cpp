@@ -38,9 +38,7 @@ std::vector<std::pair<double, std::string>> numberedDirectories(const fs::path& 
     for (const auto& entry : fs::directory_iterator(caseDir, ec)) {
         if (!entry.is_directory(ec)) continue;
         const std::string name = entry.path().filename().string();
-        char* end = nullptr;
-        const double t = std::strtod(name.c_str(), &end);
-        if (!name.empty() && *end == '\0' && std::isfinite(t)) times.emplace_back(t, name);
+        if (const std::optional<double> t = timeOfName(name)) times.emplace_back(*t, name);
     }
     std::sort(times.begin(), times.end());
     return times;

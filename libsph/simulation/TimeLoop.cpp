@@ -100,9 +100,9 @@ listTimeDirectories(const fs::path& caseDir, const std::vector<std::string>& set
     for (const auto& entry : fs::directory_iterator(caseDir, ec)) {
         if (!entry.is_directory()) continue;
         const std::string name = entry.path().filename().string();
-        char* end = nullptr;
-        const double t = std::strtod(name.c_str(), &end);
-        if (name.empty() || *end != '\0' || !std::isfinite(t)) continue;
+        const std::optional<double> time = timeOfName(name);
+        if (!time) continue;
+        const double t = *time;
         std::string why;
         for (const std::string& s : sets)
             if (why.empty()) why = setIncompleteBecause(entry.path(), s);
@@ -133,9 +133,7 @@ std::size_t removeStaleTemporaryFiles(const fs::path& caseDir) {
         std::error_code e;
         for (const auto& entry : fs::directory_iterator(dir, e)) {
             const std::string name = entry.path().filename().string();
-            char* end = nullptr;
-            std::strtod(name.c_str(), &end);
-            if (entry.is_directory() && !name.empty() && *end == '\0') {
+            if (entry.is_directory() && timeOfName(name)) {
                 removeIn(entry.path(), ".vtp" + tmp);
                 removeIn(entry.path(), ".pvtp" + tmp);
             }
