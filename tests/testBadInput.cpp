@@ -255,6 +255,12 @@ TEST(Warnings, LegalButLikelyWrongInputWarnsAndRuns) {
         << log;
     EXPECT_NE(log.find("is above the acoustic (CFL) bound"), std::string::npos) << log;
     EXPECT_NE(log.find("the run may blow up"), std::string::npos) << log;
+    // Its numbers as numbers: deltaT = 0.001 s, not 0.001000, and the bound not 0.000000.
+    EXPECT_NE(log.find("deltaT = 0.001 s is above the acoustic (CFL) bound 0.000"),
+              std::string::npos)
+        << log;
+    EXPECT_EQ(log.find("0.000000"), std::string::npos) << log;
+    EXPECT_NE(log.find("the speed of sound c0 = 5 m/s"), std::string::npos) << log;
     fs::remove_all(dir);
 }
 

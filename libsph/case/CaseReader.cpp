@@ -196,7 +196,7 @@ ControlDict readControlDict(const fs::path& file, int dimension,
     c.runTimeModifiable = d.getBool("runTimeModifiable", true);
     c.endTime = d.getScalar("endTime");
     if (!(c.endTime > c.startTime))
-        d.fail("endTime", "must be after startTime (" + std::to_string(c.startTime) + " s)");
+        d.fail("endTime", "must be after startTime (" + numberText(c.startTime) + " s)");
     c.deltaT = d.requirePositive("deltaT", d.getScalar("deltaT"));
     c.adjustTimeStep = d.getBool("adjustTimeStep", true);
     if (!c.adjustTimeStep && (c.endTime - c.startTime) / c.deltaT > maxFixedSteps)
@@ -362,7 +362,7 @@ ParticleProperties readParticleProperties(const fs::path& file) {
         p.supportRadius = d.requirePositive("supportRadius", d.getScalar("supportRadius"));
         if (p.supportRadius <= p.spacing)
             d.fail("supportRadius",
-                   "must be larger than the spacing (" + std::to_string(p.spacing) + " m)");
+                   "must be larger than the spacing (" + numberText(p.spacing) + " m)");
     } else {
         const double ratio = d.getScalar("supportRadiusRatio", 2.0);
         if (!(ratio > 1.0)) d.fail("supportRadiusRatio", "must be larger than 1");
@@ -460,16 +460,16 @@ void addWarnings(CaseConfig& c) {
     const double uMax = std::sqrt(2.0 * c.physics.g.norm() * H);
     const std::string physics = (c.caseDir / "constant" / "physicalProperties.yaml").string();
     if (c0 < 10.0 * uMax)
-        c.warnings.push_back(physics + ": the speed of sound c0 = " + std::to_string(c0) +
-                             " m/s is below 10 sqrt(2 g H) = " + std::to_string(10.0 * uMax) +
-                             " m/s for the H = " + std::to_string(H) +
+        c.warnings.push_back(physics + ": the speed of sound c0 = " + numberText(c0) +
+                             " m/s is below 10 sqrt(2 g H) = " + numberText(10.0 * uMax) +
+                             " m/s for the H = " + numberText(H) +
                              " m of fluid: density errors may exceed 1 %");
     const double bound = c.control.maxCo * c.particles.smoothingLength() / c0;
     if (c.control.deltaT > bound)
         c.warnings.push_back(
             (c.caseDir / "system" / "controlDict.yaml").string() +
-            ": deltaT = " + std::to_string(c.control.deltaT) +
-            " s is above the acoustic (CFL) bound " + std::to_string(bound) + " s" +
+            ": deltaT = " + numberText(c.control.deltaT) + " s is above the acoustic (CFL) bound " +
+            numberText(bound) + " s" +
             (c.control.adjustTimeStep ? " (adjustTimeStep lowers it)" : ": the run may blow up"));
 }
 /// A point's first dim coordinates, "x y z".

@@ -199,8 +199,7 @@ void checkTested(const Dictionary& d, const std::string& key, const Lattice& lat
     const double n = lattice.count(lo, hi);
     if (n > maxTestedPoints)
         d.fail(key, "its bounding box holds " + countText(n) + " lattice points at the spacing " +
-                        std::to_string(lattice.dp) + " m, more than the " +
-                        countText(maxTestedPoints) +
+                        numberText(lattice.dp) + " m, more than the " + countText(maxTestedPoints) +
                         " the generator tests: check the surface's scale (a CAD model in mm "
                         "needs scale: 0.001) and the spacing");
 }
@@ -328,8 +327,7 @@ std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const Particle
         }
         d.finish();
         if (points.empty())
-            entry.fail(keys[0], "the shape holds no particle at this spacing (" +
-                                    std::to_string(dp) +
+            entry.fail(keys[0], "the shape holds no particle at this spacing (" + numberText(dp) +
                                     " m): check the surface's scale and place, and level");
     } else {
         Dictionary box = entry.subDict(keys[0]);
@@ -338,7 +336,7 @@ std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const Particle
         const auto checkCount = [&](double n) {
             if (n > budget)
                 entry.fail(keys[0], "the shape would hold " + countText(n) +
-                                        " particles at the spacing " + std::to_string(dp) +
+                                        " particles at the spacing " + numberText(dp) +
                                         " m, more than the case may hold (" + countText(budget) +
                                         " more" + limitText(why) + "): check spacing and the size");
         };
@@ -474,8 +472,8 @@ RigidMotionConfig readMotion(Dictionary& m, int dim, const fs::path& caseDir) {
         for (const auto& row : readCsvTable(file, dim + 2, columns)) {
             if (!tab.time.empty() && !(row[0] > tab.time.back()))
                 throw InputError(file.string(), 0, "",
-                                 "times must increase row by row (" + std::to_string(row[0]) +
-                                     " after " + std::to_string(tab.time.back()) + ")");
+                                 "times must increase row by row (" + numberText(row[0]) +
+                                     " after " + numberText(tab.time.back()) + ")");
             tab.time.push_back(row[0]);
             tab.displacement.emplace_back(row[1], row[2], dim == 3 ? row[3] : 0.0);
             tab.angle.push_back(row[dim + 1] * degrees);

@@ -287,11 +287,11 @@ std::vector<std::string> Dictionary::getWordList(const std::string& key) {
 }
 
 double Dictionary::requirePositive(const std::string& key, double v) const {
-    if (!(v > 0.0)) fail(key, "must be positive, found " + std::to_string(v));
+    if (!(v > 0.0)) fail(key, "must be positive, found " + numberText(v));
     return v;
 }
 double Dictionary::requireNonNegative(const std::string& key, double v) const {
-    if (!(v >= 0.0)) fail(key, "must not be negative, found " + std::to_string(v));
+    if (!(v >= 0.0)) fail(key, "must not be negative, found " + numberText(v));
     return v;
 }
 

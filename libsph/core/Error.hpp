@@ -1,10 +1,19 @@
 #pragma once
 // Errors sphFoam reports to its user: bad input (with file, line and key) and a failed run.
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
 namespace sph {
+
+/// A number as a message gives it: 6 significant digits, no trailing zeros (1e-05, 0.025,
+/// 3.22), where std::to_string would print 0.000010 or 0.000000.
+inline std::string numberText(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
 
 /// Bad input: the message names the file, the line (1-based, 0 when unknown) and the key.
 class InputError : public std::runtime_error {
