@@ -5,10 +5,13 @@
 
 #include "CaseFixture.hpp"
 #include "io/VtkParticleIO.hpp"
+#include "particles/ParticleSet.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <gtest/gtest.h>
 #include <map>
 #include <regex>
@@ -116,6 +119,67 @@ TEST(DataSafety, RestartSkipsBrokenTimeDirectoriesAndRemovesStaleFiles) {
     EXPECT_EQ(listedAndReadable(dir), (std::set<std::string>{"0", "0.01", "0.02", "0.03"}));
     expectNoTemporaryOrEmptyFiles(dir);
     fs::remove_all(dir);
+}
+
+TEST(DataSafety, RestartSkipsTimeDirectoriesThatAreNotThisCasesParticles) {
+    // The newest time directory changed as a hostile user or a careless copy would: its
+    // water.vtp a copy of walls.vtp, a particle with a NaN density, two with one id, a zero
+    // mass, a mass of another spacing, a NaN TimeValue. Each is skipped with what is wrong
+    // (a restart from it had put fluid on the walls, or blown up blaming the time step), and
+    // the run restarts from the time before it.
+    using sph::ParticleKind;
+    const auto edited = [](const fs::path& file, auto&& edit, double time = 0.02) {
+        const sph::VtpParticles in = sph::readVtp(file);
+        sph::ParticleSet s("water", ParticleKind::fluid);
+        for (std::size_t i = 0; i < in.points.size(); ++i)
+            s.add(in.points[i], in.velocity[i], in.mass[i], in.density[i], in.id[i]);
+        edit(s);
+        sph::writeVtp(s, file, time, sph::VtpEncoding{});
+    };
+    const std::vector<std::pair<std::string, std::function<void(const fs::path&)>>> cases = {
+        {"not one of set 'water'",
+         [](const fs::path& d) {
+             fs::copy_file(d / "walls.vtp", d / "water.vtp", fs::copy_options::overwrite_existing);
+         }},
+        {"has the density nan",
+         [&](const fs::path& d) {
+             edited(d / "water.vtp", [](sph::ParticleSet& s) { s.rho[7] = NAN; });
+         }},
+        {"has the id of another particle",
+         [&](const fs::path& d) {
+             edited(d / "water.vtp", [](sph::ParticleSet& s) { s.id[3] = s.id[4]; });
+         }},
+        {"has the mass 0",
+         [&](const fs::path& d) {
+             edited(d / "water.vtp", [](sph::ParticleSet& s) { s.mass[0] = 0.0; });
+         }},
+        {"from a run at another spacing",
+         [&](const fs::path& d) {
+             edited(d / "water.vtp", [](sph::ParticleSet& s) {
+                 for (auto& m : s.mass) m *= 4.0;
+             });
+         }},
+        {"its TimeValue nan is not a time",
+         [&](const fs::path& d) {
+             edited(
+                 d / "water.vtp", [](sph::ParticleSet&) {}, NAN);
+         }},
+    };
+    for (const auto& [why, spoil] : cases) {
+        SCOPED_TRACE(why);
+        const fs::path dir = damBreakCase("notours", "0.02", "0.01");
+        ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
+        spoil(dir / "0.02");
+        replaceInFile(dir / "system/controlDict.yaml", "startFrom: startTime",
+                      "startFrom: latestTime");
+        ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log2"), 0) << readText(dir / "log2");
+        const std::string log = readText(dir / "log2");
+        EXPECT_NE(log.find("skipping time directory 0.02: "), std::string::npos) << log;
+        EXPECT_NE(log.find(why), std::string::npos) << log;
+        EXPECT_NE(log.find("restarting from time 0.01\n"), std::string::npos) << log;
+        EXPECT_EQ(listedAndReadable(dir), (std::set<std::string>{"0", "0.01", "0.02"}));
+        fs::remove_all(dir);
+    }
 }
 
 class RestartEveryWriteControl : public ::testing::TestWithParam<const char*> {};

@@ -58,11 +58,13 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
     const double mass = densityModelType(config_.schemes.density.model).fromPositions
                             ? eos_.rho0() / latticeKernelSum(kernel_, dp, dim_)
                             : eos_.rho0() * std::pow(dp, dim_);
+    particleMass_ = mass;
     std::int64_t nextId = 0;
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
     Vec3 hi = -lo;
     for (const ParticleSetSpec& spec : config_.sets) {
         ParticleSet& s = sets_.emplace_back(spec.name, spec.kind);
+        initialIds_.push_back({nextId, static_cast<std::int64_t>(spec.positions.size())});
         s.reserve(spec.positions.size());
         for (const Vec3& x : spec.positions) {
             s.add(x, spec.velocity, mass, eos_.rho0(), nextId++);

@@ -78,6 +78,13 @@ public:
     const std::vector<ParticleSet>& sets() const { return sets_; }
     /// The particles of a kind, over every process.
     std::size_t count(ParticleKind kind) const;
+    /// The ids the case gave a set's particles at t = 0: first to first + count - 1.
+    struct IdRange {
+        std::int64_t first = 0, count = 0;
+    };
+    const std::vector<IdRange>& initialIds() const { return initialIds_; }
+    /// The mass the case gave every particle (rho0 dp^d, or rho0 / sum W with summation).
+    double particleMass() const { return particleMass_; }
     /// Each set's particles, over every process.
     std::vector<std::size_t> setSizes() const;
     /// The largest process's work (a fluid particle 12, a wall particle 1) over the mean.
@@ -191,8 +198,10 @@ private:
     std::vector<std::vector<Interaction>> interactions_;
     PairScratch pairScratch_; // the sweeps' single-precision copies (physics/PairFields.hpp)
     std::unique_ptr<DensityScheme> density_; // summation or continuity (physics/density/)
-    std::unique_ptr<WallModel> wallModel_;   // adami (boundary/WallModel.hpp)
-    std::unique_ptr<Shifting> shifting_;     // none, fickian (physics/ParticleShifting.hpp)
+    std::vector<IdRange> initialIds_;        // per set
+    double particleMass_ = 0.0;
+    std::unique_ptr<WallModel> wallModel_; // adami (boundary/WallModel.hpp)
+    std::unique_ptr<Shifting> shifting_;   // none, fickian (physics/ParticleShifting.hpp)
     struct MovingWall {
         std::size_t set;
         RigidMotion motion;

@@ -204,20 +204,72 @@ void TimeLoop::restoreLatestTime() {
          << startTime_ << "\n";
 }
 
+namespace {
+/// What a restart file must hold to be this case's set: finite positions, velocities and
+/// densities, densities and masses above 0, the case's particle mass (to 5 %: a run at another
+/// spacing has another; runs before the mass became rho0 dp^d differ by 0.3-3.8 %), ids among those
+/// the case gave the set at t = 0, each once over every set (`seen`, by id), and a wall set all of
+/// its particles. InputError naming the file, the particle and what is wrong.
+void checkRestartedSet(const VtpParticles& in, const fs::path& file, const ParticleSet& set,
+                       Simulation::IdRange ids, double mass, std::vector<char>& seen) {
+    const auto fail = [&](std::size_t i, const std::string& what) {
+        throw InputError(file.string(), 0, "",
+                         "particle " + std::to_string(i) + " (id " + std::to_string(in.id[i]) +
+                             ") " + what);
+    };
+    for (std::size_t i = 0; i < in.points.size(); ++i) {
+        const std::int64_t id = in.id[i];
+        if (id < ids.first || id >= ids.first + ids.count)
+            throw InputError(file.string(), 0, "",
+                             "particle " + std::to_string(i) + " has id " + std::to_string(id) +
+                                 ", not one of set '" + set.name() + "' (" +
+                                 std::to_string(ids.first) + " to " +
+                                 std::to_string(ids.first + ids.count - 1) +
+                                 "): the file is another set's, or another case's");
+        if (seen[static_cast<std::size_t>(id)]++)
+            fail(i, "has the id of another particle of this time: ids must be unique");
+        if (!in.points[i].allFinite() || !in.velocity[i].allFinite())
+            fail(i, "has a position or velocity that is not a finite number");
+        if (!(std::isfinite(in.density[i]) && in.density[i] > 0.0))
+            fail(i, "has the density " + numberText(in.density[i]) + ": it must be above 0");
+        if (!(std::isfinite(in.mass[i]) && in.mass[i] > 0.0))
+            fail(i, "has the mass " + numberText(in.mass[i]) + ": it must be above 0");
+        if (std::abs(in.mass[i] / mass - 1.0) > 0.05)
+            fail(i, "has the mass " + numberText(in.mass[i]) + " kg, and this case's particles " +
+                        numberText(mass) +
+                        " kg: the file is from a run at another spacing or density");
+    }
+    if (set.isWall() && static_cast<std::int64_t>(in.points.size()) != ids.count)
+        throw InputError(file.string(), 0, "",
+                         "wall set '" + set.name() + "' has " + std::to_string(in.points.size()) +
+                             " particles, and the case " + std::to_string(ids.count) +
+                             ": the file is another case's");
+}
+} // namespace
+
 double TimeLoop::restoreTimeDirectory(const std::string& name, double nameTime) {
     double exactTime = nameTime;
     double previousDeltaT = control_.deltaT;
     std::vector<ParticleSet> restored;
-    for (const ParticleSet& s : sim_.sets()) {
+    std::int64_t ids = 0;
+    for (const Simulation::IdRange& r : sim_.initialIds()) ids = std::max(ids, r.first + r.count);
+    std::vector<char> seen(static_cast<std::size_t>(ids), 0);
+    for (std::size_t q = 0; q < sim_.sets().size(); ++q) {
+        const ParticleSet& s = sim_.sets()[q];
         // Every process reads the whole time (a serial run's .vtp or all the pieces of a
         // parallel one, of any number of processes) and keeps its own (Simulation::restart).
         const fs::path file = caseDir_ / name / (s.name() + ".vtp");
         const VtpParticles in = readTimeDirectorySet(caseDir_ / name, s.name());
-        if (in.deltaT > 0.0) previousDeltaT = in.deltaT;
+        if (in.hasTime && !(std::isfinite(in.time) && in.time >= 0.0))
+            throw InputError(file.string(), 0, "",
+                             "its TimeValue " + numberText(in.time) +
+                                 " is not a time (a finite number, 0 or more)");
+        if (in.deltaT > 0.0 && std::isfinite(in.deltaT)) previousDeltaT = in.deltaT;
         if (in.hasTime) exactTime = in.time; // the directory's name is rounded
         if (in.velocity.size() != in.points.size() || in.density.size() != in.points.size() ||
             in.mass.size() != in.points.size() || in.id.size() != in.points.size())
             throw InputError(file.string(), 0, "", "the file lacks velocity, density, mass or id");
+        checkRestartedSet(in, file, s, sim_.initialIds()[q], sim_.particleMass(), seen);
         ParticleSet& r = restored.emplace_back(s.name(), s.kind());
         r.reserve(in.points.size());
         for (std::size_t i = 0; i < in.points.size(); ++i)
