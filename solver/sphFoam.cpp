@@ -215,6 +215,18 @@ int main(int argc, char** argv) {
     if (selected && !postProcess) return fatal("-time and -latestTime go with -postProcess");
     if (int(dryRun) + int(postProcess) + int(listTimes) > 1)
         return fatal("give one of -dry-run, -postProcess and -listTimes");
+    // mpirun without -parallel starts N serial runs of one case, and all but one would stop
+    // at the case's lock: say what happened instead (OpenMPI's and MPICH's own variables).
+    if (!parallel) {
+        for (const char* var : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}) {
+            const char* n = std::getenv(var);
+            if (n && std::atoi(n) > 1)
+                return fatal(std::string("sphFoam was started ") + n +
+                             " times by mpirun without -parallel: each would run the whole case "
+                             "on its own; run mpirun -np " +
+                             n + " sphFoam -parallel");
+        }
+    }
     if (parallel && !sph::MpiSession::available())
         return fatal("-parallel: this sphFoam was built without MPI (install libopenmpi-dev "
                      "and build again)");

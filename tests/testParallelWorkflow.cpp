@@ -236,6 +236,27 @@ TEST(ParallelWorkflow, ReconstructParNamesAMissingOrCutPieceAndWritesNothing) {
     fs::remove_all(dir);
 }
 
+TEST(ParallelWorkflow, MpirunWithoutParallelSaysSo) {
+    // mpirun -np 2 sphFoam, -parallel forgotten: two serial runs of one case, one of which had
+    // stopped at the other's lock with only that to say. Both stop, saying what happened and
+    // what to run, and nothing is written.
+    const fs::path dir = test::shortCopy("damBreak", "noparallel", "0.01", "0.005");
+    const std::string cmd = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
+                            std::string(SPH_MPIEXEC) + " --oversubscribe -np 2 " +
+                            std::string(SPH_SOLVER) + " -case " + dir.string() + " > " +
+                            (dir / "log").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) != 0) << status;
+    const std::string log = readText(dir / "log");
+    EXPECT_NE(log.find("sphFoam was started 2 times by mpirun without -parallel"),
+              std::string::npos)
+        << log;
+    EXPECT_NE(log.find("run mpirun -np 2 sphFoam -parallel"), std::string::npos) << log;
+    EXPECT_EQ(log.find("lock"), std::string::npos) << log;
+    EXPECT_FALSE(fs::exists(dir / "0.005")) << "nothing written";
+    fs::remove_all(dir);
+}
+
 TEST(ParallelWorkflow, DecomposeParWithoutDecomposeParDictNamesIt) {
     const fs::path dir = shortDamBreak("noDict");
     ASSERT_FALSE(fs::exists(dir / "system" / "decomposeParDict.yaml"));
