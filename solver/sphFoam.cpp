@@ -292,7 +292,7 @@ int main(int argc, char** argv) {
             log << "End\n";
             return 0;
         }
-        const sph::StopSignals stopSignals; // SIGINT, SIGTERM: write and stop cleanly
+        const sph::StopSignals stopSignals; // SIGINT, SIGTERM, SIGHUP...: write and stop cleanly
         sph::TimeLoop loop(sim, log);
         const sph::RunSummary summary = loop.run();
         log << "Series file: " << loop.seriesPath().string() << "\n"

@@ -103,6 +103,39 @@ TEST_F(StoppingARun, SigintWritesAndStops) {
     expectCleanStop("SIGINT received, time directory written");
 }
 
+class StoppingOnSignal : public StoppingARun, public ::testing::WithParamInterface<int> {};
+
+TEST_P(StoppingOnSignal, WritesAndStops) {
+    // A closed terminal, the user signals and an alarm end a run as SIGTERM does; their
+    // default would have ended it at once, with no last time directory (SIGUSR2: a .tmp left).
+    const pid_t pid = start();
+    ASSERT_TRUE(waitFor("0.01"));
+    kill(pid, GetParam());
+    EXPECT_EQ(wait(pid), 0);
+    const int k = GetParam();
+    const std::string name = k == SIGHUP    ? "SIGHUP"
+                             : k == SIGUSR1 ? "SIGUSR1"
+                             : k == SIGUSR2 ? "SIGUSR2"
+                                            : "SIGALRM";
+    expectCleanStop(name + " received, time directory written");
+}
+
+INSTANTIATE_TEST_SUITE_P(Signals, StoppingOnSignal,
+                         ::testing::Values(SIGHUP, SIGUSR1, SIGUSR2, SIGALRM));
+
+TEST_F(StoppingARun, NohupsIgnoredHangupStaysIgnored) {
+    // Started ignoring SIGHUP (as nohup starts it), a run goes on through a hangup.
+    signal(SIGHUP, SIG_IGN); // inherited by the child across exec
+    const pid_t pid = start();
+    signal(SIGHUP, SIG_DFL);
+    ASSERT_TRUE(waitFor("0.01"));
+    kill(pid, SIGHUP);
+    ASSERT_TRUE(waitFor("0.02")) << "it went on";
+    kill(pid, SIGTERM);
+    EXPECT_EQ(wait(pid), 0);
+    expectCleanStop("SIGTERM received, time directory written");
+}
+
 TEST_F(StoppingARun, StopAtWriteNowEditedDuringTheRun) {
     const pid_t pid = start();
     ASSERT_TRUE(waitFor("0.01"));

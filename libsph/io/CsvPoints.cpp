@@ -52,6 +52,8 @@ std::vector<std::vector<double>> readCsvTable(const std::filesystem::path& file,
     bool firstData = true;
     while (std::getline(in, row)) {
         ++line;
+        // A UTF-8 byte-order mark, which spreadsheets write at the start: not data.
+        if (line == 1 && row.rfind("\xEF\xBB\xBF", 0) == 0) row.erase(0, 3);
         if (row.find_first_not_of(" \t\r") == std::string::npos || row[0] == '#') continue;
         std::vector<std::string> cells;
         std::stringstream ss(row);
