@@ -4,6 +4,7 @@
 #include "CaseReadingFixture.hpp"
 #include "core/TimeName.hpp"
 #include "functionObjects/FunctionObject.hpp"
+#include "io/CsvPoints.hpp"
 #include "io/VtkParticleIO.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -558,6 +559,21 @@ TEST(CaseReading, WarnsOfProbesAndSensorsOutsideTheDomainOrInsideAWall) {
     has(1, "functions.transducers: sensor buried at (0.025 -0.015) lies inside wall set 'walls'");
     has(2, "functions.transducers: sensor beside at (0.5 0.05) lies outside the domain");
     has(2, "it reads 0 throughout");
+}
+
+TEST(CaseReading, CsvWithAByteOrderMarkReads) {
+    // Spreadsheets save CSV with a UTF-8 byte-order mark: it is not a character of the data
+    // (it had failed on an invisible character), with or without a header row after it.
+    TempCase c("cr");
+    c.write("particles.csv", "\xEF\xBB\xBF"
+                             "0.005,0.005\n0.015,0.005\n");
+    auto points = readCsvPoints(c.path("particles.csv"), 2);
+    ASSERT_EQ(points.size(), 2u);
+    EXPECT_EQ(points[0], Vec3(0.005, 0.005, 0.0));
+    c.write("particles.csv", "\xEF\xBB\xBF"
+                             "x,y\n0.005,0.005\n");
+    points = readCsvPoints(c.path("particles.csv"), 2);
+    ASSERT_EQ(points.size(), 1u);
 }
 
 TEST(TimeName, TimeDirectoryNamesAreNonNegativeDecimalNumbers) {
