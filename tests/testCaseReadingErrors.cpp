@@ -178,6 +178,14 @@ TEST(CaseReading, MisspeltRequiredKey) {
                                 "    - box: {mn: [0, 0], max: [0.05, 0.1]}\n");
     EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD()), "particles.yaml", 4,
                        "water.shapes[0].box.mn", "did you mean 'min'?");
+
+    // Two letters swapped count one edit: the typo is named, not "endTime is missing".
+    c.write("system/controlDict.yaml", "endTmie: 1\ndeltaT: 1.0e-4\nwriteInterval: 0.1\n");
+    EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml")), "controlDict.yaml", 1,
+                       "endTmie", "unknown key", "did you mean 'endTime'?");
+    c.write("system/controlDict.yaml", "endTime: 1\ndetlaT: 1.0e-4\nwriteInterval: 0.1\n");
+    EXPECT_INPUT_ERROR(readControlDict(c.path("system/controlDict.yaml")), "controlDict.yaml", 2,
+                       "detlaT", "did you mean 'deltaT'?");
 }
 
 TEST(CaseReading, KeysOfAnotherModelAreUnknown) {
