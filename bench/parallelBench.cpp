@@ -12,6 +12,7 @@
 // owned particles). Run on purpose; CI does not.
 
 #include "SphericDamBreak.hpp"
+#include "core/MemoryPolicy.hpp"
 #include "parallel/Communicator.hpp"
 #include "simulation/Simulation.hpp"
 #include "threads/WaitPolicy.hpp"
@@ -27,7 +28,8 @@
 using namespace sph;
 
 int main(int argc, char** argv) {
-    useShortSpinWait(argv); // as sphFoam: libgomp reads its settings as the program loads
+    useShortSpinWait(argv);         // as sphFoam: libgomp reads its settings as the program loads
+    returnFreedMemoryToTheSystem(); // freed blocks leave the resident memory
     const MpiSession mpi(argc, argv);
     const Communicator comm = Communicator::world();
     double dp = 0.025;
@@ -86,7 +88,7 @@ int main(int argc, char** argv) {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
     const double memory = 1024.0 * static_cast<double>(u.ru_maxrss) / std::max(owned, 1.0);
-    const double imbalance = sim.imbalance();
+    const Imbalance imbalance = sim.imbalance();
     const double fluid = static_cast<double>(sim.count(ParticleKind::fluid));
     const double wall = static_cast<double>(sim.count(ParticleKind::wall));
     const double P = comm.size();
@@ -96,15 +98,15 @@ int main(int argc, char** argv) {
     const double bytesMax = comm.max(bytes), haloMax = comm.max(halo);
     const double memoryMax = comm.max(memory);
     if (!comm.master()) return 0;
-    std::printf("%5s %4s %9s %9s %6s %8s %12s %6s %9s %9s %8s %9s %9s %9s %6s %10s\n", "procs",
+    std::printf("%5s %4s %9s %9s %6s %8s %12s %6s %9s %9s %8s %9s %9s %9s %6s %8s %10s\n", "procs",
                 "thr", "fluid", "wall", "steps", "time[s]", "fluidPS/s", "halo%", "ghosts",
-                "ghostMax", "ghost/own", "migr/step", "MB/step", "MBmax/step", "imbal",
+                "ghostMax", "ghost/own", "migr/step", "MB/step", "MBmax/step", "imbal", "memImbal",
                 "B/particle");
     std::printf("%5d %4d %9.0f %9.0f %6d %8.2f %12.3e %6.1f %9.0f %9.0f %8.3f %9.1f %9.3f %9.3f "
-                "%6.3f %10.0f\n",
+                "%6.3f %8.3f %10.0f\n",
                 comm.size(), omp_get_max_threads(), fluid, wall, steps, seconds,
                 fluid * steps / seconds, 100.0 * haloMax, ghostsMean, ghostsMax,
                 ghostsMean / (ownedSum / P), migratedMean, bytesMean / 1e6, bytesMax / 1e6,
-                imbalance, memoryMax);
+                imbalance.work, imbalance.memory, memoryMax);
     return 0;
 }

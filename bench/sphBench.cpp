@@ -18,6 +18,7 @@
 // Run on purpose; CI does not.
 
 #include "SphericDamBreak.hpp"
+#include "core/MemoryPolicy.hpp"
 #include "io/VtkParticleIO.hpp"
 #include "simulation/Simulation.hpp"
 #include "threads/ThreadGovernor.hpp"
@@ -97,7 +98,8 @@ double peakMemoryBytes() {
 } // namespace
 
 int main(int argc, char** argv) {
-    useShortSpinWait(argv); // as sphFoam: libgomp reads its settings as the program loads
+    useShortSpinWait(argv);         // as sphFoam: libgomp reads its settings as the program loads
+    returnFreedMemoryToTheSystem(); // freed blocks leave the resident memory
     std::vector<double> spacings;
     int steps = 50;
     bool writeFormats = false;

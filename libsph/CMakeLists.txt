@@ -4,6 +4,7 @@ add_library(sph
   case/ParticleSetsReader.cpp
   case/RigidBodyReader.cpp
   core/Dictionary.cpp
+  core/MemoryPolicy.cpp
   threads/ThreadGovernor.cpp
   threads/WaitPolicy.cpp
   core/TimeName.cpp

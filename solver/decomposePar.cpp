@@ -4,6 +4,7 @@
 
 #include "case/CaseConfig.hpp"
 #include "core/Error.hpp"
+#include "core/MemoryPolicy.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/CaseLock.hpp"
 #include "simulation/DecomposeReconstruct.hpp"
@@ -37,6 +38,7 @@ void printUsage(std::ostream& out) {
 
 int main(int argc, char** argv) {
     sph::reportFileSizeLimitsAsWriteErrors(); // ulimit -f: exit 4 naming the file, not SIGXFSZ
+    sph::returnFreedMemoryToTheSystem();      // a set at a time: each set's arrays leave
     std::filesystem::path caseDir = ".";
     sph::DecomposeSelection selection;
     bool selected = false;

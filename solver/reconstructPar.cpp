@@ -3,6 +3,7 @@
 // The work is in libsph (simulation/DecomposeReconstruct.hpp); this reads the options.
 
 #include "core/Error.hpp"
+#include "core/MemoryPolicy.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/CaseLock.hpp"
 #include "simulation/DecomposeReconstruct.hpp"
@@ -35,6 +36,7 @@ void printUsage(std::ostream& out) {
 
 int main(int argc, char** argv) {
     sph::reportFileSizeLimitsAsWriteErrors(); // ulimit -f: exit 4 naming the file, not SIGXFSZ
+    sph::returnFreedMemoryToTheSystem();      // a set at a time: each set's arrays leave
     std::filesystem::path caseDir = ".";
     sph::TimeSelection selection;
     bool selected = false;

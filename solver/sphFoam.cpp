@@ -5,6 +5,7 @@
 
 #include "case/CaseConfig.hpp"
 #include "core/Error.hpp"
+#include "core/MemoryPolicy.hpp"
 #include "io/AtomicFile.hpp"
 #include "io/CaseLock.hpp"
 #include "io/Log.hpp"
@@ -62,8 +63,9 @@ void printUsage(std::ostream& out) {
 }
 
 /// system/decomposeParDict.yaml's split of the initial particles, as decomposePar reports it,
-/// the cuts balancing the work (a wall particle a twelfth of a fluid one): each subdomain's
-/// particles and work, and the largest over the mean (the parallel run's pace).
+/// the cuts balancing the work (a wall particle a twelfth of a fluid one) within the memory
+/// bound: each subdomain's particles and work, and the largest over the mean (the parallel
+/// run's pace and memory).
 void printDecomposition(const sph::CaseConfig& c, std::ostream& out) {
     const sph::DecompositionConfig& d = *c.decomposition;
     std::vector<sph::Vec3> all;
@@ -93,7 +95,9 @@ void printDecomposition(const sph::CaseConfig& c, std::ostream& out) {
     };
     out << "  decomposition (system/decomposeParDict.yaml): " << d.numberOfSubdomains
         << " subdomains, " << sph::decompositionMethodNames()[static_cast<int>(d.method)] << " n ["
-        << d.n[0] << " " << d.n[1] << " " << d.n[2] << "], balancing the work (fluid + walls/12)\n"
+        << d.n[0] << " " << d.n[1] << " " << d.n[2]
+        << "], balancing the work (fluid + walls/12) within maxMemoryImbalance "
+        << d.maxMemoryImbalance << " of the mean particles\n"
         << "    a subdomain: fluid particles " << range(fluidIn) << "; work " << range(workIn)
         << "; all particles " << range(allIn) << "\n";
     // A process's memory: its particles at the estimate a particle, and what every process
@@ -211,7 +215,8 @@ protected:
 };
 
 int main(int argc, char** argv) {
-    sph::useShortSpinWait(argv); // first: libgomp reads its settings as the program loads
+    sph::useShortSpinWait(argv);         // first: libgomp reads its settings as the program loads
+    sph::returnFreedMemoryToTheSystem(); // freed blocks leave the resident memory
     sph::reportFileSizeLimitsAsWriteErrors(); // ulimit -f: exit 4 naming the file, not SIGXFSZ
     // MPI starts for -parallel only: a serial run never pays for it.
     const sph::MpiSession mpi(

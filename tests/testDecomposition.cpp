@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <gtest/gtest.h>
+#include <numeric>
 #include <random>
 #include <set>
 
@@ -67,6 +68,7 @@ TEST(Decomposition, WeightedCutsBalanceTheWork) {
         c.method = method;
         c.numberOfSubdomains = 4;
         c.n = {4, 1, 1};
+        c.maxMemoryImbalance = 10.0; // no memory bound: the work alone
         const auto id = decompose(points, weight, c);
         std::vector<double> work(4, 0.0);
         std::vector<std::size_t> count(4, 0);
@@ -78,6 +80,60 @@ TEST(Decomposition, WeightedCutsBalanceTheWork) {
         for (int s = 0; s < 4; ++s) EXPECT_NEAR(work[s], mean, 1.0) << "subdomain " << s;
         EXPECT_GT(*std::max_element(count.begin(), count.end()),
                   2 * *std::min_element(count.begin(), count.end()));
+    }
+}
+
+TEST(Decomposition, TheMemoryBoundHoldsTheCutsOffTheWorksWhereItMust) {
+    // The cloud above: fluid heaped to one side, walls (a twelfth of the work) spread evenly.
+    // Balancing the work alone, a wall subdomain holds more than twice the particles of
+    // another; with maxMemoryImbalance 0.1 none holds more than 1.1 times the mean (random
+    // points: no lattice rows to hold a cut), and the work is balanced as well as that
+    // allows: better than by the count's cuts (maxMemoryImbalance 0), worse than by the work's.
+    auto points = unevenCloud(6000);
+    std::vector<double> weight(points.size(), 1.0);
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < 12000; ++i) {
+        points.emplace_back(u(random), u(random) * 0.3, u(random) * 0.2);
+        weight.push_back(wallParticleWork);
+    }
+    struct Split {
+        DecompositionConfig::Method method;
+        std::array<int, 3> n;
+    };
+    for (const Split split : {Split{DecompositionConfig::Method::simple, {2, 1, 1}},
+                              Split{DecompositionConfig::Method::simple, {4, 1, 1}},
+                              Split{DecompositionConfig::Method::hierarchical, {2, 2, 1}}}) {
+        DecompositionConfig c;
+        c.method = split.method;
+        c.n = split.n;
+        c.numberOfSubdomains = split.n[0] * split.n[1] * split.n[2];
+        SCOPED_TRACE(c.numberOfSubdomains);
+        const auto p = static_cast<std::size_t>(c.numberOfSubdomains);
+        // The largest subdomain's particles and work over their means, with a bound.
+        const auto largest = [&](double bound) {
+            c.maxMemoryImbalance = bound;
+            const auto id = decompose(points, weight, c);
+            std::vector<double> count(p, 0.0), work(p, 0.0);
+            for (std::size_t i = 0; i < id.size(); ++i) {
+                count[id[i]] += 1.0;
+                work[id[i]] += weight[i];
+            }
+            const double n = static_cast<double>(p);
+            return std::pair{*std::max_element(count.begin(), count.end()) * n /
+                                 static_cast<double>(points.size()),
+                             *std::max_element(work.begin(), work.end()) * n /
+                                 std::accumulate(work.begin(), work.end(), 0.0)};
+        };
+        const auto [countOfWorkCuts, workOfWorkCuts] = largest(10.0);
+        const auto [countOfCountCuts, workOfCountCuts] = largest(0.0);
+        const auto [count, work] = largest(0.1);
+        EXPECT_GT(countOfWorkCuts, 1.3);               // the work alone: far off in memory
+        EXPECT_LE(countOfCountCuts, 1.0 + 4.0 / 4500); // the count's cuts: within a point a cut
+        EXPECT_LE(count, 1.1 + 4.0 / 4500);
+        EXPECT_LT(workOfWorkCuts, 1.0 + 0.01);
+        EXPECT_LT(work, workOfCountCuts - 0.05);
+        EXPECT_GT(work, workOfWorkCuts);
     }
 }
 
@@ -145,10 +201,14 @@ TEST(Decomposition, DecomposeParDictReadsOpenFoamsKeys) {
     EXPECT_EQ(d.method, DecompositionConfig::Method::hierarchical);
     EXPECT_EQ(d.n, (std::array<int, 3>{2, 2, 2}));
     EXPECT_EQ(d.order, (std::array<int, 3>{2, 0, 1}));
+    EXPECT_EQ(d.maxMemoryImbalance, 0.1); // the default
     c.write("system/decomposeParDict.yaml",
-            "numberOfSubdomains: 2\nmethod: simple\ncoeffs: {n: [1, 2, 1]}\n");
-    EXPECT_EQ(readDecomposeParDict(c.path("system/decomposeParDict.yaml"), 2).n,
-              (std::array<int, 3>{1, 2, 1}));
+            "numberOfSubdomains: 2\nmethod: simple\ncoeffs: {n: [1, 2, 1]}\n"
+            "maxMemoryImbalance: 0.25\n");
+    const DecompositionConfig simple =
+        readDecomposeParDict(c.path("system/decomposeParDict.yaml"), 2);
+    EXPECT_EQ(simple.n, (std::array<int, 3>{1, 2, 1}));
+    EXPECT_EQ(simple.maxMemoryImbalance, 0.25);
 }
 
 TEST(Decomposition, DecomposeParDictErrorsNameTheLineAndKey) {
@@ -180,6 +240,12 @@ TEST(Decomposition, DecomposeParDictErrorsNameTheLineAndKey) {
                        "decomposeParDict.yaml", 4, "coeffs", "once");
     EXPECT_INPUT_ERROR(read("numberOfSubdomains: 2\nmethod: simple\n"), "decomposeParDict.yaml", 1,
                        "simpleCoeffs", "missing");
+    EXPECT_INPUT_ERROR(read("numberOfSubdomains: 2\nmethod: simple\ncoeffs: {n: [2, 1, 1]}\n"
+                            "maxMemoryImbalance: -0.1\n"),
+                       "decomposeParDict.yaml", 4, "maxMemoryImbalance", "at least 0");
+    EXPECT_INPUT_ERROR(read("numberOfSubdomains: 2\nmethod: simple\ncoeffs: {n: [2, 1, 1]}\n"
+                            "maxMemoryImbalance: lots\n"),
+                       "decomposeParDict.yaml", 4, "maxMemoryImbalance");
 }
 
 } // namespace

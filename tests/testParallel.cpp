@@ -67,7 +67,7 @@ TEST(Parallel, DamBreakOnTwoAndFourProcessesIsBitwiseTheSerialRun) {
     const std::string log = readText(four / "log");
     EXPECT_NE(log.find("Parallel run: 4 processes"), std::string::npos) << log;
     EXPECT_NE(log.find("--> load balancing at time"), std::string::npos) << log;
-    EXPECT_NE(log.find("Work imbalance (largest/mean): "), std::string::npos) << log;
+    EXPECT_NE(log.find("Imbalance: work imbalance (largest/mean) "), std::string::npos) << log;
     for (const fs::path& dir : {serial, two, four}) fs::remove_all(dir);
 }
 

@@ -444,6 +444,12 @@ DecompositionConfig readDecomposeParDict(const fs::path& file, int dim, std::siz
     if (!(c.maxImbalance >= 0.0))
         d.fail("maxImbalance", "must be at least 0 (0: no load balancing; 0.1: repartition when "
                                "a subdomain has 10 % more work than the mean)");
+    // The memory bound on the cuts: the largest subdomain's particles over the mean, minus 1.
+    c.maxMemoryImbalance = d.getScalar("maxMemoryImbalance", c.maxMemoryImbalance);
+    if (!(c.maxMemoryImbalance >= 0.0))
+        d.fail("maxMemoryImbalance",
+               "must be at least 0 (0.1: no subdomain holds more than 10 % more particles than "
+               "the mean; a large value, e.g. 10, balances the work alone)");
     c.redistributionInterval = d.getInt("redistributionInterval", c.redistributionInterval);
     if (c.redistributionInterval < 1)
         d.fail("redistributionInterval", "must be at least 1 (steps between two checks)");

@@ -29,72 +29,113 @@ int Decomposition::partAt(int level, int group, double coordinate) const {
     return static_cast<int>(std::upper_bound(first, first + (parts - 1), coordinate) - first);
 }
 
-Decomposition::Decomposition(const DecompositionConfig& config, std::span<const Vec3> points,
-                             std::span<const std::int64_t> work, const Communicator& comm)
+Decomposition::Decomposition(const DecompositionConfig& config, std::span<const PointBlock> blocks,
+                             const Communicator& comm)
     : config_(config) {
     // Level by level: each point's group (its parts at the levels before), then the cuts of
-    // every group at this level, all bisected together, one reduction a step.
-    std::vector<int> group(points.size(), 0);
+    // every group at this level, all bisected together, one reduction a step. A cut is found
+    // three times: at its work quantile, and at the least and the most particles below it that
+    // the memory bound allows; the cut is the first, moved within the other two.
+    std::size_t points = 0;
+    for (const PointBlock& b : blocks) points += b.size;
+    const auto forEachPoint = [&](auto&& fn) {
+        std::size_t n = 0;
+        for (const PointBlock& b : blocks)
+            for (std::size_t i = 0; i < b.size; ++i, ++n) fn(n, b, i);
+    };
+    std::vector<int> group(points, 0);
     int groups = 1;
+    int cutLevels = 0;
+    for (int level = 0; level < 3; ++level) cutLevels += config_.n[level] > 1;
+    // Each level's share of the memory bound: nested, the bounds multiply.
+    const double levelBound =
+        cutLevels > 0 ? std::pow(1.0 + config_.maxMemoryImbalance, 1.0 / cutLevels) - 1.0 : 0.0;
     for (int level = 0; level < 3; ++level) {
         const int axis = axes()[level], parts = config_.n[axis];
         const int cutGroups = nested() ? groups : 1;
-        const auto g = [&](std::size_t i) { return nested() ? group[i] : 0; };
+        const auto g = [&](std::size_t n) { return nested() ? group[n] : 0; };
         if (parts > 1) {
             const std::size_t nCuts = static_cast<std::size_t>(cutGroups) * (parts - 1);
-            // Each group's extent and work.
+            // Each group's extent, work and particles.
             std::vector<double> lo(cutGroups, infinity), hi(cutGroups, infinity);
-            std::vector<std::int64_t> total(cutGroups, 0);
-            for (std::size_t i = 0; i < points.size(); ++i) {
-                lo[g(i)] = std::min(lo[g(i)], points[i][axis]);
-                hi[g(i)] = std::min(hi[g(i)], -points[i][axis]);
-                total[g(i)] += work[i];
-            }
+            std::vector<std::int64_t> total(2 * cutGroups, 0); // work, then particles
+            forEachPoint([&](std::size_t n, const PointBlock& b, std::size_t i) {
+                const double x = b.at(axis, i);
+                lo[g(n)] = std::min(lo[g(n)], x);
+                hi[g(n)] = std::min(hi[g(n)], -x);
+                total[g(n)] += b.workOf(i);
+                total[cutGroups + g(n)] += 1;
+            });
             comm.min(lo);
             comm.min(hi);
             comm.sum(total);
-            std::vector<double> below(nCuts), above(nCuts), target(nCuts), mid(nCuts);
-            std::vector<std::int64_t> workBelow(nCuts), workBelowLo(nCuts, 0), workBelowHi(nCuts);
+            // Query 3 j + m of cut j: m = 0 its work quantile, 1 the least particles below it
+            // (target: fewer below is short), 2 one more than the most (fewer below is within).
+            // A slab between two cuts has the slack of both: each takes half, an end cut all.
+            const double slack = parts == 2 ? levelBound : 0.5 * levelBound;
+            const std::size_t nQueries = 3 * nCuts;
+            std::vector<double> below(nQueries), above(nQueries), target(nQueries), mid(nQueries);
+            std::vector<std::int64_t> sumBelow(nQueries), sumBelowLo(nQueries, 0),
+                sumBelowHi(nQueries);
             for (int c = 0; c < cutGroups; ++c)
                 for (int k = 0; k < parts - 1; ++k) {
                     const std::size_t j = static_cast<std::size_t>(c) * (parts - 1) + k;
                     const bool empty = !(lo[c] <= -hi[c]);
-                    below[j] = empty ? 0.0 : lo[c];
-                    above[j] = empty ? 0.0 : std::nextafter(-hi[c], infinity);
-                    target[j] = static_cast<double>(total[c]) * (k + 1) / parts;
-                    workBelowHi[j] = total[c];
+                    const double particles = static_cast<double>(total[cutGroups + c]);
+                    const double share = particles * (k + 1) / parts;
+                    const double room = slack * particles / parts;
+                    target[3 * j] = static_cast<double>(total[c]) * (k + 1) / parts;
+                    target[3 * j + 1] = share - room;
+                    target[3 * j + 2] = std::floor(share + room) + 1.0;
+                    for (std::size_t q = 3 * j; q < 3 * j + 3; ++q) {
+                        below[q] = empty ? 0.0 : lo[c];
+                        above[q] = empty ? 0.0 : std::nextafter(-hi[c], infinity);
+                        sumBelowHi[q] = q == 3 * j ? total[c] : total[cutGroups + c];
+                    }
                 }
-            // Invariant: the work below `below` is short of the target, below `above` not.
+            // Invariant: the sum below `below` is short of the target, below `above` not.
             for (int step = 0; step < bisectionSteps; ++step) {
-                for (std::size_t j = 0; j < nCuts; ++j) mid[j] = 0.5 * (below[j] + above[j]);
-                std::fill(workBelow.begin(), workBelow.end(), 0);
-                for (std::size_t i = 0; i < points.size(); ++i) {
-                    const std::size_t first = static_cast<std::size_t>(g(i)) * (parts - 1);
-                    for (int k = 0; k < parts - 1; ++k)
-                        if (points[i][axis] < mid[first + k]) workBelow[first + k] += work[i];
-                }
-                comm.sum(workBelow);
-                for (std::size_t j = 0; j < nCuts; ++j) {
-                    if (static_cast<double>(workBelow[j]) < target[j]) {
-                        below[j] = mid[j];
-                        workBelowLo[j] = workBelow[j];
+                for (std::size_t q = 0; q < nQueries; ++q) mid[q] = 0.5 * (below[q] + above[q]);
+                std::fill(sumBelow.begin(), sumBelow.end(), 0);
+                forEachPoint([&](std::size_t n, const PointBlock& b, std::size_t i) {
+                    const double x = b.at(axis, i);
+                    const std::int64_t w = b.workOf(i);
+                    const std::size_t first = 3 * static_cast<std::size_t>(g(n)) * (parts - 1);
+                    for (std::size_t q = first; q < first + 3 * (parts - 1); q += 3) {
+                        if (x < mid[q]) sumBelow[q] += w;
+                        if (x < mid[q + 1]) sumBelow[q + 1] += 1;
+                        if (x < mid[q + 2]) sumBelow[q + 2] += 1;
+                    }
+                });
+                comm.sum(sumBelow);
+                for (std::size_t q = 0; q < nQueries; ++q) {
+                    if (static_cast<double>(sumBelow[q]) < target[q]) {
+                        below[q] = mid[q];
+                        sumBelowLo[q] = sumBelow[q];
                     } else {
-                        above[j] = mid[j];
-                        workBelowHi[j] = workBelow[j];
+                        above[q] = mid[q];
+                        sumBelowHi[q] = sumBelow[q];
                     }
                 }
             }
-            // The cut goes on whichever side of the last particles it crossed leaves the work
-            // nearer the target (a lattice column goes whole to one side).
+            // The work's cut goes on whichever side of the last particles it crossed leaves the
+            // work nearer the target (a lattice column goes whole to one side); then within the
+            // memory bound: at least `above` of query 1, at most `below` of query 2 (where a
+            // column is wider than the bound allows, the nearest of the two).
             cuts_[level].resize(nCuts);
-            for (std::size_t j = 0; j < nCuts; ++j)
-                cuts_[level][j] = std::abs(static_cast<double>(workBelowLo[j]) - target[j]) <=
-                                          std::abs(static_cast<double>(workBelowHi[j]) - target[j])
-                                      ? below[j]
-                                      : above[j];
+            for (std::size_t j = 0; j < nCuts; ++j) {
+                const std::size_t q = 3 * j;
+                const double work = std::abs(static_cast<double>(sumBelowLo[q]) - target[q]) <=
+                                            std::abs(static_cast<double>(sumBelowHi[q]) - target[q])
+                                        ? below[q]
+                                        : above[q];
+                const double least = above[q + 1], most = below[q + 2];
+                cuts_[level][j] = std::clamp(work, std::min(least, most), std::max(least, most));
+            }
         }
-        for (std::size_t i = 0; i < points.size(); ++i)
-            group[i] = group[i] * parts + partAt(level, group[i], points[i][axis]);
+        forEachPoint([&](std::size_t n, const PointBlock& b, std::size_t i) {
+            group[n] = group[n] * parts + partAt(level, group[n], b.at(axis, i));
+        });
         groups *= parts;
     }
 }
@@ -127,16 +168,25 @@ Box Decomposition::box(int r) const {
     return b;
 }
 
+PointBlock pointBlock(const ParticleSet& s) {
+    return {{s.x.data(), s.y.data(), s.z.data()},
+            1,
+            s.owned(),
+            s.isWall() ? wallWorkUnits : fluidWorkUnits};
+}
+
+PointBlock pointBlock(const Vec3* first, std::size_t n, std::int64_t work) {
+    // Eigen's Vector3d is three packed doubles: the coordinates of an array of them, stride 3.
+    static_assert(sizeof(Vec3) == 3 * sizeof(double));
+    const double* x = n > 0 ? first->data() : nullptr;
+    return {{x, x ? x + 1 : nullptr, x ? x + 2 : nullptr}, 3, n, work};
+}
+
 Decomposition decomposeParticles(const DecompositionConfig& config,
                                  const std::vector<ParticleSet>& sets, const Communicator& comm) {
-    std::vector<Vec3> points;
-    std::vector<std::int64_t> work;
-    for (const ParticleSet& s : sets)
-        for (std::size_t i = 0; i < s.owned(); ++i) {
-            points.push_back(s.position(i));
-            work.push_back(s.isWall() ? wallWorkUnits : fluidWorkUnits);
-        }
-    return Decomposition(config, points, work, comm);
+    std::vector<PointBlock> blocks;
+    for (const ParticleSet& s : sets) blocks.push_back(pointBlock(s));
+    return Decomposition(config, blocks, comm);
 }
 
 std::vector<int> decompose(const std::vector<Vec3>& points, const std::vector<double>& weight,
@@ -144,7 +194,9 @@ std::vector<int> decompose(const std::vector<Vec3>& points, const std::vector<do
     std::vector<std::int64_t> work(points.size());
     for (std::size_t i = 0; i < points.size(); ++i)
         work[i] = std::llround(weight[i] / wallParticleWork);
-    const Decomposition d(config, points, work);
+    PointBlock all = pointBlock(points.data(), points.size(), 1);
+    all.works = work.data();
+    const Decomposition d(config, std::span<const PointBlock>(&all, 1));
     std::vector<int> id(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) id[i] = d.subdomainOf(points[i]);
     return id;

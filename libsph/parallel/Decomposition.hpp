@@ -13,6 +13,10 @@
 // wall particle 1 (wallParticleWork). The cuts are weighted quantiles found by bisection, each
 // step one reduction over every process's particles, so a running parallel job repartitions
 // (dynamic load balancing) without gathering its particles anywhere.
+// Memory follows the particles, not the work (every particle holds the same fields): a cut at
+// the work's quantile is moved, where it must be, so that no part holds more than
+// 1 + maxMemoryImbalance times its share of the particles (each level of nested cuts its
+// share of that bound), and the work is balanced within what that allows.
 
 #include "core/Vector.hpp"
 #include "parallel/Communicator.hpp"
@@ -37,6 +41,10 @@ struct DecompositionConfig {
     double maxImbalance = 0.1;
     /// Steps between two checks of the imbalance (OpenFOAM's redistributionInterval).
     int redistributionInterval = 16;
+    /// The largest subdomain's particles (its memory) over the mean, minus 1, that the cuts
+    /// allow: within it they balance the work. Exact for hierarchical cuts and for simple cuts
+    /// along one axis; simple cuts along several bound each axis's slabs.
+    double maxMemoryImbalance = 0.1;
 };
 
 /// The names the case file may give `method`, in the order of DecompositionConfig::Method.
@@ -54,14 +62,32 @@ struct Box {
     Vec3 lo, hi; ///< a point x is inside when lo <= x < hi on every axis
 };
 
+/// Points to cut, read where they are: `size` points whose coordinate a is
+/// coordinate[a][i * stride] (a particle set's x, y, z: stride 1; an array of Vec3: 3), each
+/// doing `work` units, or works[i] where given.
+struct PointBlock {
+    std::array<const double*, 3> coordinate{};
+    std::size_t stride = 1;
+    std::size_t size = 0;
+    std::int64_t work = 1;
+    const std::int64_t* works = nullptr;
+    double at(int axis, std::size_t i) const { return coordinate[axis][i * stride]; }
+    std::int64_t workOf(std::size_t i) const { return works ? works[i] : work; }
+};
+/// The owned particles of a set, each doing its kind's work units.
+PointBlock pointBlock(const ParticleSet& s);
+/// Points [first, first + n) of an array, each doing `work` units.
+PointBlock pointBlock(const Vec3* first, std::size_t n, std::int64_t work);
+
 class Decomposition {
 public:
     /// One subdomain: everything.
     Decomposition() = default;
     /// Cuts that give every subdomain an equal share of the work of the points of every process
-    /// of `comm` (each passes its own; with the default communicator, every point is here).
-    Decomposition(const DecompositionConfig& config, std::span<const Vec3> points,
-                  std::span<const std::int64_t> work, const Communicator& comm = {});
+    /// of `comm` (each passes its own; with the default communicator, every point is here),
+    /// within the memory bound maxMemoryImbalance on its share of the points.
+    Decomposition(const DecompositionConfig& config, std::span<const PointBlock> blocks,
+                  const Communicator& comm = {});
 
     int size() const { return config_.numberOfSubdomains; }
     /// The subdomain a point lies in.

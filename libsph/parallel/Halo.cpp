@@ -93,10 +93,24 @@ void Halo::migrate(std::vector<ParticleSet>& sets) {
         if (!leaving[s].empty()) sets[s].removeFlagged(flagged);
     }
     exchange(to);
-    // Room for what arrives, an eighth to spare, before it is appended: the first
-    // distribution moves most particles, whose fields would otherwise double in capacity.
-    std::vector<std::size_t> arriving(sets.size(), 0);
+    reserveForArrivals(sets, to.size());
     for (std::size_t k = 0; k < to.size(); ++k) {
+        const double* in = in_[k].data();
+        for (ParticleSet& set : sets) {
+            const auto n = static_cast<std::size_t>(*in++);
+            for (std::size_t m = 0; m < n; ++m, in += ParticleSet::packedSize)
+                set.appendPacked(in, false);
+        }
+    }
+}
+
+void Halo::reserveForArrivals(std::vector<ParticleSet>& sets, std::size_t from) {
+    // Room for what arrives (in_[0, from): per set, a count and the packed particles), an
+    // eighth to spare, before it is appended: grown one append at a time, the fields would
+    // double in capacity (a first distribution moves most particles; a subdomain's ghosts are
+    // a fifth of its particles on 4 processes).
+    std::vector<std::size_t> arriving(sets.size(), 0);
+    for (std::size_t k = 0; k < from; ++k) {
         const double* in = in_[k].data();
         for (std::size_t s = 0; s < sets.size(); ++s) {
             const auto n = static_cast<std::size_t>(*in++);
@@ -107,14 +121,6 @@ void Halo::migrate(std::vector<ParticleSet>& sets) {
     for (std::size_t s = 0; s < sets.size(); ++s)
         if (const std::size_t needed = sets[s].size() + arriving[s]; needed > sets[s].capacity())
             sets[s].reserve(needed + needed / 8);
-    for (std::size_t k = 0; k < to.size(); ++k) {
-        const double* in = in_[k].data();
-        for (ParticleSet& set : sets) {
-            const auto n = static_cast<std::size_t>(*in++);
-            for (std::size_t m = 0; m < n; ++m, in += ParticleSet::packedSize)
-                set.appendPacked(in, false);
-        }
-    }
 }
 
 void Halo::releaseBuffers() {
@@ -151,6 +157,7 @@ void Halo::build(std::vector<ParticleSet>& sets) {
     exchange(peers_);
     traffic_.ghosts = 0;
     for (std::size_t s = 0; s < sets.size(); ++s) ghostsFrom_[s].assign(peers_.size(), 0);
+    reserveForArrivals(sets, peers_.size());
     for (std::size_t k = 0; k < peers_.size(); ++k) {
         const double* in = in_[k].data();
         for (std::size_t s = 0; s < sets.size(); ++s) {

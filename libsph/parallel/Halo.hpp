@@ -67,6 +67,8 @@ public:
     const HaloTraffic& traffic() const { return traffic_; }
 
 private:
+    /// Room in each set for the particles in the buffers from the first `from` ranks.
+    void reserveForArrivals(std::vector<ParticleSet>& sets, std::size_t from);
     /// out_ as `peers` empty buffers, their storage kept from the last exchange.
     void clearOut(std::size_t peers);
     /// Send out_[k] to peers[k], receive in_[k] (of its size already, when `sizesKnown`);

@@ -333,22 +333,27 @@ std::string decomposePar(const CaseConfig& config, const DecomposeSelection& sel
         fn(chosen ? readSet(k) : asRead(initial[k]));
     };
 
-    // The cuts, from every set's positions and work (32 bytes a particle, not their fields).
+    // The cuts, from every set's positions (24 bytes a particle, not their fields).
     std::vector<Vec3> points;
-    std::vector<std::int64_t> work;
+    std::vector<std::size_t> firstOf;
     for (std::size_t k = 0; k < config.sets.size(); ++k)
         withSet(k, [&](const VtpParticles& s) {
+            firstOf.push_back(points.size());
             points.insert(points.end(), s.points.begin(), s.points.end());
-            work.insert(work.end(), s.points.size(),
-                        config.sets[k].kind == ParticleKind::wall ? wallWorkUnits : fluidWorkUnits);
         });
-    const Decomposition d(dict, points, work);
+    firstOf.push_back(points.size());
+    std::vector<PointBlock> blocks;
+    for (std::size_t k = 0; k < config.sets.size(); ++k)
+        blocks.push_back(
+            pointBlock(points.data() + firstOf[k], firstOf[k + 1] - firstOf[k],
+                       config.sets[k].kind == ParticleKind::wall ? wallWorkUnits : fluidWorkUnits));
+    const Decomposition d(dict, blocks);
     std::vector<Vec3>().swap(points);
-    std::vector<std::int64_t>().swap(work);
     const int n = d.size();
     log << "Decomposing " << (chosen ? "time " + name : "the initial particles (time " + name + ")")
         << " into " << subdomainsText(dict) << ", balancing the work (a fluid particle "
-        << fluidWorkUnits << ", a wall particle " << wallWorkUnits << ")\n\n";
+        << fluidWorkUnits << ", a wall particle " << wallWorkUnits
+        << ") within the memory bound (maxMemoryImbalance " << dict.maxMemoryImbalance << ")\n\n";
 
     const VtpEncoding encoding{config.control.writeFormat, config.control.writeCompression};
     std::vector<std::vector<std::size_t>> counts(n, std::vector<std::size_t>(names.size(), 0));
@@ -407,11 +412,21 @@ std::string decomposePar(const CaseConfig& config, const DecomposeSelection& sel
     const std::int64_t total = std::accumulate(workOf.begin(), workOf.end(), std::int64_t{0});
     const double mean = static_cast<double>(total) / n;
     const std::int64_t largest = *std::max_element(workOf.begin(), workOf.end());
+    std::size_t particles = 0, mostParticles = 0;
+    for (const std::vector<std::size_t>& c : counts) {
+        const std::size_t inSubdomain = std::accumulate(c.begin(), c.end(), std::size_t{0});
+        particles += inSubdomain;
+        mostParticles = std::max(mostParticles, inSubdomain);
+    }
     log << std::setw(width) << "total";
     for (const std::size_t t : totals) log << " " << std::setw(width) << t;
     log << " " << std::setw(width) << total << "\n\n"
         << "Work imbalance (largest/mean): " << std::setprecision(4)
-        << (mean > 0.0 ? static_cast<double>(largest) / mean : 1.0) << std::setprecision(6) << "\n";
+        << (mean > 0.0 ? static_cast<double>(largest) / mean : 1.0) << "\n"
+        << "Memory imbalance (most particles/mean): "
+        << (particles > 0 ? static_cast<double>(mostParticles) * n / static_cast<double>(particles)
+                          : 1.0)
+        << std::setprecision(6) << "\n";
 
     // What would make a parallel run start from something else.
     if (config.control.startFrom != StartFrom::latestTime)

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -62,9 +63,11 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
     std::int64_t nextId = 0;
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
     Vec3 hi = -lo;
-    for (ParticleSetSpec& spec : config_.sets) {
+    std::vector<std::vector<double>> pressure(config_.sets.size()); // hydrostatic, by set
+    for (std::size_t k = 0; k < config_.sets.size(); ++k) {
+        ParticleSetSpec& spec = config_.sets[k];
         const auto n = static_cast<std::int64_t>(spec.positions.size());
-        ParticleSet& s = sets_.emplace_back(spec.name, spec.kind);
+        sets_.emplace_back(spec.name, spec.kind);
         initialIds_.push_back({nextId, n});
         for (const Vec3& x : spec.positions) {
             lo = lo.cwiseMin(x);
@@ -78,22 +81,45 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
             bodies_.add({spec.name, sets_.size() - 1,
                          RigidBody(*spec.rigidBody, dim_, config_.physics.g), nextId,
                          spec.positions});
-        const std::vector<double> p =
-            spec.hydrostatic ? startHydrostatic(spec.positions, config_.particles.spacing)
-                             : std::vector<double>();
-        // In parallel, each process takes a share of the set, consecutive ids (shareOf), until
-        // the cuts are found together and every particle goes to its owner (distribute()):
-        // no process makes particles of the whole case.
-        const IdRange share = shareOf({0, n});
-        s.reserve(static_cast<std::size_t>(share.count));
-        for (std::int64_t q = share.first; q < share.first + share.count; ++q) {
-            const auto k = static_cast<std::size_t>(q);
-            s.add(spec.positions[k], spec.velocity, mass,
-                  p.empty() ? eos_.rho0() : eos_.density(p[k]), nextId + q);
-            if (!p.empty()) s.p.back() = p[k];
-        }
+        if (spec.hydrostatic)
+            pressure[k] = startHydrostatic(spec.positions, config_.particles.spacing);
         nextId += n;
         conditions_.push_back(spec.condition);
+    }
+    // Each process makes its own particles only: in parallel, the cuts are found together from
+    // a share of every set on each process (one reduction a step of their bisection: the same
+    // cuts as from the whole sets), and no particle is made twice or sent anywhere.
+    std::optional<Decomposition> cuts;
+    if (comm_.parallel()) {
+        if (!config_.decomposition || config_.decomposition->numberOfSubdomains != comm_.size())
+            throw std::invalid_argument(
+                "a parallel run of " + std::to_string(comm_.size()) +
+                " processes needs system/decomposeParDict.yaml with numberOfSubdomains " +
+                std::to_string(comm_.size()));
+        std::vector<PointBlock> shares;
+        for (const ParticleSetSpec& spec : config_.sets) {
+            const IdRange share = shareOf({0, static_cast<std::int64_t>(spec.positions.size())});
+            shares.push_back(pointBlock(
+                spec.positions.data() + share.first, static_cast<std::size_t>(share.count),
+                spec.kind == ParticleKind::wall ? wallWorkUnits : fluidWorkUnits));
+        }
+        cuts.emplace(*config_.decomposition, shares, comm_);
+    }
+    const auto mine = [&](const Vec3& x) { return !cuts || cuts->subdomainOf(x) == comm_.rank(); };
+    for (std::size_t k = 0; k < config_.sets.size(); ++k) {
+        const ParticleSetSpec& spec = config_.sets[k];
+        const std::vector<double>& p = pressure[k];
+        ParticleSet& s = sets_[k];
+        s.reserve(static_cast<std::size_t>(
+            std::count_if(spec.positions.begin(), spec.positions.end(), mine)));
+        for (std::size_t q = 0; q < spec.positions.size(); ++q) {
+            if (!mine(spec.positions[q])) continue;
+            s.add(spec.positions[q], spec.velocity, mass,
+                  p.empty() ? eos_.rho0() : eos_.density(p[q]),
+                  initialIds_[k].first + static_cast<std::int64_t>(q));
+            if (!p.empty()) s.p.back() = p[q];
+        }
+        std::vector<double>().swap(pressure[k]);
     }
     // The walls' volumes, from their particles at t = 0 (every process the whole walls').
     std::vector<WallBody> bodies;
@@ -137,19 +163,15 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
     }
     interactions_.resize(sets_.size());
     countFluid();
-    if (comm_.parallel()) {
-        if (!config_.decomposition || config_.decomposition->numberOfSubdomains != comm_.size())
-            throw std::invalid_argument(
-                "a parallel run of " + std::to_string(comm_.size()) +
-                " processes needs system/decomposeParDict.yaml with numberOfSubdomains " +
-                std::to_string(comm_.size()));
-        distribute();
+    if (cuts) {
+        halo_ = Halo(comm_, *cuts, h_);
+        balanced_ = imbalance();
     }
     start(0.0);
 }
 
 void Simulation::distribute() {
-    // Each process holds a share of every set here (the start, a restart): the cuts are found
+    // Each process holds a share of every set here (a restart): the cuts are found
     // together from the shares, one reduction a step of their bisection (the same cuts as from
     // the whole sets: the work is counted in whole units), and every particle goes to its
     // owner.
@@ -157,6 +179,7 @@ void Simulation::distribute() {
     dropGhosts();
     halo_.migrate(sets_);
     halo_.releaseBuffers();
+    balanced_ = imbalance();
 }
 
 Simulation::IdRange Simulation::shareOf(IdRange whole) const {
@@ -176,34 +199,45 @@ void Simulation::dropGhosts() {
     for (ParticleSet& s : sets_) s.dropGhosts();
 }
 
-double Simulation::imbalance() const {
-    std::int64_t work = 0;
-    for (const ParticleSet& s : sets_)
-        work +=
-            static_cast<std::int64_t>(s.owned()) * (s.isWall() ? wallWorkUnits : fluidWorkUnits);
-    const double total = comm_.sum(static_cast<double>(work));
-    const double largest = comm_.max(static_cast<double>(work));
-    return total > 0.0 ? largest * comm_.size() / total : 1.0;
+Imbalance Simulation::imbalance() const {
+    std::vector<double> here(2, 0.0); // work, particles
+    for (const ParticleSet& s : sets_) {
+        const auto n = static_cast<double>(s.owned());
+        here[0] += n * static_cast<double>(s.isWall() ? wallWorkUnits : fluidWorkUnits);
+        here[1] += n;
+    }
+    std::vector<double> total = here, largest = here;
+    comm_.sum(total);
+    comm_.max(largest);
+    const auto ratio = [&](std::size_t k) {
+        return total[k] > 0.0 ? largest[k] * comm_.size() / total[k] : 1.0;
+    };
+    return {ratio(0), ratio(1)};
 }
 
 void Simulation::exchangeParticles(bool sortOwned, StepReport* report) {
     const PhaseTimer timer(times_.halo);
     dropGhosts();
     const DecompositionConfig& d = *config_.decomposition;
-    double before = 0.0;
+    bool rebalance = false;
+    Imbalance before;
     if (report && d.maxImbalance > 0.0 && steps_ % d.redistributionInterval == 0) {
         // Dynamic load balancing: new cuts from the particles where they are now, found
         // together by every process; migrate() then sends each particle to its new owner.
+        // Against the last cuts' balance, not a perfect one: where the memory bound holds the
+        // cuts off the work's, the same cuts again would change nothing.
         before = imbalance();
-        if (before > 1.0 + d.maxImbalance)
-            halo_ = Halo(comm_, decomposeParticles(d, sets_, comm_), h_);
-        else
-            before = 0.0;
+        rebalance = before.work > (1.0 + d.maxImbalance) * balanced_.work ||
+                    before.memory > (1.0 + 0.5 * d.maxImbalance) *
+                                        std::max(1.0 + d.maxMemoryImbalance, balanced_.memory);
+        if (rebalance) halo_ = Halo(comm_, decomposeParticles(d, sets_, comm_), h_);
     }
     halo_.migrate(sets_);
-    if (before > 0.0) {
+    if (rebalance) {
+        balanced_ = imbalance();
+        report->rebalanced = true;
         report->imbalanceBefore = before;
-        report->imbalanceAfter = imbalance();
+        report->imbalanceAfter = balanced_;
     }
     if (sortOwned) // rebinned by the search, ghosts and all
         for (std::size_t s = 0; s < sets_.size(); ++s) search_.sortOwned(sets_[s], s);

@@ -47,14 +47,22 @@ struct PhaseTimes {
 };
 
 /// What a step did besides advancing: the fluid particles it removed for leaving the domain.
+/// A parallel run's balance: the largest process's work (a fluid particle 12, a wall particle 1)
+/// over the mean, and its particles (its memory: every particle holds the same fields) over the
+/// mean.
+struct Imbalance {
+    double work = 1.0, memory = 1.0;
+};
+
 struct StepReport {
     double deltaT = 0.0;
     std::size_t removed = 0;
     std::int64_t lastRemovedId = -1; ///< the last one removed, for the log
     Vec3 lastRemovedPosition = Vec3::Zero();
-    /// Parallel runs: the work imbalance (largest subdomain's over the mean) before and after
-    /// a repartition in this step (dynamic load balancing); 0 when none was made.
-    double imbalanceBefore = 0.0, imbalanceAfter = 0.0;
+    /// Parallel runs: the imbalances before and after a repartition in this step (dynamic load
+    /// balancing); rebalanced false when none was made.
+    bool rebalanced = false;
+    Imbalance imbalanceBefore, imbalanceAfter;
 };
 
 /// The simulation keeps one invariant: outside step() and start(), every field derived from
@@ -93,8 +101,8 @@ public:
     double particleMass() const { return particleMass_; }
     /// Each set's particles, over every process.
     std::vector<std::size_t> setSizes() const;
-    /// The largest process's work (a fluid particle 12, a wall particle 1) over the mean.
-    double imbalance() const;
+    /// The largest process's work and particles over the mean (two reductions).
+    Imbalance imbalance() const;
     /// What the halo exchanges moved since the start (zeros in a serial run).
     const HaloTraffic& haloTraffic() const { return halo_.traffic(); }
 
@@ -166,15 +174,16 @@ private:
     /// The hydrostatic pressure below a fluid set's free surface, for each of its positions
     /// (compressed in place to match: the density is the equation of state's inverse of it).
     std::vector<double> startHydrostatic(std::vector<Vec3>& positions, double spacing) const;
-    /// Parallel runs: from the share of every set each process holds (the start, a restart),
-    /// the decomposition, found together, and each particle sent to its owner.
+    /// Parallel runs: from the share of every set each process holds (a restart), the
+    /// decomposition, found together, and each particle sent to its owner.
     void distribute();
     /// The fluid particles now, over every process.
     void countFluid();
-    /// Parallel runs: repartition when the imbalance is above decomposeParDict's maxImbalance
-    /// (every redistributionInterval steps), send the particles that left each subdomain to
-    /// their owners, and make the ghosts anew; `sortOwned` reorders the owned particles by cell
-    /// first.
+    /// Parallel runs: repartition (every redistributionInterval steps) when the work imbalance
+    /// has grown by more than decomposeParDict's maxImbalance since the last cuts, or the
+    /// memory imbalance is above its bound maxMemoryImbalance and has grown by half that since
+    /// them; send the particles that left each subdomain to their owners, and make the ghosts
+    /// anew; `sortOwned` reorders the owned particles by cell first.
     void exchangeParticles(bool sortOwned, StepReport* report);
     void dropGhosts();
     /// The fluid's statistics now, over every process (one reduction).
@@ -228,6 +237,7 @@ private:
     std::size_t stoppedAtWalls_ = 0; // this process's, since the start
     double time_ = 0.0;
     double previousDeltaT_;
+    Imbalance balanced_; // parallel: what the last cuts gave
     std::size_t steps_ = 0;
     std::size_t removed_ = 0;
     // The fluid particles of every process: this, less removed_ (its change by the steps'

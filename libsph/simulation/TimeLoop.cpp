@@ -659,6 +659,14 @@ void TimeLoop::executeFunctionObjects(std::size_t step, double time, bool fields
 }
 
 namespace {
+/// "work imbalance (largest/mean) 1.02, memory imbalance (most particles/mean) 1.09"
+std::string imbalanceText(const Imbalance& i) {
+    std::ostringstream s;
+    s << "work imbalance (largest/mean) " << i.work << ", memory imbalance (most particles/mean) "
+      << i.memory;
+    return s.str();
+}
+
 /// Seconds as hours:minutes:seconds, 00:01:12.
 std::string clockText(double seconds) {
     const long s = std::lround(std::max(0.0, seconds));
@@ -710,8 +718,8 @@ RunSummary TimeLoop::run() {
         log_ << (k == 0 ? "  (" : ", ") << sim_.sets()[k].name() << " " << sizes[k];
     log_ << ")\n";
     if (comm.parallel())
-        log_ << "Parallel run: " << comm.size() << " processes, work imbalance (largest/mean) "
-             << sim_.imbalance() << "\n";
+        log_ << "Parallel run: " << comm.size() << " processes, " << imbalanceText(sim_.imbalance())
+             << "\n";
     log_ << "Speed of sound c0 = " << sim_.eos().soundSpeed() << " m/s, support radius "
          << sim_.config().particles.supportRadius << " m\n\nStarting time loop\n\n";
 
@@ -755,10 +763,11 @@ RunSummary TimeLoop::run() {
                  << report.lastRemovedPosition.transpose() << "))\n";
         }
 
-        if (report.imbalanceBefore > 0.0)
-            log_ << "--> load balancing at time " << time << ": work imbalance "
-                 << report.imbalanceBefore
-                 << " above 1 + maxImbalance, repartitioned: " << report.imbalanceAfter << "\n";
+        if (report.rebalanced)
+            log_ << "--> load balancing at time " << time << ": "
+                 << imbalanceText(report.imbalanceBefore)
+                 << " (grown past maxImbalance or maxMemoryImbalance), repartitioned: "
+                 << imbalanceText(report.imbalanceAfter) << "\n";
 
         // Stop requests: a signal or stopAt (re-read when controlDict.yaml changes). In
         // parallel, the master reads controlDict.yaml and every process hears of any signal:
@@ -805,8 +814,7 @@ RunSummary TimeLoop::run() {
                  << "  inside walls: " << sim_.insideWalls()
                  << "  stopped at a wall since the start: " << sim_.stoppedAtWalls() << "\n"
                  << "Threads: " << omp_get_max_threads() << "\n";
-            if (comm.parallel())
-                log_ << "Work imbalance (largest/mean): " << sim_.imbalance() << "\n";
+            if (comm.parallel()) log_ << "Imbalance: " << imbalanceText(sim_.imbalance()) << "\n";
             log_ << "Writing time directory " << timeName(time, control_.timePrecision) << "\n"
                  << "ExecutionTime = " << std::fixed << std::setprecision(2) << executionTime()
                  << " s  ClockTime = " << std::setprecision(0) << clockTime() - clock0 << " s\n\n"
