@@ -135,7 +135,6 @@ void Halo::build(std::vector<ParticleSet>& sets) {
     if (!comm_.parallel()) return;
     send_.resize(sets.size());
     ghostsFrom_.resize(sets.size());
-    clearOut(peers_.size());
     for (std::size_t s = 0; s < sets.size(); ++s) {
         const ParticleSet& set = sets[s];
         send_[s].resize(peers_.size());
@@ -145,27 +144,85 @@ void Halo::build(std::vector<ParticleSet>& sets) {
             for (std::size_t k = 0; k < peers_.size(); ++k)
                 if (within(peerReach_[k], x)) send_[s][k].push_back(static_cast<std::uint32_t>(i));
         }
-        for (std::size_t k = 0; k < peers_.size(); ++k) {
-            std::vector<double>& o = out_[k];
-            o.push_back(static_cast<double>(send_[s][k].size()));
-            const std::size_t at = o.size();
-            o.resize(at + send_[s][k].size() * ParticleSet::packedSize);
-            for (std::size_t m = 0; m < send_[s][k].size(); ++m)
-                set.pack(send_[s][k][m], o.data() + at + m * ParticleSet::packedSize);
+    }
+    // The counts first, each set's from each peer, so that every ghost has its place (set by
+    // set, peer after peer, in the sender's order) before it arrives.
+    clearOut(peers_.size());
+    std::size_t mostToOne = 0;
+    for (std::size_t k = 0; k < peers_.size(); ++k) {
+        std::size_t toPeer = 0;
+        for (std::size_t s = 0; s < sets.size(); ++s) {
+            out_[k].push_back(static_cast<double>(send_[s][k].size()));
+            toPeer += send_[s][k].size();
         }
+        mostToOne = std::max(mostToOne, toPeer);
     }
     exchange(peers_);
     traffic_.ghosts = 0;
-    for (std::size_t s = 0; s < sets.size(); ++s) ghostsFrom_[s].assign(peers_.size(), 0);
-    reserveForArrivals(sets, peers_.size());
-    for (std::size_t k = 0; k < peers_.size(); ++k) {
-        const double* in = in_[k].data();
-        for (std::size_t s = 0; s < sets.size(); ++s) {
-            const auto n = static_cast<std::size_t>(*in++);
-            for (std::size_t m = 0; m < n; ++m, in += ParticleSet::packedSize)
-                sets[s].appendPacked(in, true);
-            ghostsFrom_[s][k] = n;
-            traffic_.ghosts += n;
+    for (std::size_t s = 0; s < sets.size(); ++s) {
+        ghostsFrom_[s].resize(peers_.size());
+        std::size_t n = 0;
+        for (std::size_t k = 0; k < peers_.size(); ++k) {
+            ghostsFrom_[s][k] = static_cast<std::size_t>(in_[k][s]);
+            n += ghostsFrom_[s][k];
+        }
+        sets[s].addGhosts(n);
+        traffic_.ghosts += n;
+    }
+    // Then the particles, every field, in rounds of at most ghostsPerRound to each peer (one
+    // reduction agrees on the rounds): the buffers stay small, where all at once they took
+    // 208 bytes a ghost each way, as much as the ghosts' own fields.
+    const auto rounds = static_cast<int>(
+        comm_.max(static_cast<double>((mostToOne + ghostsPerRound - 1) / ghostsPerRound)));
+    // The particles to or from peer k, numbered set after set: number c is set s's
+    // c - (the sets before s) th.
+    const auto forRound = [&](int round, std::size_t total, auto&& countOf, auto&& fn) {
+        const std::size_t first = static_cast<std::size_t>(round) * ghostsPerRound;
+        const std::size_t last = std::min(total, first + ghostsPerRound);
+        std::size_t before = 0;
+        for (std::size_t s = 0; s < sets.size() && before < last; ++s) {
+            const std::size_t n = countOf(s);
+            for (std::size_t c = std::max(first, before); c < std::min(last, before + n); ++c)
+                fn(s, c - before);
+            before += n;
+        }
+    };
+    for (int round = 0; round < rounds; ++round) {
+        clearOut(peers_.size());
+        in_.resize(peers_.size());
+        for (std::size_t k = 0; k < peers_.size(); ++k) {
+            std::size_t toPeer = 0, fromPeer = 0;
+            for (std::size_t s = 0; s < sets.size(); ++s) {
+                toPeer += send_[s][k].size();
+                fromPeer += ghostsFrom_[s][k];
+            }
+            std::vector<double>& o = out_[k];
+            forRound(
+                round, toPeer, [&](std::size_t s) { return send_[s][k].size(); },
+                [&](std::size_t s, std::size_t m) {
+                    o.resize(o.size() + ParticleSet::packedSize);
+                    sets[s].pack(send_[s][k][m], o.data() + o.size() - ParticleSet::packedSize);
+                });
+            const std::size_t first = static_cast<std::size_t>(round) * ghostsPerRound;
+            in_[k].resize((std::min(fromPeer, first + ghostsPerRound) - std::min(fromPeer, first)) *
+                          ParticleSet::packedSize);
+        }
+        exchange(peers_, true);
+        for (std::size_t k = 0; k < peers_.size(); ++k) {
+            std::size_t fromPeer = 0;
+            for (std::size_t s = 0; s < sets.size(); ++s) fromPeer += ghostsFrom_[s][k];
+            const double* in = in_[k].data();
+            forRound(
+                round, fromPeer, [&](std::size_t s) { return ghostsFrom_[s][k]; },
+                [&](std::size_t s, std::size_t m) {
+                    const std::size_t at =
+                        sets[s].owned() +
+                        std::accumulate(ghostsFrom_[s].begin(), ghostsFrom_[s].begin() + k,
+                                        std::size_t{0}) +
+                        m;
+                    sets[s].unpack(at, in);
+                    in += ParticleSet::packedSize;
+                });
         }
     }
 }

@@ -67,6 +67,8 @@ public:
     const HaloTraffic& traffic() const { return traffic_; }
 
 private:
+    /// The most particles build() sends one peer in one exchange (852 kB).
+    static constexpr std::size_t ghostsPerRound = 4096;
     /// Room in each set for the particles in the buffers from the first `from` ranks.
     void reserveForArrivals(std::vector<ParticleSet>& sets, std::size_t from);
     /// out_ as `peers` empty buffers, their storage kept from the last exchange.

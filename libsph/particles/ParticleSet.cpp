@@ -34,6 +34,19 @@ void ParticleSet::appendPacked(const double* in, bool ghost) {
     if (ghost) ++ghosts_;
 }
 
+void ParticleSet::addGhosts(std::size_t n) {
+    if (const std::size_t needed = size() + n; needed > capacity()) reserve(needed + needed / 8);
+    forEachRealField(*this, [&](std::vector<double>& a) { a.resize(a.size() + n, 0.0); });
+    id.resize(id.size() + n, -1);
+    ghosts_ += n;
+}
+
+void ParticleSet::unpack(std::size_t i, const double* in) {
+    std::size_t k = 0;
+    forEachRealField(*this, [&](std::vector<double>& a) { a[i] = in[k++]; });
+    id[i] = std::bit_cast<std::int64_t>(in[k]);
+}
+
 void ParticleSet::reserve(std::size_t n) {
     forEachRealField(*this, [n](std::vector<double>& a) { a.reserve(n); });
     id.reserve(n);

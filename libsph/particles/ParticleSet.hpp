@@ -40,6 +40,11 @@ public:
     void pack(std::size_t i, double* out) const;
     /// Append a packed particle: a ghost, or an owned one (only while there are no ghosts).
     void appendPacked(const double* in, bool ghost);
+    /// n ghosts more, every field zero, to be filled by unpack() (room reserved an eighth
+    /// beyond, when it grows).
+    void addGhosts(std::size_t n);
+    /// Particle i's fields from a packed one.
+    void unpack(std::size_t i, const double* in);
 
     /// Append one owned particle (only while there are no ghosts); the rest of its fields start
     /// at zero.
