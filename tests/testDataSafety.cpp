@@ -496,18 +496,32 @@ TEST(DataSafety, DryRunEstimatesMemoryAndWallTime) {
     EXPECT_EQ(log.find("decomposition"), std::string::npos) << "no decomposeParDict, no report";
 
     // With system/decomposeParDict.yaml, the split a parallel run would make: 4 subdomains of
-    // the 3200 fluid and 2043 wall particles, each with the same work (fluid + a twelfth of the
-    // walls: 3370.25 / 4 = 842.6) to within what a plane cut through a lattice allows: the x cut
-    // puts a whole column of 80 fluid particles on one side (+-40 a half, +-20 a subdomain),
-    // each y cut a whole row of about 20 (+-10): +-30 at most.
+    // the 3200 fluid and 2043 wall particles. By default within the memory bound: no subdomain
+    // holds more than 1.1 times the mean particles (5243 / 4 = 1310.75), to within a lattice
+    // row either side of a cut (about 20 particles: 1.1 + 40 / 1310.75 = 1.13).
     std::ofstream(dir / "system" / "decomposeParDict.yaml")
         << "numberOfSubdomains: 4\nmethod: hierarchical\nhierarchicalCoeffs: {n: [2, 2, 1]}\n";
     ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log", " -dry-run"), 0);
-    const std::string split = readText(dir / "log");
-    EXPECT_NE(split.find("decomposition (system/decomposeParDict.yaml): 4 subdomains, "
-                         "hierarchical n [2 2 1], balancing the work (fluid + walls/12)\n"),
+    const std::string bounded = readText(dir / "log");
+    EXPECT_NE(bounded.find("decomposition (system/decomposeParDict.yaml): 4 subdomains, "
+                           "hierarchical n [2 2 1], balancing the work (fluid + walls/12) within "
+                           "maxMemoryImbalance 0.1 of the mean particles\n"),
               std::string::npos)
-        << split;
+        << bounded;
+    std::smatch all;
+    ASSERT_TRUE(std::regex_search(
+        bounded, all, std::regex(R"(all particles [0-9]+ to ([0-9]+) \(largest/mean ([0-9.]+)\))")))
+        << bounded;
+    EXPECT_LE(std::stod(all[1]), 1.13 * 5243 / 4);
+    // The work alone (maxMemoryImbalance 10): each subdomain the same work (fluid + a twelfth
+    // of the walls: 3370.25 / 4 = 842.6) to within what a plane cut through a lattice allows:
+    // the x cut puts a whole column of 80 fluid particles on one side (+-40 a half, +-20 a
+    // subdomain), each y cut a whole row of about 20 (+-10): +-30 at most.
+    std::ofstream(dir / "system" / "decomposeParDict.yaml")
+        << "numberOfSubdomains: 4\nmethod: hierarchical\nhierarchicalCoeffs: {n: [2, 2, 1]}\n"
+           "maxMemoryImbalance: 10\n";
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log", " -dry-run"), 0);
+    const std::string split = readText(dir / "log");
     std::smatch w;
     ASSERT_TRUE(std::regex_search(split, w, std::regex(R"(work ([0-9.]+) to ([0-9.]+) )")))
         << split;

@@ -132,6 +132,26 @@ Decomposition::Decomposition(const DecompositionConfig& config, std::span<const 
                 const double least = above[q + 1], most = below[q + 2];
                 cuts_[level][j] = std::clamp(work, std::min(least, most), std::max(least, most));
             }
+            // Each cut midway between the particles either side of it (one reduction), not an
+            // ulp above a lattice row: the same split of the particles, which then keeps its
+            // rows through the small motions of the next steps.
+            std::vector<double> nearestBelow(nCuts, infinity), nearestAbove(nCuts, infinity);
+            forEachPoint([&](std::size_t n, const PointBlock& b, std::size_t i) {
+                const double x = b.at(axis, i);
+                const std::size_t first = static_cast<std::size_t>(g(n)) * (parts - 1);
+                for (std::size_t j = first; j < first + (parts - 1); ++j)
+                    if (x < cuts_[level][j])
+                        nearestBelow[j] = std::min(nearestBelow[j], -x);
+                    else
+                        nearestAbove[j] = std::min(nearestAbove[j], x);
+            });
+            comm.min(nearestBelow);
+            comm.min(nearestAbove);
+            for (std::size_t j = 0; j < nCuts; ++j) {
+                const double lower = -nearestBelow[j], upper = nearestAbove[j];
+                if (const double mid = 0.5 * (lower + upper); lower < mid && mid <= upper)
+                    cuts_[level][j] = mid; // (else two doubles apart: as it was)
+            }
         }
         forEachPoint([&](std::size_t n, const PointBlock& b, std::size_t i) {
             group[n] = group[n] * parts + partAt(level, group[n], b.at(axis, i));
