@@ -1,8 +1,10 @@
 // parallelBench: the speed of a parallel run (MPI processes, each with its OpenMP threads) on
 // the SPHERIC test 2 dam break in 3D (bench/SphericDamBreak.hpp), and what the processes
 // exchange: ghosts, migrated particles and bytes per step.
-//   mpirun -np P parallelBench [--spacing dp] [--steps N] [--n nx ny nz] [--recommended]
-// --n: the hierarchical cuts (default P x 1 x 1: the tank is long in x); --recommended: the
+//   mpirun -np P parallelBench [--spacing dp] [--steps N] [--n nx ny nz] [--maxMemoryImbalance b]
+//                              [--recommended]
+// --n: the hierarchical cuts (default P x 1 x 1: the tank is long in x); --maxMemoryImbalance:
+// decomposeParDict's bound on the particles (default 0.1; 10: the work alone); --recommended: the
 // recommended 3D schemes (Wendland C2 at 3 dp, continuity with Fourtakas diffusion, the water's
 // viscosity) instead of the seed's. Prints one line (the master's): processes, threads, fluid
 // and wall particles, steps, wall time, fluid particle-steps per second (all processes), the
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
     int steps = 30;
     std::array<int, 3> n{comm.size(), 1, 1};
     bench::Setup setup;
+    double memoryBound = DecompositionConfig{}.maxMemoryImbalance;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--spacing" && i + 1 < argc) {
@@ -44,12 +47,14 @@ int main(int argc, char** argv) {
             steps = std::atoi(argv[++i]);
         } else if (a == "--n" && i + 3 < argc) {
             for (int k = 0; k < 3; ++k) n[k] = std::atoi(argv[++i]);
+        } else if (a == "--maxMemoryImbalance" && i + 1 < argc) {
+            memoryBound = std::atof(argv[++i]);
         } else if (a == "--recommended") {
             setup = {true, "wendlandC2", "laplacian", 3.0};
         } else {
             if (comm.master())
                 std::fprintf(stderr, "usage: mpirun -np P parallelBench [--spacing dp] [--steps N] "
-                                     "[--n nx ny nz] [--recommended]\n");
+                                     "[--n nx ny nz] [--maxMemoryImbalance b] [--recommended]\n");
             return 1;
         }
     }
@@ -59,6 +64,7 @@ int main(int argc, char** argv) {
         d.numberOfSubdomains = comm.size();
         d.method = DecompositionConfig::Method::hierarchical;
         d.n = n;
+        d.maxMemoryImbalance = memoryBound;
         if (n[0] * n[1] * n[2] != comm.size()) {
             if (comm.master()) std::fprintf(stderr, "--n makes another number of subdomains\n");
             return 1;

@@ -19,6 +19,19 @@ statistics, a stop request, the function objects' flush when they sample). Assum
 cluster: alpha (latency), beta (network bandwidth a process gets), the peers of an interior box
 (26 in 3D), and ghosts of a cubic subdomain, g(n) = (1 + 2 r / n^(1/3))^3 - 1 for a support of
 r spacings (all six faces shared: the worst case; slabs of a long tank share two).
+
+Peak memory of a process, from bench/AllrunMemory and bench/AllrunLarge (bench/README.md,
+"Memory per process"), the larger of
+
+    run   = base + (n + g n) m_particle + peers buffer       the run's particles and ghosts
+    start = base + N m_whole + n m_fields                    the start: the reader's positions
+                                                             of the whole case, on every process
+
+with base the resident memory of a process before it reads the case (libraries, MPI), m_particle
+a particle's bytes in a run (its fields, cell lists and neighbour search; a ghost the same),
+buffer the ghosts' exchange buffers a peer (Halo::build's rounds of 4096), m_whole the reader's
+bytes a particle of the whole case (its position, the wall check's and the hydrostatic start's
+share) and m_fields a made particle's fields.
 """
 import argparse
 import math
@@ -32,6 +45,14 @@ def step_time(n, P, a):
     latency = a.rounds * min(a.peers, P - 1) * a.alpha if P > 1 else 0.0
     reductions = a.reductions * 2.0 * a.alpha * math.log2(P) if P > 1 else 0.0
     return compute + ghosts + network + latency + reductions, g
+
+
+def memory(N, P, a):
+    n = N / P
+    g = (1.0 + 2.0 * a.ratio / n ** (1.0 / 3.0)) ** 3 - 1.0 if P > 1 else 0.0
+    run = a.base_mb + (n + g * n) * a.bytes_per_particle / 1e6 + min(a.peers, P - 1) * a.buffer_mb
+    start = a.base_mb + N * a.bytes_whole / 1e6 + n * a.bytes_fields / 1e6
+    return run, start
 
 
 def main():
@@ -49,6 +70,16 @@ def main():
     p.add_argument("--peers", type=int, default=26)
     p.add_argument("--rounds", type=int, default=7)
     p.add_argument("--reductions", type=int, default=6)
+    p.add_argument("--base-mb", type=float, default=29.0,
+                   help="a process before it reads the case [MB] (sphFoam -parallel, OpenMPI)")
+    p.add_argument("--bytes-per-particle", type=float, default=426.0,
+                   help="a particle's bytes in a run (serial peak over the particles, 11 M)")
+    p.add_argument("--buffer-mb", type=float, default=1.7,
+                   help="the ghosts' exchange buffers a peer, both ways [MB]")
+    p.add_argument("--bytes-whole", type=float, default=40.0,
+                   help="the reader's bytes a particle of the whole case, on every process")
+    p.add_argument("--bytes-fields", type=float, default=208.0,
+                   help="a made particle's fields [B]")
     a = p.parse_args()
     procs = [1, 64, 128, 256, 512, 1024]
     print("Weak scaling: n particles a process; efficiency T(1)/T(P)")
@@ -70,6 +101,17 @@ def main():
         for P in procs[1:]:
             t, _ = step_time(N / P, P, a)
             row.append("%.0f (%.0f %%)" % (t1 / t, 100.0 * t1 / t / P))
+        print("| %.0e | %s |" % (N, " | ".join(row)))
+
+    print("\nPeak memory a process [MB]: the run's / the start's (the whole case's positions read"
+          " on every process)")
+    print("| N | " + " | ".join("P = %d" % P for P in procs[1:]) + " |")
+    print("|---|" + "---|" * (len(procs) - 1))
+    for N in [1e7, 1e8, 1e9]:
+        row = []
+        for P in procs[1:]:
+            run, start = memory(N, P, a)
+            row.append("%.0f / %.0f" % (run, start))
         print("| %.0e | %s |" % (N, " | ".join(row)))
 
 
