@@ -203,3 +203,27 @@ TEST(NoPenetration, PutsAParticleOutOfAnObstacleOnTheFloorIntoTheWater) {
     EXPECT_EQ(sets[0].z[0], 0.005);
     EXPECT_EQ(sets[0].velocity(0), Vec3(0.0, 0.0, -1.0)) << "its velocity into the block gone";
 }
+
+// A rigid body's contact (motion/Contact.hpp) takes the signed distance to the wall's surface:
+// the tank's floor is the plane z = 0, flat between its particles (not the bumps of their
+// spheres), its side wall the plane x = 0, and the nearest point of the corner its edge.
+TEST(WallVolume, NearestSurfaceIsTheFlatFaceWithItsSignedDistance) {
+    const WallVolume v(tankWalls(), {}, dp, 3);
+    for (const double x : {0.5, 0.55, 0.537}) { // above a particle, between two, anywhere
+        const auto above = v.nearestSurface(Vec3(x, 0.5, 0.03));
+        ASSERT_TRUE(above);
+        EXPECT_NEAR(above->distance, 0.03, 1e-12) << x;
+        EXPECT_NEAR((above->point - Vec3(x, 0.5, 0.0)).norm(), 0.0, 1e-12) << x;
+        const auto below = v.nearestSurface(Vec3(x, 0.5, -0.02));
+        ASSERT_TRUE(below);
+        EXPECT_NEAR(below->distance, -0.02, 1e-5) << x; // the way out is a hair outside
+        EXPECT_NEAR(below->point.z(), 0.0, 1e-5) << x;
+    }
+    const auto corner = v.nearestSurface(Vec3(0.03, 0.5, 0.04));
+    ASSERT_TRUE(corner);
+    EXPECT_NEAR(corner->distance, 0.03, 1e-12) << "the side wall, nearer than the floor";
+    const auto top = v.nearestSurface(Vec3(0.5, -0.03, 1.04)); // above a side wall
+    ASSERT_TRUE(top);
+    EXPECT_NEAR(top->distance, 0.04, 1e-12) << "its top face, z = 1";
+    EXPECT_FALSE(v.nearestSurface(Vec3(0.5, 0.5, 0.5))) << "more than a spacing from any wall";
+}

@@ -132,6 +132,35 @@ template <class Fn> void LatticeCells::forEachFreeNear(const Vec3& x, int reach,
             }
 }
 
+std::optional<Vec3> LatticeCells::nearestOccupied(const Vec3& x) const {
+    std::array<std::int64_t, 3> c{};
+    for (int a = 0; a < dim_; ++a) {
+        const double f = cellCoordinate(x, a);
+        if (!(std::abs(f) < maxCells)) return std::nullopt;
+        c[a] = static_cast<std::int64_t>(f);
+    }
+    if (occupied(c)) return x;
+    std::optional<Vec3> best;
+    double nearest = std::numeric_limits<double>::infinity();
+    const std::int64_t rz = dim_ == 3 ? 1 : 0;
+    for (std::int64_t dk = -rz; dk <= rz; ++dk)
+        for (std::int64_t dj = -1; dj <= 1; ++dj)
+            for (std::int64_t di = -1; di <= 1; ++di) {
+                const std::array<std::int64_t, 3> n = {c[0] + di, c[1] + dj, c[2] + dk};
+                if (!occupied(n)) continue;
+                Vec3 p = x; // x clamped to the cell
+                for (int a = 0; a < dim_; ++a) {
+                    const double lo = (static_cast<double>(n[a]) + offset_[a]) * dp_;
+                    p[a] = std::clamp(x[a], lo, lo + dp_);
+                }
+                if (const double d = (p - x).squaredNorm(); d < nearest) {
+                    nearest = d;
+                    best = p;
+                }
+            }
+    return best;
+}
+
 std::size_t LatticeCells::bytes() const {
     return bits_.capacity() * sizeof(std::uint64_t) + sparse_.size() * 3 * sizeof(std::int64_t);
 }
@@ -189,6 +218,21 @@ std::optional<Vec3> WallVolume::nearestOutside(const Vec3& x, int reach) const {
         }
     };
     forEachWayOut(x, reach, consider);
+    return best;
+}
+
+std::optional<WallVolume::Surface> WallVolume::nearestSurface(const Vec3& x) const {
+    if (contains(x)) {
+        const std::optional<Vec3> out = nearestOutside(x, NoPenetration::reach);
+        if (!out) return std::nullopt;
+        return Surface{*out, -(*out - x).norm()};
+    }
+    std::optional<Surface> best;
+    for (const LatticeCells& c : cells_)
+        if (const std::optional<Vec3> p = c.nearestOccupied(x)) {
+            const double d = (*p - x).norm();
+            if (!best || d < best->distance) best = Surface{*p, d};
+        }
     return best;
 }
 
@@ -283,6 +327,28 @@ std::vector<PlacedWall> placeWalls(const std::vector<WallBody>& walls, double t)
 }
 
 } // namespace
+
+std::vector<WallTouch> NoPenetration::touches(const std::vector<Vec3>& centres, double dp, double t,
+                                              const RigidBody* self) const {
+    std::vector<WallTouch> found;
+    const std::vector<PlacedWall> placed = placeWalls(walls_, t);
+    for (std::size_t i = 0; i < centres.size(); ++i)
+        for (std::size_t w = 0; w < placed.size(); ++w) {
+            const PlacedWall& p = placed[w];
+            if (p.wall.body == self) continue;
+            const std::optional<WallVolume::Surface> s =
+                p.wall.volume.nearestSurface(p.toBody(centres[i]));
+            if (!s || !(s->distance < 0.5 * dp)) continue;
+            const Vec3 point = p.fromBody(s->point);
+            const Vec3 d = centres[i] - point;
+            const double length = d.norm();
+            if (!(length > 0.0)) continue; // on the surface: no direction
+            found.push_back({i, 0.5 * dp - s->distance,
+                             (s->distance < 0.0 ? -1.0 : 1.0) * d / length, point,
+                             p.velocityAt(point)});
+        }
+    return found;
+}
 
 WallContacts NoPenetration::apply(std::vector<ParticleSet>& sets, double t) {
     WallContacts total;

@@ -57,6 +57,8 @@ public:
     /// Each free cell within `reach` cells of x's, its nearest point to x: fn(point), the point
     /// x itself along the axes where x lies within the cell, else a hair inside the face.
     template <class Fn> void forEachFreeNear(const Vec3& x, int reach, Fn&& fn) const;
+    /// The nearest point to x of the cells within one of x's (x itself when its own is one).
+    std::optional<Vec3> nearestOccupied(const Vec3& x) const;
     std::size_t bytes() const;
 
 private:
@@ -94,6 +96,14 @@ public:
     /// The candidates for it: fn(point) for the nearest point of every free cell within reach
     /// on each lattice and every way out of each solid (some of them in other cubes).
     template <class Fn> void forEachWayOut(const Vec3& x, int reach, Fn&& fn) const;
+    /// The nearest point of the wall's surface to x: the nearest point outside when x is
+    /// inside (its distance negative), else the nearest point of the cubes within a spacing
+    /// (the solids' faces are the cubes' there, to within dp/2 for a baffle); none when none.
+    struct Surface {
+        Vec3 point;
+        double distance; ///< signed: negative inside
+    };
+    std::optional<Surface> nearestSurface(const Vec3& x) const;
     /// The memory the cells take [bytes].
     std::size_t bytes() const;
     std::size_t lattices() const { return cells_.size(); }
@@ -123,6 +133,15 @@ struct WallContacts {
     std::size_t inside = 0;  ///< found inside with no way out within reach: left where they are
 };
 
+/// A wall that a rigid body's particle, a sphere of diameter dp, overlaps (motion/Contact.hpp).
+struct WallTouch {
+    std::size_t particle; ///< the index in the list of centres
+    double overlap;       ///< dp/2 less the centre's signed distance to the wall's surface
+    Vec3 normal;          ///< out of the wall, towards the centre
+    Vec3 point;           ///< the wall's surface point nearest the centre
+    Vec3 velocity;        ///< the wall's there
+};
+
 /// The walls' volumes and the condition on the fluid.
 class NoPenetration {
 public:
@@ -141,6 +160,10 @@ public:
     std::size_t approach(std::vector<ParticleSet>& sets, double dt, double t);
     /// The owned fluid particles inside a wall at time t.
     std::size_t countInside(const std::vector<ParticleSet>& sets, double t) const;
+    /// The walls but `self` that the spheres of diameter dp at `centres` overlap at time t, in
+    /// the order of the centres and then of the walls.
+    std::vector<WallTouch> touches(const std::vector<Vec3>& centres, double dp, double t,
+                                   const RigidBody* self) const;
 
     /// Cells around a particle's own searched for the way out.
     static constexpr int reach = 2;
