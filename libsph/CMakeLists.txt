@@ -34,6 +34,7 @@ add_library(sph
   io/VtkParticleIO.cpp
   io/VtkXmlCheck.cpp
   kernels/Kernels.cpp
+  motion/Contact.cpp
   motion/RigidBody.cpp
   motion/RigidMotion.cpp
   neighbors/CellGrid.cpp

@@ -110,10 +110,17 @@ Vec3 RigidBody::angularAcceleration(const Vec3& M) const {
     return A.ldlt().solve(P * (M - w.cross(I * w)));
 }
 
-void RigidBody::load(const Vec3& fluidForce, const Vec3& fluidMoment, double t) {
+void RigidBody::load(const Vec3& fluidForce, const Vec3& fluidMoment, double t,
+                     const Vec3& contactForce, const Vec3& contactMoment) {
     s_.fluidForce = fluidForce;
     s_.fluidMoment = fluidMoment;
+    s_.contactForce = contactForce;
+    s_.contactMoment = contactMoment;
     Vec3 F = fluidForce + gravityForce(), M = fluidMoment;
+    if (!contactForce.isZero(0.0) || !contactMoment.isZero(0.0)) { // none: F's bits unchanged
+        F += contactForce;
+        M += contactMoment;
+    }
     for (std::size_t k = 0; k < c_.linearSprings.size(); ++k) addLinearSpring(k, t, F, M);
     for (const AngularSpringRestraint& r : c_.angularSprings) M += angularSpringMoment(r);
     s_.force = F;

@@ -16,6 +16,7 @@
 // turned by the rotation vector w dt (exactly, by its angle-axis) and renormalised.
 
 #include "core/Vector.hpp"
+#include "motion/Contact.hpp"
 #include "motion/RigidMotion.hpp"
 
 #include <Eigen/Geometry>
@@ -61,6 +62,7 @@ struct RigidBodyConfig {
     std::vector<Vec3> fixedRotations;    ///< axes it may not turn about
     std::vector<LinearSpringRestraint> linearSprings;
     std::vector<AngularSpringRestraint> angularSprings;
+    ContactConfig contact; ///< with the other walls (motion/Contact.hpp)
 };
 
 /// The body's state at one time, all in the global axes.
@@ -76,9 +78,11 @@ struct RigidBodyState {
     Vec3 wallAcceleration = Vec3::Zero(), wallAngularAcceleration = Vec3::Zero();
     /// verlet: the velocities a step back.
     Vec3 velocityPrev = Vec3::Zero(), angularVelocityPrev = Vec3::Zero();
-    /// The loads at this state: the fluid's, and the total (fluid, gravity, restraints), the
-    /// moment about the centre of mass.
+    /// The loads at this state: the fluid's, the contacts' with the other walls, and the total
+    /// (fluid, contacts, gravity, restraints), the moment about the centre of mass. The
+    /// contacts' have no history: load() finds them again from the state (not in a restart).
     Vec3 fluidForce = Vec3::Zero(), fluidMoment = Vec3::Zero();
+    Vec3 contactForce = Vec3::Zero(), contactMoment = Vec3::Zero();
     Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
 };
 
@@ -100,8 +104,9 @@ public:
     void move(const Vec3& x0, Vec3& x, Vec3& v, Vec3& a) const;
 
     /// The fluid's force and moment (about the centre of mass) at this state, at time t (for the
-    /// springs' moving anchors): the total load and the accelerations from it.
-    void load(const Vec3& fluidForce, const Vec3& fluidMoment, double t = 0.0);
+    /// springs' moving anchors), and the contacts': the total load and the accelerations from it.
+    void load(const Vec3& fluidForce, const Vec3& fluidMoment, double t = 0.0,
+              const Vec3& contactForce = Vec3::Zero(), const Vec3& contactMoment = Vec3::Zero());
 
     /// v += dt a (and w), the accelerations of the last load().
     void kick(double dt);

@@ -3,6 +3,7 @@
 #include "core/Error.hpp"
 #include "functionObjects/Forces.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -52,31 +53,63 @@ void FloatingBodies::place(std::vector<ParticleSet>& sets) const {
     }
 }
 
-void FloatingBodies::load(const FieldView& f) {
+void FloatingBodies::load(const FieldView& f, double dt, const NoPenetration& walls) {
+    std::vector<Vec3> centres;
+    std::vector<std::array<double, 7>> contact; // per owned particle: sum delta f, moment, delta
     for (Body& b : bodies_) {
         const ParticleSet& w = f.sets[b.set];
         const Vec3 X = b.body.state().centre;
-        // Each owned particle's force and moment about X, by id; then summed in id order.
+        // The other walls each owned particle touches (one contact a wall), its pairs' delta f
+        // and their moments about X summed in the walls' order.
+        const ContactLaw law(b.body.config().contact, dt);
+        centres.clear();
+        for (std::size_t k = 0; k < w.owned(); ++k) centres.push_back(w.position(k));
+        contact.assign(w.owned(), std::array<double, 7>{});
+        for (const WallTouch& c : walls.touches(centres, f.spacing, f.time, &b.body)) {
+            const std::size_t k = c.particle;
+            const Vec3 v = Vec3(w.vx[k], w.vy[k], w.vz[k]) - c.velocity;
+            const Vec3 a = c.overlap * law.pairAcceleration(c.overlap, c.normal, v);
+            const Vec3 m = (c.point - X).cross(a);
+            std::array<double, 7>& e = contact[k];
+            for (int i = 0; i < 3; ++i) {
+                e[i] += a[i];
+                e[3 + i] += m[i];
+            }
+            e[6] += c.overlap;
+        }
+        // Each owned particle's fluid force and moment about X, and its contacts', by id; then
+        // summed in id order.
+        constexpr std::size_t row = 14;
         std::vector<double> mine;
-        mine.reserve(7 * w.owned());
+        mine.reserve(row * w.owned());
         for (std::size_t k = 0; k < w.owned(); ++k) {
             const Forces::Pair on = Forces::onParticle(f, b.set, k);
             const Vec3 F = on.pressure + on.viscous;
             const Vec3 M = (w.position(k) - X).cross(F);
-            mine.insert(mine.end(), {static_cast<double>(w.id[k] - b.firstId), F.x(), F.y(), F.z(),
-                                     M.x(), M.y(), M.z()});
+            const Vec3 Fc(contact[k][0], contact[k][1], contact[k][2]);
+            const Vec3 Mc(contact[k][3], contact[k][4], contact[k][5]);
+            const double S = contact[k][6];
+            mine.insert(mine.end(),
+                        {static_cast<double>(w.id[k] - b.firstId), F.x(), F.y(), F.z(), M.x(),
+                         M.y(), M.z(), Fc.x(), Fc.y(), Fc.z(), Mc.x(), Mc.y(), Mc.z(), S});
         }
         const std::vector<double> all = f.comm.parallel() ? f.comm.allGather(mine) : mine;
-        std::vector<std::array<double, 6>> byId(b.x0.size(), std::array<double, 6>{});
-        for (std::size_t r = 0; r + 6 < all.size(); r += 7)
-            std::copy_n(all.begin() + static_cast<std::ptrdiff_t>(r + 1), 6,
+        std::vector<std::array<double, row - 1>> byId(b.x0.size(), std::array<double, row - 1>{});
+        for (std::size_t r = 0; r + row - 1 < all.size(); r += row)
+            std::copy_n(all.begin() + static_cast<std::ptrdiff_t>(r + 1), row - 1,
                         byId[static_cast<std::size_t>(all[r])].begin());
-        Vec3 F = Vec3::Zero(), M = Vec3::Zero();
+        Vec3 F = Vec3::Zero(), M = Vec3::Zero(), Fc = Vec3::Zero(), Mc = Vec3::Zero();
+        double S = 0.0;
         for (const auto& e : byId) {
             F += Vec3(e[0], e[1], e[2]);
             M += Vec3(e[3], e[4], e[5]);
+            Fc += Vec3(e[6], e[7], e[8]);
+            Mc += Vec3(e[9], e[10], e[11]);
+            S += e[12];
         }
-        b.body.load(F, M, f.time);
+        // Each pair's share of the body's mass is m* = M_b delta / S (motion/Contact.hpp).
+        const double share = S > 0.0 ? b.body.config().mass / S : 0.0;
+        b.body.load(F, M, f.time, share * Fc, share * Mc);
     }
 }
 
@@ -184,9 +217,10 @@ void FloatingBodies::writeHeader(std::ostream& out, const Body& b) {
         << pointText(b.body.centre0())
         << "; SI units, global axes; q: the orientation from t = 0 as a unit quaternion; "
            "force and moment (about the centre of mass): the total, fluid + gravity + "
-           "restraints; fluidForce: the fluid's alone\n"
+           "restraints + contacts; fluidForce: the fluid's alone; contactForce: the walls' "
+           "contacts' alone\n"
         << "# Time  x y z  qw qx qy qz  Ux Uy Uz  omegax omegay omegaz  Fx Fy Fz  Mx My Mz  "
-           "fluidFx fluidFy fluidFz\n";
+           "fluidFx fluidFy fluidFz  contactFx contactFy contactFz\n";
     out.precision(10);
 }
 
@@ -202,6 +236,7 @@ void FloatingBodies::writeRow(std::ostream& out, const Body& b, double time) {
     put(s.force);
     put(s.moment);
     put(s.fluidForce);
+    put(s.contactForce);
     out << "\n";
 }
 

@@ -6,8 +6,11 @@
 //   fluid's evaluation at t_n+1  ->  load (the loads at t_n+1)  ->  closingKick (leapfrog)
 // The fluid's force on the body is the forces function object's (Forces::onParticle, pressure
 // and viscous, summed over the body's particles in the order of their ids: the same bits
-// whatever their order in memory, after a restart, or over several processes).
+// whatever their order in memory, after a restart, or over several processes); so is the
+// contact force of the other walls on it (motion/Contact.hpp), each particle's contacts with
+// the walls' volumes (boundary/WallVolume.hpp, which every process holds whole).
 
+#include "boundary/WallVolume.hpp"
 #include "functionObjects/FunctionObject.hpp"
 #include "motion/RigidBody.hpp"
 #include "particles/ParticleSet.hpp"
@@ -45,8 +48,9 @@ public:
     void startVerlet();
     /// Each body's owned wall particles where the body is: position, velocity, acceleration.
     void place(std::vector<ParticleSet>& sets) const;
-    /// The loads at the current state (every process: collective).
-    void load(const FieldView& fields);
+    /// The loads at the current state (every process: collective): the fluid's, and the
+    /// contacts' with the other walls' volumes (motion/Contact.hpp) at the step `dt` just taken.
+    void load(const FieldView& fields, double dt, const NoPenetration& walls);
 
     /// The restart file of a time directory: each body's state, every number exact.
     static constexpr const char* fileName = "rigidBodies";

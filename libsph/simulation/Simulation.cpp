@@ -307,7 +307,8 @@ void Simulation::start(double t) {
         bodies_.startVerlet();
     }
     evaluate(Rebin::everything);
-    bodies_.load(fieldView()); // the fluid's force on each body, and its accelerations
+    bodies_.load(fieldView(), previousDeltaT_,
+                 walls_); // the fluid's and the walls' loads on each body
     statistics_ = computeStatistics();
 }
 
@@ -443,8 +444,9 @@ StepReport Simulation::step(double dt) {
     // 5. Neighbours, density and pressure, the walls' state and the accelerations at t_n+1
     //    (in parallel: the particles that left a subdomain migrate first, then the ghosts).
     evaluate(steps_ % sortInterval == 0 ? Rebin::movingSorted : Rebin::moving, &report);
-    // 5b. The fluid's force and moment on each rigid body at t_n+1, and its accelerations.
-    bodies_.load(fieldView());
+    // 5b. The fluid's force and moment on each rigid body at t_n+1, the walls' contacts, and
+    //     its accelerations.
+    bodies_.load(fieldView(), dt, walls_);
     // 6. The closing kick with them: v += f2 dt a_n+1 (none for symplectic Euler).
     if (f2 > 0.0)
         for (ParticleSet& s : sets_)
