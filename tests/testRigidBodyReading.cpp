@@ -81,6 +81,29 @@ TEST(RigidBodyReading, GivenMassConstraintsAndRestraints) {
     EXPECT_EQ(b.angularSprings[0].type, AngularSpringRestraint::Type::linearAxial);
 }
 
+// The contact with the walls: its defaults (motion/Contact.hpp), and given.
+TEST(RigidBodyReading, ContactCoefficients) {
+    TempCase c("rb");
+    const ContactConfig defaults = readBody(c, "      density: 500\n")[1].rigidBody->contact;
+    EXPECT_EQ(defaults.restitution, 0.5);
+    EXPECT_EQ(defaults.friction, 0.3);
+    const ContactConfig given =
+        readBody(c, "      density: 500\n      contact: {restitution: 0, friction: 0.6}\n")[1]
+            .rigidBody->contact;
+    EXPECT_EQ(given.restitution, 0.0);
+    EXPECT_EQ(given.friction, 0.6);
+    EXPECT_EQ(dampingRatio(0.0), 1.0); // critical: no rebound
+    EXPECT_EQ(dampingRatio(1.0), 0.0);
+    EXPECT_INPUT_ERROR(readBody(c, "      density: 500\n      contact: {restitution: 1.2}\n"),
+                       "particles.yaml", 10, "body.motion.rigidBody.contact.restitution",
+                       "between 0");
+    EXPECT_INPUT_ERROR(readBody(c, "      density: 500\n      contact:\n        mu: 0.2\n"),
+                       "particles.yaml", 11, "body.motion.rigidBody.contact.mu",
+                       "friction is expected");
+    EXPECT_INPUT_ERROR(readBody(c, "      density: 500\n      contact: {friction: [1]}\n"),
+                       "particles.yaml", 10, "body.motion.rigidBody.contact.friction", "");
+}
+
 TEST(RigidBodyReading, ErrorsNameTheKeyAndTheValidNames) {
     TempCase c("rb");
     EXPECT_INPUT_ERROR(readBody(c, "      density: 500\n      mass: 2\n"), "particles.yaml", 10,

@@ -1,5 +1,7 @@
 #include "case/RigidBodyReader.hpp"
 
+#include "core/Error.hpp"
+
 #include <string>
 
 namespace sph {
@@ -68,6 +70,24 @@ void readRestraint(Dictionary& r, const std::string& name, int dim, RigidBodyCon
     }
     r.finish();
 }
+
+/// The contact with the other walls (motion/Contact.hpp): DualSPHysics's
+/// Restitution_Coefficient and Kfric, under their usual names.
+ContactConfig readContact(Dictionary& c) {
+    c.expectKeys({"restitution", "friction"},
+                 {{"restitutionCoefficient", "restitution is expected"},
+                  {"e", "restitution is expected"},
+                  {"kfric", "friction is expected (Coulomb's coefficient)"},
+                  {"mu", "friction is expected (Coulomb's coefficient)"}});
+    ContactConfig k;
+    k.restitution = c.getScalar("restitution", k.restitution);
+    if (!(k.restitution >= 0.0 && k.restitution <= 1.0))
+        c.fail("restitution",
+               "must lie between 0 (no rebound) and 1 (elastic), got " + numberText(k.restitution));
+    k.friction = c.requireNonNegative("friction", c.getScalar("friction", k.friction));
+    c.finish();
+    return k;
+}
 } // namespace
 
 RigidBodyConfig readRigidBody(Dictionary& d, int dim,
@@ -75,7 +95,7 @@ RigidBodyConfig readRigidBody(Dictionary& d, int dim,
                               const std::vector<Vec3>& positions, double dp,
                               const std::function<RigidMotionConfig(Dictionary&)>& readMotion) {
     d.expectKeys({"mass", "centreOfMass", "momentOfInertia", "density", "velocity", "constraints",
-                  "restraints"},
+                  "restraints", "contact"},
                  {{"inertia", "momentOfInertia is expected (OpenFOAM's name)"},
                   {"centreOfGravity", "centreOfMass is expected (OpenFOAM's name)"},
                   {"CofG", "centreOfMass is expected (OpenFOAM's name)"}});
@@ -115,6 +135,7 @@ RigidBodyConfig readRigidBody(Dictionary& d, int dim,
             Dictionary one = r->subDict(name);
             readRestraint(one, name, dim, b, readMotion);
         }
+    if (auto c = d.optionalSubDict("contact")) b.contact = readContact(*c);
     d.finish();
     return b;
 }
