@@ -1,0 +1,1 @@
+value: [0, -9.81]           # gravity [m/s^2]; 2D: (x, y)
