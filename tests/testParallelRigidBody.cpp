@@ -6,6 +6,7 @@
 
 #include "ParallelFixture.hpp"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 
 namespace sph {
@@ -61,6 +62,35 @@ TEST(ParallelRigidBody, RestartOnTwoProcessesIsBitwiseTheSerialRun) {
     for (const std::string set : {"water", "tank", "box"})
         EXPECT_TRUE(bitwiseEqualFields(serial / "0.2", two / "0.2", set)) << set;
     EXPECT_EQ(readText(two / "0.2/rigidBodies"), readText(serial / "0.2/rigidBodies"));
+    for (const fs::path& dir : {serial, two}) fs::remove_all(dir);
+}
+
+// The contact with the walls in parallel: tutorials/damBreakFloatingBox at dp = 0.01 m to 0.6 s
+// on 2 processes, the box pushed across the cut into the far wall. Each particle's contacts
+// are found on its owner from the walls' volumes (every process holds them whole) and summed
+// with its fluid force in the order of the ids: bitwise the serial run.
+TEST(ParallelRigidBody, BoxPushedIntoTheWallOnTwoProcessesIsBitwiseTheSerialRun) {
+    const fs::path serial = test::shortCopy("damBreakFloatingBox", "rbContactSerial", "0.6", "0.3");
+    const fs::path two = test::shortCopy("damBreakFloatingBox", "rbContactP2", "0.6", "0.3");
+    for (const fs::path& dir : {serial, two})
+        test::replaceInFile(dir / "constant/particleProperties.yaml", "\nspacing: [^ \n]+",
+                            "\nspacing: 0.01");
+    writeDecomposeParDict(two, 2, "simple", "[2, 1, 1]");
+    ASSERT_EQ(runSolver(SPH_SOLVER, serial, serial / "log"), 0) << readText(serial / "log");
+    ASSERT_EQ(runParallel(2, two, two / "log"), 0) << readText(two / "log");
+    for (const std::string time : {"0.3", "0.6"}) {
+        for (const std::string set : {"water", "tank", "box"})
+            EXPECT_TRUE(bitwiseEqualFields(serial / time, two / time, set)) << time;
+        EXPECT_EQ(readText(two / time / "rigidBodies"), readText(serial / time / "rigidBodies"))
+            << time;
+    }
+    EXPECT_EQ(readText(two / "postProcessing/box/0/rigidBody.dat"),
+              readText(serial / "postProcessing/box/0/rigidBody.dat"));
+    // The far wall stopped it: the contacts' force (rigidBody.dat's contactFx) pushed it back.
+    double hardest = 0.0;
+    for (const auto& r : test::readColumns(serial / "postProcessing/box/0/rigidBody.dat"))
+        if (r.size() == 26) hardest = std::min(hardest, r[23]);
+    EXPECT_LT(hardest, -100.0); // [N/m]: it hit the wall at about 2 m/s
     for (const fs::path& dir : {serial, two}) fs::remove_all(dir);
 }
 
