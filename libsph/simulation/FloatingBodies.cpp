@@ -59,8 +59,9 @@ void FloatingBodies::load(const FieldView& f, double dt, const NoPenetration& wa
     for (Body& b : bodies_) {
         const ParticleSet& w = f.sets[b.set];
         const Vec3 X = b.body.state().centre;
-        // The other walls each owned particle touches (one contact a wall), its pairs' delta f
-        // and their moments about X summed in the walls' order.
+        // The other walls each owned particle touches (one contact a wall): the sums of its
+        // contacts' delta f (the force over M / S), their moments about X and delta, in the
+        // walls' order.
         const ContactLaw law(b.body.config().contact, dt);
         centres.clear();
         for (std::size_t k = 0; k < w.owned(); ++k) centres.push_back(w.position(k));
@@ -86,12 +87,9 @@ void FloatingBodies::load(const FieldView& f, double dt, const NoPenetration& wa
             const Forces::Pair on = Forces::onParticle(f, b.set, k);
             const Vec3 F = on.pressure + on.viscous;
             const Vec3 M = (w.position(k) - X).cross(F);
-            const Vec3 Fc(contact[k][0], contact[k][1], contact[k][2]);
-            const Vec3 Mc(contact[k][3], contact[k][4], contact[k][5]);
-            const double S = contact[k][6];
-            mine.insert(mine.end(),
-                        {static_cast<double>(w.id[k] - b.firstId), F.x(), F.y(), F.z(), M.x(),
-                         M.y(), M.z(), Fc.x(), Fc.y(), Fc.z(), Mc.x(), Mc.y(), Mc.z(), S});
+            mine.insert(mine.end(), {static_cast<double>(w.id[k] - b.firstId), F.x(), F.y(), F.z(),
+                                     M.x(), M.y(), M.z()});
+            mine.insert(mine.end(), contact[k].begin(), contact[k].end());
         }
         const std::vector<double> all = f.comm.parallel() ? f.comm.allGather(mine) : mine;
         std::vector<std::array<double, row - 1>> byId(b.x0.size(), std::array<double, row - 1>{});

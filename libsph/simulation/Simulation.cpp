@@ -307,8 +307,8 @@ void Simulation::start(double t) {
         bodies_.startVerlet();
     }
     evaluate(Rebin::everything);
-    bodies_.load(fieldView(), previousDeltaT_,
-                 walls_); // the fluid's and the walls' loads on each body
+    // The fluid's and the walls' loads on each body, with the step that led here.
+    bodies_.load(fieldView(), previousDeltaT_, walls_);
     statistics_ = computeStatistics();
 }
 
