@@ -4,7 +4,10 @@
 //   - every degree of freedom constrained: the body does not move, bit for bit;
 //   - a box of density 500 floating in water: its draft, and its heave's period;
 //   - a neutrally buoyant body at rest in water at rest stays at rest;
-//   - a restart continues bitwise.
+//   - a restart continues bitwise;
+//   - the contact with the walls: a dropped box's rebound and rest, a sliding box's stopping
+//     distance, a bad contact entry, the dam-break tutorial's box against the far wall, and a
+//     restart in contact.
 
 #include "CaseFixture.hpp"
 #include "DampedSineFit.hpp"
@@ -760,9 +763,11 @@ std::string contactBody(const std::string& name, const std::string& box, double 
 //    continuous contact; here it is resolved in pi / alpha = 13 steps (omega dt = 1/4), and
 //    gravity acts during it: a 1D model of the same symplectic Euler steps gives h1/h0 = 0.93
 //    to 0.97 e^2 (e = 0.5) and 0.98 to 1.01 e^2 (e = 0.8), with where in a step the impact
-//    falls; measured 0.955 and 0.994 (0.963 and 1.007 with other steps: another writeInterval).
+//    falls; measured 0.960 and 1.004 (0.955 to 0.963 and 0.994 to 1.007 over three sequences
+//    of steps: other writeIntervals).
 //  - Never deeper in the floor than 0.1 dp: the deepest overlap of a contact of frequency
-//    alpha / dt at 0.99 m/s is at most v dt / alpha = 0.08 dp (dt = 2e-4 s); measured 0.070 dp.
+//    alpha / dt at 0.99 m/s is at most v dt / alpha = 0.08 dp (dt = 2e-4 s); measured 0.054 dp
+//    (e = 0.5) and 0.070 dp (e = 0.8).
 //  - At rest at 1.2 s (the bounces of e = 0.8 last t0 (1 + 2 e / (1 - e)) = 0.91 s) on the
 //    floor, their centres H/2 = 0.05 m above its face, within 0.01 dp: they sink by the
 //    overlap at rest, g dt^2 / alpha^2 = 6e-6 m; speed below 1e-6 m/s.
@@ -851,10 +856,10 @@ TEST(RigidBodyContact, BadContactEntryFailsNamingTheFileAndLine) {
 // tutorials/damBreakFloatingBox at dp = 0.01 m (its own 0.005 m halved: 3 s here) to 0.7 s,
 // through the solver's own time loop: the surge pushes the box (0.1 m, standing on the floor
 // at x = 0.5 to 0.6) into the far wall (x = 1.2), where it stays pressed, centre at 1.15 m
-// (measured 1.1500 from 0.6 s; 1.080 at 0.5 s, 1.093 at the tutorial's dp). Its corners never
-// enter the floor or the far wall by more than 0.25 dp: it hits the wall at about 2 m/s,
-// an overlap of v dt / alpha = 0.14 dp (motion/Contact.hpp); measured 0.03 dp into the floor
-// and 0.135 dp into the wall.
+// within 0.1 dp (measured 1.1500 from 0.6 s; 1.081 at 0.5 s, 1.096 at the tutorial's dp). Its
+// corners never enter the floor or the far wall by more than 0.25 dp: it hits the wall at
+// about 2 m/s, an overlap of v dt / alpha = 0.14 dp (motion/Contact.hpp); measured 0.036 dp
+// into the floor and 0.122 dp into the wall.
 TEST(RigidBodyContact, DamBreakPushesTheBoxIntoTheFarWallAndNotThroughIt) {
     const fs::path dir =
         copyCaseForThisTest(SPH_SOURCE_DIR "/tutorials/damBreakFloatingBox", "dbfb");
