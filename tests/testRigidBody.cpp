@@ -929,3 +929,60 @@ TEST(RigidBodyContact, RestartInContactContinuesBitwise) {
     fs::remove_all(whole);
     fs::remove_all(part);
 }
+
+// The walls' own velocity enters the contact: a box (0.1 m x 0.05 m) set at rest on a belt, a
+// floor whose own velocity is u = 1 m/s (`velocity`, as a sliding lid's), is dragged by its
+// friction mu = 0.3 at mu g until it moves with the belt, at t = u / (mu g) = 0.340 s, after
+// u^2 / (2 mu g) = 0.170 m; then it rides along at u. Tolerances: 1 % on u at 0.5 s, 2 % on the
+// time it first reaches 0.99 u (0.99 u / (mu g) = 0.3364 s; measured 0.3365 s).
+TEST(RigidBodyContact, BoxOnAMovingBeltIsDraggedUpToItsSpeed) {
+    const double mu = 0.3, u = 1.0;
+    const std::string belt = "belt:\n"
+                             "  type: wall\n"
+                             "  velocity: [1, 0]\n"
+                             "  shapes:\n"
+                             "    - box: {min: [0.8, -0.03], max: [1.6, 0]}\n";
+    const fs::path dir =
+        makeCase("rigidBelt",
+                 farWater + belt +
+                     contactBody("parcel", "{min: [0.9, 0], max: [1.0, 0.05]}", 0.5, mu, "[0, 0]"),
+                 contactControl("0.5"), "", contactDomain);
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
+    const auto rows = bodyRows(dir, "parcel");
+    ASSERT_GT(rows.size(), 1000u);
+    EXPECT_NEAR(rows.back()[8], u, 0.01 * u);
+    const auto caught =
+        std::find_if(rows.begin(), rows.end(), [&](const auto& r) { return r[8] >= 0.99 * u; });
+    ASSERT_NE(caught, rows.end());
+    const double expected = 0.99 * u / (mu * g);
+    EXPECT_NEAR((*caught)[0], expected, 0.02 * expected);
+    fs::remove_all(dir);
+}
+
+// Two like boxes (0.1 m, density 500) stacked on the floor, released at rest touching: the
+// lower bears the upper through their contact, each with its own share of its own mass, equal
+// and opposite for like bodies (motion/Contact.hpp). At rest at 0.5 s their centres at H/2 and
+// 3H/2 within 0.01 dp, upright and still: the overlaps at rest are g dt^2 / alpha^2 = 6.3e-6 m
+// between them and twice that under the lower, which bears both (measured: 1.25e-5 m and
+// 1.88e-5 m below H/2 and 3H/2).
+TEST(RigidBodyContact, StackedBoxesRestOnEachOther) {
+    const fs::path dir =
+        makeCase("rigidStack",
+                 farWater + contactFloor +
+                     contactBody("lower", "{min: [0.9, 0], max: [1.0, 0.1]}", 0.5, 0.3) +
+                     contactBody("upper", "{min: [0.9, 0.1], max: [1.0, 0.2]}", 0.5, 0.3),
+                 contactControl("0.5"), "", contactDomain);
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
+    const double dp = 0.01;
+    for (const auto& [body, height] :
+         {std::pair<std::string, double>{"lower", 0.05}, {"upper", 0.15}}) {
+        SCOPED_TRACE(body);
+        const auto rows = bodyRows(dir, body);
+        ASSERT_GT(rows.size(), 1000u);
+        EXPECT_NEAR(rows.back()[2], height, 0.01 * dp);
+        EXPECT_NEAR(rows.back()[1], 0.95, 1e-9);
+        EXPECT_LT(std::hypot(rows.back()[8], rows.back()[9]), 1e-6);
+        EXPECT_LT(std::abs(rows.back()[13]), 1e-6);
+    }
+    fs::remove_all(dir);
+}
