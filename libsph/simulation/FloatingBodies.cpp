@@ -217,6 +217,10 @@ void FloatingBodies::writeHeader(std::ostream& out, const Body& b) {
            "force and moment (about the centre of mass): the total, fluid + gravity + "
            "restraints + contacts; fluidForce: the fluid's alone; contactForce: the walls' "
            "contacts' alone\n"
+        << "# x [m], y [m], z [m], qw [-], qx [-], qy [-], qz [-], Ux [m/s], Uy [m/s], "
+           "Uz [m/s], omegax [rad/s], omegay [rad/s], omegaz [rad/s], Fx [N], Fy [N], Fz [N], "
+           "Mx [N m], My [N m], Mz [N m], fluidFx [N], fluidFy [N], fluidFz [N], contactFx [N], "
+           "contactFy [N], contactFz [N]\n"
         << "# Time  x y z  qw qx qy qz  Ux Uy Uz  omegax omegay omegaz  Fx Fy Fz  Mx My Mz  "
            "fluidFx fluidFy fluidFz  contactFx contactFy contactFz\n";
     out.precision(10);
