@@ -27,6 +27,20 @@ std::vector<Vec3> unevenCloud(std::size_t n) {
     return p;
 }
 
+/// 6000 fluid points heaped to one side (weight 1) and 12000 wall points spread evenly (weight
+/// wallParticleWork), and their weights.
+std::pair<std::vector<Vec3>, std::vector<double>> fluidHeapedAndWallsSpread() {
+    auto points = unevenCloud(6000);
+    std::vector<double> weight(points.size(), 1.0);
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < 12000; ++i) {
+        points.emplace_back(u(random), u(random) * 0.3, u(random) * 0.2);
+        weight.push_back(wallParticleWork);
+    }
+    return {points, weight};
+}
+
 std::vector<std::size_t> counts(const std::vector<int>& id, int parts) {
     std::vector<std::size_t> n(static_cast<std::size_t>(parts), 0);
     for (int i : id) {
@@ -54,14 +68,7 @@ TEST(Decomposition, HierarchicalGivesEverySubdomainTheSameCount) {
 TEST(Decomposition, WeightedCutsBalanceTheWork) {
     // Fluid (weight 1) heaped to one side, walls (a twelfth) spread evenly: each subdomain's
     // work is the mean to within one fluid particle a cut, while its counts are far apart.
-    auto points = unevenCloud(6000);
-    std::vector<double> weight(points.size(), 1.0);
-    std::mt19937 random(3);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (int i = 0; i < 12000; ++i) {
-        points.emplace_back(u(random), u(random) * 0.3, u(random) * 0.2);
-        weight.push_back(wallParticleWork);
-    }
+    const auto [points, weight] = fluidHeapedAndWallsSpread();
     for (const auto method :
          {DecompositionConfig::Method::simple, DecompositionConfig::Method::hierarchical}) {
         DecompositionConfig c;
@@ -89,14 +96,7 @@ TEST(Decomposition, TheMemoryBoundHoldsTheCutsOffTheWorksWhereItMust) {
     // another; with maxMemoryImbalance 0.1 none holds more than 1.1 times the mean (random
     // points: no lattice rows to hold a cut), and the work is balanced as well as that
     // allows: better than by the count's cuts (maxMemoryImbalance 0), worse than by the work's.
-    auto points = unevenCloud(6000);
-    std::vector<double> weight(points.size(), 1.0);
-    std::mt19937 random(3);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    for (int i = 0; i < 12000; ++i) {
-        points.emplace_back(u(random), u(random) * 0.3, u(random) * 0.2);
-        weight.push_back(wallParticleWork);
-    }
+    const auto [points, weight] = fluidHeapedAndWallsSpread();
     struct Split {
         DecompositionConfig::Method method;
         std::array<int, 3> n;

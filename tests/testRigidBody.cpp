@@ -226,6 +226,31 @@ std::string stateLine(const fs::path& file, const std::string& key) {
     const std::string text = readText(file);
     return std::regex_search(text, m, std::regex("\n  " + key + ": [^\n]*")) ? m.str() : "";
 }
+
+/// Runs `whole` to `end`, and its copy `part` to `stop` and then on to `end` from there
+/// (startFrom latestTime), and expects the restart's time `end` bitwise the whole run's: the
+/// bodies' file (every number to 17 digits) and every field of the water and the box.
+void expectRestartBitwise(const fs::path& whole, const fs::path& part, const std::string& stop,
+                          const std::string& end) {
+    const auto endAt = [](const fs::path& c, const std::string& t) {
+        replaceInFile(c / "system/controlDict.yaml", "\nendTime: [^ \n]+", "\nendTime: " + t);
+    };
+    endAt(whole, end);
+    fs::remove_all(part);
+    sph::test::copyCase(whole, part);
+    ASSERT_EQ(runSolver(SPH_SOLVER, whole, whole / "log"), 0) << readText(whole / "log");
+    endAt(part, stop);
+    ASSERT_EQ(runSolver(SPH_SOLVER, part, part / "log"), 0) << readText(part / "log");
+    endAt(part, end);
+    replaceInFile(part / "system/controlDict.yaml", "startFrom: startTime",
+                  "startFrom: latestTime");
+    ASSERT_EQ(runSolver(SPH_SOLVER, part, part / "log2"), 0) << readText(part / "log2");
+    ASSERT_NE(readText(part / "log2").find("restarting from time " + stop), std::string::npos)
+        << readText(part / "log2");
+    EXPECT_EQ(readText(part / end / "rigidBodies"), readText(whole / end / "rigidBodies"));
+    for (const std::string set : {"water", "box"})
+        EXPECT_TRUE(bitwiseEqual(fieldsById(part / end, set), fieldsById(whole / end, set))) << set;
+}
 } // namespace
 
 // The spring's anchor shaken (anchorMotion: a prescribed translation, y = Y sin(w t), Y = 1 cm,
@@ -508,23 +533,8 @@ TEST(RigidBodyInWater, NeutrallyBuoyantBodyStaysAtRest) {
 // particles and the box's state (its rigidBodies file, every number to 17 digits) are the same.
 TEST(RigidBodyRestart, ContinuesBitwise) {
     const fs::path whole = copyCaseForThisTest(SPH_SOURCE_DIR "/tutorials/floatingBox", "whole");
-    replaceInFile(whole / "system/controlDict.yaml", "\nendTime: [^ \n]+", "\nendTime: 0.2");
     const fs::path part = whole.string() + "-restarted";
-    fs::remove_all(part);
-    sph::test::copyCase(whole, part);
-    ASSERT_EQ(runSolver(SPH_SOLVER, whole, whole / "log"), 0) << readText(whole / "log");
-    replaceInFile(part / "system/controlDict.yaml", "\nendTime: [^ \n]+", "\nendTime: 0.1");
-    ASSERT_EQ(runSolver(SPH_SOLVER, part, part / "log"), 0) << readText(part / "log");
-    replaceInFile(part / "system/controlDict.yaml", "\nendTime: [^ \n]+", "\nendTime: 0.2");
-    replaceInFile(part / "system/controlDict.yaml", "startFrom: startTime",
-                  "startFrom: latestTime");
-    ASSERT_EQ(runSolver(SPH_SOLVER, part, part / "log2"), 0) << readText(part / "log2");
-    ASSERT_NE(readText(part / "log2").find("restarting from time 0.1"), std::string::npos)
-        << readText(part / "log2");
-    EXPECT_EQ(readText(part / "0.2/rigidBodies"), readText(whole / "0.2/rigidBodies"));
-    for (const std::string set : {"water", "box"})
-        EXPECT_TRUE(bitwiseEqual(fieldsById(part / "0.2", set), fieldsById(whole / "0.2", set)))
-            << set;
+    ASSERT_NO_FATAL_FAILURE(expectRestartBitwise(whole, part, "0.1", "0.2"));
     // A time directory without the bodies' file is skipped, the log naming it and why, as one
     // with a set's file missing: the restart goes on from the one before.
     fs::remove(part / "0.2/rigidBodies");
@@ -901,25 +911,10 @@ TEST(RigidBodyContact, RestartInContactContinuesBitwise) {
         copyCaseForThisTest(SPH_SOURCE_DIR "/tutorials/damBreakFloatingBox", "whole");
     replaceInFile(whole / "constant/particleProperties.yaml", "\nspacing: [^ \n]+",
                   "\nspacing: 0.01");
-    replaceInFile(whole / "system/controlDict.yaml", "\nendTime: [^ \n]+", "\nendTime: 0.6");
     replaceInFile(whole / "system/controlDict.yaml", "\nwriteInterval: 0.05",
                   "\nwriteInterval: 0.3");
     const fs::path part = whole.string() + "-restarted";
-    fs::remove_all(part);
-    sph::test::copyCase(whole, part);
-    ASSERT_EQ(runSolver(SPH_SOLVER, whole, whole / "log"), 0) << readText(whole / "log");
-    replaceInFile(part / "system/controlDict.yaml", "\nendTime: [^ \n]+", "\nendTime: 0.3");
-    ASSERT_EQ(runSolver(SPH_SOLVER, part, part / "log"), 0) << readText(part / "log");
-    replaceInFile(part / "system/controlDict.yaml", "\nendTime: [^ \n]+", "\nendTime: 0.6");
-    replaceInFile(part / "system/controlDict.yaml", "startFrom: startTime",
-                  "startFrom: latestTime");
-    ASSERT_EQ(runSolver(SPH_SOLVER, part, part / "log2"), 0) << readText(part / "log2");
-    ASSERT_NE(readText(part / "log2").find("restarting from time 0.3"), std::string::npos)
-        << readText(part / "log2");
-    EXPECT_EQ(readText(part / "0.6/rigidBodies"), readText(whole / "0.6/rigidBodies"));
-    for (const std::string set : {"water", "box"})
-        EXPECT_TRUE(bitwiseEqual(fieldsById(part / "0.6", set), fieldsById(whole / "0.6", set)))
-            << set;
+    ASSERT_NO_FATAL_FAILURE(expectRestartBitwise(whole, part, "0.3", "0.6"));
     // In contact in the steps after the restart: the floor or the wall bore it (rigidBody.dat's
     // contact force) within 0.05 s of it.
     std::size_t touching = 0;
