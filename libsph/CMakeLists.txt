@@ -61,6 +61,7 @@ add_library(sph
   simulation/FloatingBodies.cpp
   simulation/Simulation.cpp
   simulation/TimeLoop.cpp
+  simulation/TimeLoopRestart.cpp
   time/Integrator.cpp
 )
 target_include_directories(sph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -182,6 +182,12 @@ void Simulation::distribute() {
     balanced_ = imbalance();
 }
 
+std::vector<std::string> Simulation::setNames() const {
+    std::vector<std::string> names;
+    for (const ParticleSet& s : sets_) names.push_back(s.name());
+    return names;
+}
+
 Simulation::IdRange Simulation::shareOf(IdRange whole) const {
     const std::int64_t size = comm_.size(), rank = comm_.rank();
     const std::int64_t first = whole.count * rank / size, last = whole.count * (rank + 1) / size;

@@ -99,6 +99,8 @@ public:
     IdRange shareOf(IdRange whole) const;
     /// The mass the case gave every particle (rho0 dp^d, or rho0 / sum W with summation).
     double particleMass() const { return particleMass_; }
+    /// The sets' names, in the case's order.
+    std::vector<std::string> setNames() const;
     /// Each set's particles, over every process.
     std::vector<std::size_t> setSizes() const;
     /// The largest process's work and particles over the mean (two reductions).
