@@ -29,7 +29,51 @@ readBody(const TempCase& c, const std::string& rigidBody,
                                     rigidBody + "  shapes:\n" + shapes);
     return readParticleSets(c.path("0/particles.yaml"), twoD());
 }
+/// A 3D body of given mass and moments, and `more` (its orientation).
+std::vector<ParticleSetSpec> readBody3D(const TempCase& c, const std::string& more) {
+    ParticleProperties p = twoD();
+    p.dimension = 3;
+    c.write("0/particles.yaml", "water:\n"
+                                "  type: fluid\n"
+                                "  shapes:\n"
+                                "    - box: {min: [0, 0, 0], max: [0.05, 0.05, 0.05]}\n"
+                                "body:\n"
+                                "  type: wall\n"
+                                "  motion:\n"
+                                "    rigidBody:\n"
+                                "      mass: 2\n"
+                                "      centreOfMass: [0.25, 0.12, 0.02]\n"
+                                "      momentOfInertia: [1, 2, 3]\n" +
+                                    more +
+                                    "  shapes:\n"
+                                    "    - box: {min: [0.2, 0.1, 0], max: [0.3, 0.14, 0.04]}\n");
+    return readParticleSets(c.path("0/particles.yaml"), p);
+}
 } // namespace
+
+TEST(RigidBodyReading, OrientationIsOpenFoamsRotationTensorOfThePrincipalAxes) {
+    // OpenFOAM's orientation, global = Q body, its 9 numbers xx xy xz yx yy yz zx zy zz or 3
+    // rows: the body's x axis along global y, its y along -x (a quarter turn about z).
+    TempCase c("rb");
+    Eigen::Matrix3d q;
+    q << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+    EXPECT_EQ(readBody3D(c, "      orientation: [0, -1, 0, 1, 0, 0, 0, 0, 1]\n")[1]
+                  .rigidBody->orientation,
+              q);
+    EXPECT_EQ(readBody3D(c, "      orientation: [[0, -1, 0], [1, 0, 0], [0, 0, 1]]\n")[1]
+                  .rigidBody->orientation,
+              q);
+    EXPECT_EQ(readBody3D(c, "")[1].rigidBody->orientation, Eigen::Matrix3d::Identity());
+    EXPECT_INPUT_ERROR(readBody3D(c, "      orientation: [1, 0, 0, 0, 1, 0, 0, 0, -1]\n"),
+                       "particles.yaml", 12, "body.motion.rigidBody.orientation", "determinant +1");
+    EXPECT_INPUT_ERROR(readBody3D(c, "      orientation: [1, 0.1, 0, 0, 1, 0, 0, 0, 1]\n"),
+                       "particles.yaml", 12, "body.motion.rigidBody.orientation", "orthonormal");
+    EXPECT_INPUT_ERROR(readBody3D(c, "      orientation: [1, 0, 0, 0, 1, 0]\n"), "particles.yaml",
+                       12, "body.motion.rigidBody.orientation", "9 numbers");
+    EXPECT_INPUT_ERROR(readBody(c, "      density: 500\n      orientation: [1, 0, 0, 0, 1, 0, 0, "
+                                   "0, 1]\n"),
+                       "particles.yaml", 10, "body.motion.rigidBody.orientation", "2D body");
+}
 
 TEST(RigidBodyReading, DensityGivesTheBoxsMassCentreAndInertia) {
     TempCase c("rb");

@@ -90,12 +90,31 @@ ContactConfig readContact(Dictionary& c) {
 }
 } // namespace
 
+/// OpenFOAM's `orientation`: the principal axes of momentOfInertia in the global axes, the
+/// rotation tensor (xx xy xz yx yy yz zx zy zz) whose columns they are (global = Q body); 3D,
+/// with momentOfInertia only (with density, the inertia is the shape's, in the global axes).
+Eigen::Matrix3d readOrientation(Dictionary& d, int dim) {
+    if (dim == 2)
+        d.fail("orientation", "a 2D body turns about z only: its moment about z does not depend "
+                              "on its axes; leave orientation out");
+    if (d.has("density"))
+        d.fail("orientation", "goes with momentOfInertia (the moments about these axes); with "
+                              "density the inertia is the shape's, in the global axes");
+    const Eigen::Matrix3d Q = d.getTensor("orientation");
+    // A rotation: orthonormal columns, right-handed, to the digits a user writes (1e-6).
+    if (!((Q.transpose() * Q - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-6 &&
+          Q.determinant() > 0.0))
+        d.fail("orientation", "must be a rotation (orthonormal columns, determinant +1): its "
+                              "columns are the body's principal axes in the global axes");
+    return Q;
+}
+
 RigidBodyConfig readRigidBody(Dictionary& d, int dim,
                               const std::vector<std::pair<Vec3, Vec3>>& boxes,
                               const std::vector<Vec3>& positions, double dp,
                               const std::function<RigidMotionConfig(Dictionary&)>& readMotion) {
-    d.expectKeys({"mass", "centreOfMass", "momentOfInertia", "density", "velocity", "constraints",
-                  "restraints", "contact"},
+    d.expectKeys({"mass", "centreOfMass", "momentOfInertia", "orientation", "density", "velocity",
+                  "constraints", "restraints", "contact"},
                  {{"inertia", "momentOfInertia is expected (OpenFOAM's name)"},
                   {"centreOfGravity", "centreOfMass is expected (OpenFOAM's name)"},
                   {"CofG", "centreOfMass is expected (OpenFOAM's name)"}});
@@ -124,6 +143,7 @@ RigidBodyConfig readRigidBody(Dictionary& d, int dim,
                 d.fail("momentOfInertia", "the principal moments must be positive");
         }
     }
+    if (d.has("orientation")) b.orientation = readOrientation(d, dim);
     b.velocity = d.getVector("velocity", dim, Vec3::Zero());
     if (auto c = d.optionalSubDict("constraints"))
         for (const std::string& name : c->keys()) {

@@ -215,6 +215,35 @@ Vec3 Dictionary::getVector(const std::string& key, int dim) {
     return toVector(required(key), prefix_ + key, line(key), dim);
 }
 
+Eigen::Matrix3d Dictionary::getTensor(const std::string& key) {
+    const YAML::Node n = required(key);
+    const auto fail = [&](const std::string& what) {
+        throw InputError(file_, line(key), prefix_ + key,
+                         "expected a tensor, 9 numbers (xx xy xz yx yy yz zx zy zz) or 3 rows of "
+                         "3, such as [[1, 0, 0], [0, 1, 0], [0, 0, 1]]" +
+                             what);
+    };
+    if (!n.IsSequence() || (n.size() != 9 && n.size() != 3)) fail("");
+    Eigen::Matrix3d t;
+    if (n.size() == 3) {
+        for (int r = 0; r < 3; ++r)
+            t.row(r) = toVector(n[r], prefix_ + key + " row " + std::to_string(r + 1), line(key), 3)
+                           .transpose();
+        return t;
+    }
+    for (int k = 0; k < 9; ++k) {
+        double v = 0.0;
+        try {
+            v = n[k].as<double>();
+        } catch (const YAML::Exception&) {
+            fail(", component " + std::to_string(k + 1) + " is not a number");
+        }
+        if (!std::isfinite(v)) fail(", component " + std::to_string(k + 1) + " is not finite");
+        t(k / 3, k % 3) = v;
+    }
+    return t;
+}
+
 Vec3 Dictionary::toVector(const YAML::Node& n, const std::string& fullKey, int keyLine,
                           int dim) const {
     const std::string expected = "a vector of " + std::to_string(dim) + " numbers, such as [" +

@@ -34,6 +34,8 @@ public:
     std::string getWord(const std::string& key);
     /// A vector of exactly `dim` components, padded with zeros to three.
     Vec3 getVector(const std::string& key, int dim);
+    /// A 3 x 3 tensor: 9 numbers (xx xy xz yx yy yz zx zy zz, OpenFOAM's order) or 3 rows of 3.
+    Eigen::Matrix3d getTensor(const std::string& key);
 
     /// Optional values: the default when the key is absent.
     double getScalar(const std::string& key, double def);

@@ -42,6 +42,7 @@ RigidBody::RigidBody(const RigidBodyConfig& config, int dim, const Vec3& g)
     }
     translations_ = allowedProjection(c_.fixedTranslations);
     rotations_ = allowedProjection(c_.fixedRotations);
+    inertia0_ = c_.orientation * c_.momentOfInertia.asDiagonal() * c_.orientation.transpose();
     for (const LinearSpringRestraint& r : c_.linearSprings)
         anchorMotions_.push_back(r.anchorMotion ? std::optional<RigidMotion>(*r.anchorMotion)
                                                 : std::nullopt);
@@ -102,7 +103,7 @@ Vec3 RigidBody::angularAcceleration(const Vec3& M) const {
     const Eigen::Matrix3d& P = rotations_;
     if (P.isZero(0.0)) return Vec3::Zero(); // no rotation allowed: exactly none
     const Eigen::Matrix3d R = rotation();
-    const Eigen::Matrix3d I = R * c_.momentOfInertia.asDiagonal() * R.transpose();
+    const Eigen::Matrix3d I = R * inertia0_ * R.transpose();
     const Vec3& w = s_.angularVelocity;
     // (P I P + 1 - P) x = P (M - w x I w): x = P x and P I x = P (M - w x I w), the dynamics
     // in the allowed rotations (their basis B: B^T I B y = B^T (M - w x I w), x = B y)

@@ -2,10 +2,11 @@
 // A rigid body moved by the loads on it (OpenFOAM's sixDoFRigidBodyMotion): its state (centre of
 // mass X, orientation q, velocity V, angular velocity w, in the global axes) and the equations
 //   m dV/dt = P_t (F_fluid + m g + F_restraints)
-//   I dw/dt = M - w x (I w),  dw/dt in the allowed rotations (constraints),  I = R I_b R^T
+//   I dw/dt = M - w x (I w),  dw/dt in the allowed rotations (constraints),  I = R I_0 R^T
 //   dX/dt = V,  dq/dt = (0, w) q / 2
-// with I_b the principal moments of inertia about the centre of mass (the body's axes are the
-// global axes at t = 0), P_t the projection onto the allowed translations, and the moment M
+// with I_0 = Q I_b Q^T the inertia about the centre of mass at t = 0, I_b its principal moments
+// and Q their axes (OpenFOAM's orientation; the global axes unless given), R the rotation since
+// t = 0, P_t the projection onto the allowed translations, and the moment M
 // about the centre of mass. The constraints remove directions of translation and axes of
 // rotation; the restraints are springs and dampers to fixed points (linearSpring) and to the
 // orientation at t = 0 (sphericalAngularSpring, linearAxialAngularSpring). In 2D the body moves
@@ -56,6 +57,10 @@ struct RigidBodyConfig {
     double mass = 0.0;                   ///< [kg] (2D: kg per m of depth)
     Vec3 centreOfMass = Vec3::Zero();    ///< at t = 0
     Vec3 momentOfInertia = Vec3::Ones(); ///< principal, about the centre of mass [kg m^2]
+    /// The principal axes at t = 0 in the global axes, as the columns of a rotation
+    /// (OpenFOAM's orientation: global = Q body): the inertia about the centre of mass at t = 0
+    /// is Q diag(momentOfInertia) Q^T.
+    Eigen::Matrix3d orientation = Eigen::Matrix3d::Identity();
     Vec3 velocity = Vec3::Zero();        ///< at t = 0
     Vec3 angularVelocity = Vec3::Zero(); ///< at t = 0 [rad/s]
     std::vector<Vec3> fixedTranslations; ///< directions it may not move along
@@ -133,6 +138,7 @@ private:
     Vec3 mg_;
     Eigen::Matrix3d translations_; // projection onto the allowed translations
     Eigen::Matrix3d rotations_;    // projection onto the allowed rotation axes
+    Eigen::Matrix3d inertia0_;     // I_0 = Q I_b Q^T, about the centre of mass at t = 0
     RigidBodyState s_;
 };
 
