@@ -549,75 +549,15 @@ TEST(RigidBodyRestart, ContinuesBitwise) {
     fs::remove_all(part);
 }
 
-// 3D, no fluid near it: a box (0.1 m, density 500: m = 0.5 kg, I = m (0.1^2 + 0.1^2) / 12 about
-// each axis) hangs from a linear spring (k = 100 N/m, no damping) fixed to one of its top
-// corners, released 0.106 m beyond the spring's rest length off its line of action: it bounces,
-// swings and turns about all three axes. Reference: its energy, 1/2 m V^2 + 1/2 w . I w + m g z
-// + 1/2 k (L - L0)^2, is conserved (a spring's moment of the wrong sign or arm, a rotation
-// applied about the wrong axes or a quaternion product in the wrong order break it at once);
-// tolerance 1e-5 of the spring's energy at release over 1 s (leapfrog's energy error stays
-// within (w dt)^2 = 2e-6 of it at dt = 1e-4 s, w = sqrt(k/m) = 14 rad/s; the file's 10 digits).
-// OpenFOAM's orientation gives the principal axes of momentOfInertia: a body whose axes are
-// turned a quarter about z (its x along global y) with moments [Ia, Ib, Ic] is the body with
-// moments [Ib, Ia, Ic] along the global axes. A box hung by a spring at a corner, no fluid
-// near, tumbles alike in both to the last bit (the inertia Q I_b Q^T is exact for this Q).
-TEST(RigidBodyNoFluid, OrientationTurnsThePrincipalAxesOfTheMomentsOfInertia) {
-    const auto run = [](const std::string& tag, const std::string& inertia) {
-        const fs::path dir =
-            copyCaseForThisTest(SPH_SOURCE_DIR "/cases/hydrostaticTank3D", "orientation-" + tag);
-        std::ofstream(dir / "0/particles.yaml")
-            << "water:\n"
-               "  type: fluid\n"
-               "  initialPressure: hydrostatic\n"
-               "  shapes:\n"
-               "    - box: {min: [0, 0, 0], max: [0.1, 0.1, 0.06]}\n"
-               "tank:\n"
-               "  type: wall\n"
-               "  shapes:\n"
-               "    - boxWalls: {min: [0, 0, 0], max: [0.1, 0.1, 0.1], faces: [xMin, xMax, yMin, "
-               "yMax, zMin]}\n"
-               "body:\n"
-               "  type: wall\n"
-               "  motion:\n"
-               "    rigidBody:\n"
-               "      mass: 0.5\n"
-               "      centreOfMass: [1.05, 1.05, 0.55]\n" +
-                   inertia +
-                   "      restraints:\n"
-                   "        spring:\n"
-                   "          sixDoFRigidBodyMotionRestraint: linearSpring\n"
-                   "          anchor: [1.05, 1.05, 1.0]\n"
-                   "          refAttachmentPt: [1.1, 1.08, 0.6]\n"
-                   "          stiffness: 100\n"
-                   "          restLength: 0.3\n"
-                   "  shapes:\n"
-                   "    - box: {min: [1.0, 1.0, 0.5], max: [1.1, 1.1, 0.6]}\n";
-        std::ofstream(dir / "system/controlDict.yaml")
-            << "application: sphFoam\nstartTime: 0\nendTime: 0.3\ndeltaT: 1.0e-4\n"
-               "adjustTimeStep: no\nwriteControl: adjustableRunTime\nwriteInterval: 0.3\n";
-        std::ofstream(dir / "constant/particleProperties.yaml", std::ios::app)
-            << "domain: {min: [-0.5, -0.5, -1], max: [2, 2, 2]}\n";
-        EXPECT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
-        return dir;
-    };
-    const fs::path turned = run("turned", "      momentOfInertia: [0.001, 0.002, 0.003]\n"
-                                          "      orientation: [0, -1, 0, 1, 0, 0, 0, 0, 1]\n");
-    const fs::path global = run("global", "      momentOfInertia: [0.002, 0.001, 0.003]\n");
-    const auto a = bodyRows(turned, "body"), b = bodyRows(global, "body");
-    ASSERT_GT(a.size(), 2900u);
-    EXPECT_EQ(a, b); // every step, to the file's 10 digits
-    EXPECT_EQ(readText(turned / "0.3/rigidBodies"), readText(global / "0.3/rigidBodies"))
-        << "the state at 0.3 s to 17 digits";
-    // And it tumbles: the spring at a corner turns it about more than one axis.
-    const auto& last = a.back();
-    EXPECT_GT(std::abs(last[11]) + std::abs(last[12]), 0.1) << "omega x, y [rad/s]";
-    const fs::path unturned = run("unturned", "      momentOfInertia: [0.001, 0.002, 0.003]\n");
-    EXPECT_NE(bodyRows(unturned, "body"), a) << "the orientation changes the motion";
-    for (const fs::path& d : {turned, global, unturned}) fs::remove_all(d);
-}
-
-TEST(RigidBodyNoFluid, ThreeDimensionalSpringPendulumKeepsItsEnergy) {
-    const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/cases/hydrostaticTank3D", "rb3D");
+namespace {
+/// cases/hydrostaticTank3D's small tank of water and, 1 m from it, a 0.1 m box (set `body`,
+/// its rigidBody's mass and inertia the lines `rigidBody`) hung from (1.05, 1.05, 1.0) by a
+/// linearSpring (k = 100 N/m, L0 = 0.3 m, no damping) at its point `attachment`; run at
+/// dt = 1e-4 s to `endTime`, written there. Its directory.
+fs::path hungBox3D(const std::string& tag, const std::string& rigidBody,
+                   const std::string& attachment, const std::string& endTime,
+                   const std::string& integrator = "") {
+    const fs::path dir = copyCaseForThisTest(SPH_SOURCE_DIR "/cases/hydrostaticTank3D", tag);
     std::ofstream(dir / "0/particles.yaml")
         << "water:\n"
            "  type: fluid\n"
@@ -632,25 +572,45 @@ TEST(RigidBodyNoFluid, ThreeDimensionalSpringPendulumKeepsItsEnergy) {
            "body:\n"
            "  type: wall\n"
            "  motion:\n"
-           "    rigidBody:\n"
-           "      density: 500\n"
-           "      restraints:\n"
-           "        spring:\n"
-           "          sixDoFRigidBodyMotionRestraint: linearSpring\n"
-           "          anchor: [1.05, 1.05, 1.0]\n"
-           "          refAttachmentPt: [1.1, 1.1, 0.6]\n"
-           "          stiffness: 100\n"
-           "          restLength: 0.3\n"
-           "  shapes:\n"
-           "    - box: {min: [1.0, 1.0, 0.5], max: [1.1, 1.1, 0.6]}\n";
+           "    rigidBody:\n" +
+               rigidBody +
+               "      restraints:\n"
+               "        spring:\n"
+               "          sixDoFRigidBodyMotionRestraint: linearSpring\n"
+               "          anchor: [1.05, 1.05, 1.0]\n"
+               "          refAttachmentPt: " +
+               attachment +
+               "\n"
+               "          stiffness: 100\n"
+               "          restLength: 0.3\n"
+               "  shapes:\n"
+               "    - box: {min: [1.0, 1.0, 0.5], max: [1.1, 1.1, 0.6]}\n";
     std::ofstream(dir / "system/controlDict.yaml")
-        << "application: sphFoam\nstartTime: 0\nendTime: 1\ndeltaT: 1.0e-4\nadjustTimeStep: no\n"
-           "writeControl: adjustableRunTime\nwriteInterval: 0.5\n";
-    replaceInFile(dir / "system/sphSchemes.yaml", "integrator: symplecticEuler",
-                  "integrator: leapfrog");
+        << "application: sphFoam\nstartTime: 0\nendTime: " << endTime
+        << "\ndeltaT: 1.0e-4\nadjustTimeStep: no\nwriteControl: adjustableRunTime\n"
+           "writeInterval: "
+        << endTime << "\n";
+    if (!integrator.empty())
+        replaceInFile(dir / "system/sphSchemes.yaml", "integrator: symplecticEuler",
+                      "integrator: " + integrator);
     std::ofstream(dir / "constant/particleProperties.yaml", std::ios::app)
         << "domain: {min: [-0.5, -0.5, -1], max: [2, 2, 2]}\n";
-    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
+    EXPECT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
+    return dir;
+}
+} // namespace
+
+// 3D, no fluid near it: a box (0.1 m, density 500: m = 0.5 kg, I = m (0.1^2 + 0.1^2) / 12 about
+// each axis) hangs from a linear spring (k = 100 N/m, no damping) fixed to one of its top
+// corners, released 0.106 m beyond the spring's rest length off its line of action: it bounces,
+// swings and turns about all three axes. Reference: its energy, 1/2 m V^2 + 1/2 w . I w + m g z
+// + 1/2 k (L - L0)^2, is conserved (a spring's moment of the wrong sign or arm, a rotation
+// applied about the wrong axes or a quaternion product in the wrong order break it at once);
+// tolerance 1e-5 of the spring's energy at release over 1 s (leapfrog's energy error stays
+// within (w dt)^2 = 2e-6 of it at dt = 1e-4 s, w = sqrt(k/m) = 14 rad/s; the file's 10 digits).
+TEST(RigidBodyNoFluid, ThreeDimensionalSpringPendulumKeepsItsEnergy) {
+    const fs::path dir =
+        hungBox3D("rb3D", "      density: 500\n", "[1.1, 1.1, 0.6]", "1", "leapfrog");
     const auto rows = bodyRows(dir, "body");
     ASSERT_GT(rows.size(), 9000u);
     const double m = 0.5, I = m * 0.02 / 12.0, k = 100.0, L0 = 0.3;
@@ -673,6 +633,31 @@ TEST(RigidBodyNoFluid, ThreeDimensionalSpringPendulumKeepsItsEnergy) {
     std::cout << "energy kept within " << worst / spring0 << " of the spring's at release; "
               << "turned by up to " << turned << " rad\n";
     fs::remove_all(dir);
+}
+
+// OpenFOAM's orientation gives the principal axes of momentOfInertia: a body whose axes are
+// turned a quarter about z (its x along global y) with moments [Ia, Ib, Ic] is the body with
+// moments [Ib, Ia, Ic] along the global axes. The hung box, its spring off the corner so that
+// it tumbles, in both to the last bit (the inertia Q I_b Q^T is exact for this Q).
+TEST(RigidBodyNoFluid, OrientationTurnsThePrincipalAxesOfTheMomentsOfInertia) {
+    const std::string given = "      mass: 0.5\n      centreOfMass: [1.05, 1.05, 0.55]\n";
+    const auto run = [&](const std::string& tag, const std::string& inertia) {
+        return hungBox3D("orientation-" + tag, given + inertia, "[1.1, 1.08, 0.6]", "0.3");
+    };
+    const fs::path turned = run("turned", "      momentOfInertia: [0.001, 0.002, 0.003]\n"
+                                          "      orientation: [0, -1, 0, 1, 0, 0, 0, 0, 1]\n");
+    const fs::path global = run("global", "      momentOfInertia: [0.002, 0.001, 0.003]\n");
+    const auto a = bodyRows(turned, "body"), b = bodyRows(global, "body");
+    ASSERT_GT(a.size(), 2900u);
+    EXPECT_EQ(a, b); // every step, to the file's 10 digits
+    EXPECT_EQ(readText(turned / "0.3/rigidBodies"), readText(global / "0.3/rigidBodies"))
+        << "the state at 0.3 s to 17 digits";
+    // And it tumbles: the spring at a corner turns it about more than one axis.
+    const auto& last = a.back();
+    EXPECT_GT(std::abs(last[11]) + std::abs(last[12]), 0.1) << "omega x, y [rad/s]";
+    const fs::path unturned = run("unturned", "      momentOfInertia: [0.001, 0.002, 0.003]\n");
+    EXPECT_NE(bodyRows(unturned, "body"), a) << "the orientation changes the motion";
+    for (const fs::path& d : {turned, global, unturned}) fs::remove_all(d);
 }
 
 namespace {
