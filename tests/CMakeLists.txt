@@ -57,6 +57,7 @@ add_executable(validationTests
   testPressureSensorRuns.cpp
   testSphericP1.cpp
   testRigidBody.cpp
+  testRigidBodyContact.cpp
 )
 target_link_libraries(validationTests PRIVATE sph GTest::gtest_main)
 target_compile_definitions(validationTests PRIVATE
