@@ -328,9 +328,9 @@ std::vector<PlacedWall> placeWalls(const std::vector<WallBody>& walls, double t)
 
 } // namespace
 
-std::vector<WallTouch> NoPenetration::touches(const std::vector<Vec3>& centres, double dp, double t,
-                                              const RigidBody* self) const {
-    std::vector<WallTouch> found;
+void NoPenetration::touches(const std::vector<Vec3>& centres, double dp, double t,
+                            const RigidBody* self, std::vector<WallTouch>& found) const {
+    found.clear();
     const std::vector<PlacedWall> placed = placeWalls(walls_, t);
     for (std::size_t i = 0; i < centres.size(); ++i)
         for (std::size_t w = 0; w < placed.size(); ++w) {
@@ -347,7 +347,6 @@ std::vector<WallTouch> NoPenetration::touches(const std::vector<Vec3>& centres, 
                              (s->distance < 0.0 ? -1.0 : 1.0) * d / length, point,
                              p.velocityAt(point)});
         }
-    return found;
 }
 
 WallContacts NoPenetration::apply(std::vector<ParticleSet>& sets, double t) {

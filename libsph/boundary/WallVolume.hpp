@@ -161,9 +161,9 @@ public:
     /// The owned fluid particles inside a wall at time t.
     std::size_t countInside(const std::vector<ParticleSet>& sets, double t) const;
     /// The walls but `self` that the spheres of diameter dp at `centres` overlap at time t, in
-    /// the order of the centres and then of the walls.
-    std::vector<WallTouch> touches(const std::vector<Vec3>& centres, double dp, double t,
-                                   const RigidBody* self) const;
+    /// the order of the centres and then of the walls, into `found` (its storage kept).
+    void touches(const std::vector<Vec3>& centres, double dp, double t, const RigidBody* self,
+                 std::vector<WallTouch>& found) const;
 
     /// Cells around a particle's own searched for the way out.
     static constexpr int reach = 2;

@@ -54,8 +54,8 @@ void FloatingBodies::place(std::vector<ParticleSet>& sets) const {
 }
 
 void FloatingBodies::load(const FieldView& f, double dt, const NoPenetration& walls) {
-    std::vector<Vec3> centres;
-    std::vector<std::array<double, 7>> contact; // per owned particle: sum delta f, moment, delta
+    std::vector<Vec3>& centres = centres_;
+    std::vector<std::array<double, 7>>& contact = contact_; // per owned particle: delta f, M, delta
     for (Body& b : bodies_) {
         const ParticleSet& w = f.sets[b.set];
         const Vec3 X = b.body.state().centre;
@@ -66,7 +66,8 @@ void FloatingBodies::load(const FieldView& f, double dt, const NoPenetration& wa
         centres.clear();
         for (std::size_t k = 0; k < w.owned(); ++k) centres.push_back(w.position(k));
         contact.assign(w.owned(), std::array<double, 7>{});
-        for (const WallTouch& c : walls.touches(centres, f.spacing, f.time, &b.body)) {
+        walls.touches(centres, f.spacing, f.time, &b.body, touches_);
+        for (const WallTouch& c : touches_) {
             const std::size_t k = c.particle;
             const Vec3 v = Vec3(w.vx[k], w.vy[k], w.vz[k]) - c.velocity;
             const Vec3 a = c.overlap * law.pairAcceleration(c.overlap, c.normal, v);
@@ -80,9 +81,9 @@ void FloatingBodies::load(const FieldView& f, double dt, const NoPenetration& wa
         }
         // Each owned particle's fluid force and moment about X, and its contacts', by id; then
         // summed in id order.
-        constexpr std::size_t row = 14;
-        std::vector<double> mine;
-        mine.reserve(row * w.owned());
+        constexpr std::size_t row = loadRow;
+        std::vector<double>& mine = rows_;
+        mine.clear();
         for (std::size_t k = 0; k < w.owned(); ++k) {
             const Forces::Pair on = Forces::onParticle(f, b.set, k);
             const Vec3 F = on.pressure + on.viscous;
@@ -91,8 +92,11 @@ void FloatingBodies::load(const FieldView& f, double dt, const NoPenetration& wa
                                      M.x(), M.y(), M.z()});
             mine.insert(mine.end(), contact[k].begin(), contact[k].end());
         }
-        const std::vector<double> all = f.comm.parallel() ? f.comm.allGather(mine) : mine;
-        std::vector<std::array<double, row - 1>> byId(b.x0.size(), std::array<double, row - 1>{});
+        const std::vector<double> gathered =
+            f.comm.parallel() ? f.comm.allGather(mine) : std::vector<double>();
+        const std::vector<double>& all = f.comm.parallel() ? gathered : mine; // serial: no copy
+        std::vector<std::array<double, row - 1>>& byId = byId_;
+        byId.assign(b.x0.size(), std::array<double, row - 1>{});
         for (std::size_t r = 0; r + row - 1 < all.size(); r += row)
             std::copy_n(all.begin() + static_cast<std::ptrdiff_t>(r + 1), row - 1,
                         byId[static_cast<std::size_t>(all[r])].begin());

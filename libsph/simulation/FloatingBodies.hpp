@@ -16,6 +16,7 @@
 #include "particles/ParticleSet.hpp"
 #include "time/Integrator.hpp"
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <ostream>
@@ -64,7 +65,14 @@ public:
     static void writeRow(std::ostream& out, const Body& b, double time);
 
 private:
+    static constexpr std::size_t loadRow = 14; // id; fluid F, M; contacts' sum delta f, M, delta
     std::vector<Body> bodies_;
+    // load()'s storage, kept from step to step.
+    std::vector<Vec3> centres_;
+    std::vector<WallTouch> touches_;
+    std::vector<std::array<double, 7>> contact_;
+    std::vector<double> rows_;
+    std::vector<std::array<double, loadRow - 1>> byId_;
 };
 
 } // namespace sph
