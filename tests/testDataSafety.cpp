@@ -425,7 +425,14 @@ TEST(DataSafety, ALockRemovedOrACaseMovedDuringTheRunStopsItWithoutMakingTheCase
         ASSERT_TRUE(fs::exists(dir / "0.01"));
         if (act == Act::removeLock) fs::remove(dir / ".sphFoam.lock");
         if (act == Act::rename) fs::rename(dir, moved);
-        if (act == Act::remove) fs::remove_all(dir);
+        if (act == Act::remove) {
+            // As rm -r does, again while the run is still writing the time directory: a file
+            // made after the listing leaves a directory that is not empty (ENOTEMPTY).
+            std::error_code ec;
+            for (int k = 0; k < 200 && (fs::remove_all(dir, ec), fs::exists(dir)); ++k)
+                std::this_thread::sleep_for(std::chrono::milliseconds(10));
+            ASSERT_FALSE(fs::exists(dir)) << ec.message();
+        }
         run.join();
         const std::string text = readText(log);
         EXPECT_EQ(exitStatus(status), 4) << text;
