@@ -250,6 +250,40 @@ TEST(DataSafety, RestartSkipsTimeDirectoriesThatAreNotThisCasesParticles) {
     }
 }
 
+TEST(DataSafety, ARestartThatCanReadNoTimeStartsAsAFreshRunWould) {
+    // A restart frees the initial particles before it reads a time (they had been held beside
+    // the time's): when every time is refused (here rho0 changed, so that every particle's mass
+    // is another case's), the initial particles are made again from the case, and the run is
+    // the fresh run's, bit for bit.
+    const auto denser = [](const fs::path& dir) {
+        replaceInFile(dir / "constant/physicalProperties.yaml", "rho0: 1000", "rho0: 1100");
+    };
+    const fs::path dir = damBreakCase("refused", "0.02", "0.01");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log"), 0) << readText(dir / "log");
+    denser(dir);
+    replaceInFile(dir / "system/controlDict.yaml", "startFrom: startTime", "startFrom: latestTime");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "log2"), 0) << readText(dir / "log2");
+    const std::string log = readText(dir / "log2");
+    for (const char* t : {"0.02", "0.01", "0"})
+        EXPECT_NE(log.find("skipping time directory " + std::string(t) + ": "), std::string::npos)
+            << log;
+    EXPECT_NE(log.find("no complete time directory written yet, starting from 0"),
+              std::string::npos)
+        << log;
+    const fs::path fresh = damBreakCase("refusedFresh", "0.02", "0.01");
+    denser(fresh);
+    ASSERT_EQ(runSolver(SPH_SOLVER, fresh, fresh / "log"), 0) << readText(fresh / "log");
+    for (const char* set : {"water.vtp", "walls.vtp"}) {
+        const sph::VtpParticles a = sph::readVtp(dir / "0.02" / set),
+                                b = sph::readVtp(fresh / "0.02" / set);
+        EXPECT_EQ(a.points, b.points) << set;
+        EXPECT_EQ(a.density, b.density) << set;
+        EXPECT_EQ(a.id, b.id) << set;
+    }
+    fs::remove_all(dir);
+    fs::remove_all(fresh);
+}
+
 class RestartEveryWriteControl : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RestartEveryWriteControl, IsBitIdenticalToAnUninterruptedRun) {

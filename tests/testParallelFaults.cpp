@@ -107,6 +107,30 @@ TEST(ParallelFaults, ARestartFileWrongInOneProcessesShareIsSkippedByEvery) {
     }
 }
 
+TEST(ParallelFaults, ARestartThatCanReadNoTimeStartsEveryProcessAsAFreshRunWould) {
+    // Every process frees its initial particles before a restart reads a time; when every time
+    // is refused (rho0 changed: every mass is another case's), each makes its own again from
+    // the case, and the run is the fresh serial run's, bit for bit.
+    const fs::path dir = damBreakOnTwo("refusedAll", "0.02", "0.01");
+    ASSERT_EQ(runParallel(2, dir, dir / "log"), 0) << readText(dir / "log");
+    test::replaceInFile(dir / "constant/physicalProperties.yaml", "rho0: 1000", "rho0: 1100");
+    test::replaceInFile(dir / "system/controlDict.yaml", "startFrom: startTime",
+                        "startFrom: latestTime");
+    ASSERT_EQ(runParallel(2, dir, dir / "log2"), 0) << readText(dir / "log2");
+    const std::string log = readText(dir / "log2");
+    EXPECT_EQ(count(log, "skipping time directory "), 3u) << log;
+    EXPECT_NE(log.find("no complete time directory written yet, starting from 0"),
+              std::string::npos)
+        << log;
+    const fs::path serial = test::shortCopy("damBreak", "refusedSerial", "0.02", "0.01");
+    test::replaceInFile(serial / "constant/physicalProperties.yaml", "rho0: 1000", "rho0: 1100");
+    ASSERT_EQ(test::runSolver(SPH_SOLVER, serial, serial / "log"), 0) << readText(serial / "log");
+    for (const char* set : {"water", "walls"})
+        EXPECT_TRUE(test::bitwiseEqualFields(dir / "0.02", serial / "0.02", set));
+    fs::remove_all(dir);
+    fs::remove_all(serial);
+}
+
 TEST(ParallelFaults, AFullDiskStopsEveryProcessAndKeepsEveryCompleteTime) {
     // A file-size limit (as testDataSafety's) on every process: time 0's pieces (20 kB) fit,
     // 0.01's (100 kB) not.

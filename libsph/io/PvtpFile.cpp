@@ -57,40 +57,17 @@ std::vector<fs::path> pvtpPieces(const fs::path& file) {
     return pieces;
 }
 
-namespace {
-/// Only the particles whose id `keep` takes (all of them when it is empty).
-void keepOnly(VtpParticles& p, const std::function<bool(std::int64_t)>& keep) {
-    if (!keep || p.id.size() != p.points.size()) return;
-    const auto compact = [&](auto& a) {
-        if (a.size() != p.id.size()) return;
-        std::size_t w = 0;
-        for (std::size_t i = 0; i < p.id.size(); ++i)
-            if (keep(p.id[i])) a[w++] = a[i];
-        a.resize(w);
-    };
-    compact(p.points);
-    compact(p.velocity);
-    compact(p.pressure);
-    compact(p.density);
-    compact(p.mass);
-    compact(p.id); // last: the others are chosen by it
-}
-} // namespace
-
-VtpParticles readPvtp(const fs::path& file, double maxPoints,
-                      const std::function<bool(std::int64_t)>& keep) {
+VtpParticles readPvtp(const fs::path& file, double maxPoints, const KeepParticle& keep) {
     VtpParticles all;
-    double read = 0.0;
     for (const fs::path& pieceFile : pvtpPieces(file)) {
         const fs::path piece = pieceFile.lexically_normal();
-        VtpParticles p = readVtp(piece, maxPoints - read, true);
+        VtpParticles p = readVtp(piece, maxPoints - static_cast<double>(all.inFile), true, keep);
         const std::size_t n = p.points.size();
-        read += static_cast<double>(n);
+        all.inFile += p.inFile;
         if (p.velocity.size() != n || p.pressure.size() != n || p.density.size() != n ||
             p.mass.size() != n || p.id.size() != n)
             throw InputError(piece.string(), 0, "",
                              "the piece lacks velocity, pressure, density, mass or id");
-        keepOnly(p, keep);
         const auto append = [](auto& to, const auto& from) {
             to.insert(to.end(), from.begin(), from.end());
         };
@@ -108,18 +85,16 @@ VtpParticles readPvtp(const fs::path& file, double maxPoints,
         all.timeIndex = std::max(all.timeIndex, p.timeIndex);
     }
     // As for a serial file of no points, which no reader takes (readVtp).
-    if (read == 0.0) throw InputError(file.string(), 0, "", "its pieces hold no points");
+    if (all.inFile == 0) throw InputError(file.string(), 0, "", "its pieces hold no points");
     return all;
 }
 
 VtpParticles readTimeDirectorySet(const fs::path& dir, const std::string& set, double maxPoints,
-                                  const std::function<bool(std::int64_t)>& keep) {
+                                  const KeepParticle& keep) {
     const fs::path serial = dir / (set + ".vtp");
     std::error_code ec;
     if (fs::exists(serial, ec) || !fs::exists(dir / (set + ".pvtp"), ec)) {
-        VtpParticles p = readVtp(serial, maxPoints);
-        keepOnly(p, keep);
-        return p;
+        return readVtp(serial, maxPoints, false, keep);
     }
     return readPvtp(dir / (set + ".pvtp"), maxPoints, keep);
 }

@@ -27,19 +27,19 @@ std::vector<std::filesystem::path> pvtpPieces(const std::filesystem::path& file)
 
 /// Every piece of a .pvtp, in piece order, with the time and last step they carry; InputError
 /// naming the piece that cannot be read or lacks a field, or the .pvtp when its pieces hold no
-/// points at all. `maxPoints` bounds them together. `keep`, when given: only the particles
-/// whose id it takes, each piece's others dropped as soon as it is read (a parallel restart's
-/// process keeps its share, never holding the whole set).
+/// points at all. `maxPoints` bounds them together. `keep`, when given: only the particles it
+/// takes (readVtp's), each piece's others never copied (a parallel restart's process keeps its
+/// share, or its subdomain's, never holding the whole set).
 VtpParticles readPvtp(const std::filesystem::path& file,
                       double maxPoints = std::numeric_limits<double>::infinity(),
-                      const std::function<bool(std::int64_t)>& keep = {});
+                      const KeepParticle& keep = {});
 
 /// A set's particles at a written time: <dir>/<set>.vtp (a serial run's, or reconstructPar's),
 /// or else every piece of <dir>/<set>.pvtp (a parallel run's, of any number of processes), in
-/// piece order. InputError naming the file that cannot be read. `keep`: as readPvtp's (a
-/// serial .vtp is read whole, then kept from).
+/// piece order. InputError naming the file that cannot be read. `keep`: as readPvtp's (VTK
+/// reads a serial .vtp whole, then the kept particles are copied from it).
 VtpParticles readTimeDirectorySet(const std::filesystem::path& dir, const std::string& set,
                                   double maxPoints = std::numeric_limits<double>::infinity(),
-                                  const std::function<bool(std::int64_t)>& keep = {});
+                                  const KeepParticle& keep = {});
 
 } // namespace sph

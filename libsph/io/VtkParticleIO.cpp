@@ -49,12 +49,14 @@ vtkNew<vtkDoubleArray> vectorArray(const char* name, const std::vector<double>& 
     return a;
 }
 
-std::vector<double> readScalars(vtkPointData* pd, const char* name, vtkIdType n) {
+/// A scalar array's values at `rows`; none when the file has no such array.
+std::vector<double> readScalars(vtkPointData* pd, const char* name,
+                                const std::vector<vtkIdType>& rows) {
     std::vector<double> v;
     vtkDataArray* a = pd->GetArray(name);
     if (!a || a->GetNumberOfComponents() != 1) return v;
-    v.resize(n);
-    for (vtkIdType i = 0; i < n; ++i) v[i] = a->GetComponent(i, 0);
+    v.resize(rows.size());
+    for (std::size_t k = 0; k < rows.size(); ++k) v[k] = a->GetComponent(rows[k], 0);
     return v;
 }
 } // namespace
@@ -168,7 +170,8 @@ void writeVtp(const ParticleSet& set, const std::filesystem::path& file, double 
     writePolyData(*poly, file, encoding);
 }
 
-VtpParticles readVtp(const std::filesystem::path& file, double maxPoints, bool allowEmpty) {
+VtpParticles readVtp(const std::filesystem::path& file, double maxPoints, bool allowEmpty,
+                     const KeepParticle& keep) {
     const std::string name = file.string();
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec))
@@ -215,29 +218,38 @@ VtpParticles readVtp(const std::filesystem::path& file, double maxPoints, bool a
         return out;
     }
 
+    // The rows kept: every one, or those `keep` takes (when the file has ids to give it).
     const vtkIdType n = poly->GetNumberOfPoints();
-    out.points.resize(n);
-    for (vtkIdType i = 0; i < n; ++i) {
+    const auto point = [&](vtkIdType i) {
         double p[3];
         poly->GetPoint(i, p);
-        out.points[i] = Vec3(p[0], p[1], p[2]);
-    }
+        return Vec3(p[0], p[1], p[2]);
+    };
     vtkPointData* pd = poly->GetPointData();
+    vtkDataArray* ids = pd->GetArray("id");
+    if (ids && ids->GetNumberOfComponents() != 1) ids = nullptr;
+    out.inFile = static_cast<std::size_t>(n);
+    std::vector<vtkIdType> rows;
+    for (vtkIdType i = 0; i < n; ++i)
+        if (!keep || !ids || keep(static_cast<std::int64_t>(ids->GetComponent(i, 0)), point(i)))
+            rows.push_back(i);
+    out.points.resize(rows.size());
+    for (std::size_t k = 0; k < rows.size(); ++k) out.points[k] = point(rows[k]);
     if (vtkDataArray* v = pd->GetArray("velocity"); v && v->GetNumberOfComponents() == 3) {
-        out.velocity.resize(n);
-        for (vtkIdType i = 0; i < n; ++i) {
+        out.velocity.resize(rows.size());
+        for (std::size_t k = 0; k < rows.size(); ++k) {
             double t[3];
-            v->GetTuple(i, t);
-            out.velocity[i] = Vec3(t[0], t[1], t[2]);
+            v->GetTuple(rows[k], t);
+            out.velocity[k] = Vec3(t[0], t[1], t[2]);
         }
     }
-    out.pressure = readScalars(pd, "pressure", n);
-    out.density = readScalars(pd, "density", n);
-    out.mass = readScalars(pd, "mass", n);
-    if (vtkDataArray* a = pd->GetArray("id"); a && a->GetNumberOfComponents() == 1) {
-        out.id.resize(n);
-        for (vtkIdType i = 0; i < n; ++i)
-            out.id[i] = static_cast<std::int64_t>(a->GetComponent(i, 0));
+    out.pressure = readScalars(pd, "pressure", rows);
+    out.density = readScalars(pd, "density", rows);
+    out.mass = readScalars(pd, "mass", rows);
+    if (ids) {
+        out.id.resize(rows.size());
+        for (std::size_t k = 0; k < rows.size(); ++k)
+            out.id[k] = static_cast<std::int64_t>(ids->GetComponent(rows[k], 0));
     }
     if (vtkDataArray* t = poly->GetFieldData()->GetArray("TimeValue");
         t && t->GetNumberOfTuples()) {

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -49,6 +50,7 @@ struct VtpParticles {
     std::vector<Vec3> velocity; ///< empty when the file has no velocity array
     std::vector<double> pressure, density, mass;
     std::vector<std::int64_t> id;
+    std::size_t inFile = 0; ///< the points the file holds, kept or not
     bool hasTime = false;
     double time = 0.0;
     double deltaT = 0.0;         ///< 0 when the file has none
@@ -61,8 +63,12 @@ struct VtpParticles {
 /// `maxPoints`: a file whose header claims more points is refused before they are read.
 /// `allowEmpty`: a file of no points is not an error (a parallel run's piece of a set that has
 /// no particles in that subdomain).
+/// `keep`, when given: only the particles it takes, by id and position (a parallel restart's
+/// process its share, or its subdomain's), the others never copied out of VTK's arrays; all of
+/// them when the file has no ids (its readers name what it lacks).
+using KeepParticle = std::function<bool(std::int64_t id, const Vec3& x)>;
 VtpParticles readVtp(const std::filesystem::path& file,
                      double maxPoints = std::numeric_limits<double>::infinity(),
-                     bool allowEmpty = false);
+                     bool allowEmpty = false, const KeepParticle& keep = {});
 
 } // namespace sph

@@ -56,16 +56,14 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
     // (2D) short at 3 dp), and the lattice's gradient moment -sum_j V_j x_ij dW_ij/dx is
     // nearer 1 (Wendland C2 at 3 dp: 1.0006 against 0.9975 in 3D, 0.9974 against 0.9923 in 2D).
     const double dp = config_.particles.spacing;
-    const double mass = densityModelType(config_.schemes.density.model).fromPositions
-                            ? eos_.rho0() / latticeKernelSum(kernel_, dp, dim_)
-                            : eos_.rho0() * std::pow(dp, dim_);
-    particleMass_ = mass;
+    particleMass_ = densityModelType(config_.schemes.density.model).fromPositions
+                        ? eos_.rho0() / latticeKernelSum(kernel_, dp, dim_)
+                        : eos_.rho0() * std::pow(dp, dim_);
     std::int64_t nextId = 0;
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
     Vec3 hi = -lo;
-    std::vector<std::vector<double>> pressure(config_.sets.size()); // hydrostatic, by set
     for (std::size_t k = 0; k < config_.sets.size(); ++k) {
-        ParticleSetSpec& spec = config_.sets[k];
+        const ParticleSetSpec& spec = config_.sets[k];
         const auto n = static_cast<std::int64_t>(spec.positions.size());
         sets_.emplace_back(spec.name, spec.kind);
         initialIds_.push_back({nextId, n});
@@ -81,46 +79,10 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
             bodies_.add({spec.name, sets_.size() - 1,
                          RigidBody(*spec.rigidBody, dim_, config_.physics.g), nextId,
                          spec.positions});
-        if (spec.hydrostatic)
-            pressure[k] = startHydrostatic(spec.positions, config_.particles.spacing);
         nextId += n;
         conditions_.push_back(spec.condition);
     }
-    // Each process makes its own particles only: in parallel, the cuts are found together from
-    // a share of every set on each process (one reduction a step of their bisection: the same
-    // cuts as from the whole sets), and no particle is made twice or sent anywhere.
-    std::optional<Decomposition> cuts;
-    if (comm_.parallel()) {
-        if (!config_.decomposition || config_.decomposition->numberOfSubdomains != comm_.size())
-            throw std::invalid_argument(
-                "a parallel run of " + std::to_string(comm_.size()) +
-                " processes needs system/decomposeParDict.yaml with numberOfSubdomains " +
-                std::to_string(comm_.size()));
-        std::vector<PointBlock> shares;
-        for (const ParticleSetSpec& spec : config_.sets) {
-            const IdRange share = shareOf({0, static_cast<std::int64_t>(spec.positions.size())});
-            shares.push_back(pointBlock(
-                spec.positions.data() + share.first, static_cast<std::size_t>(share.count),
-                spec.kind == ParticleKind::wall ? wallWorkUnits : fluidWorkUnits));
-        }
-        cuts.emplace(*config_.decomposition, shares, comm_);
-    }
-    const auto mine = [&](const Vec3& x) { return !cuts || cuts->subdomainOf(x) == comm_.rank(); };
-    for (std::size_t k = 0; k < config_.sets.size(); ++k) {
-        const ParticleSetSpec& spec = config_.sets[k];
-        const std::vector<double>& p = pressure[k];
-        ParticleSet& s = sets_[k];
-        s.reserve(static_cast<std::size_t>(
-            std::count_if(spec.positions.begin(), spec.positions.end(), mine)));
-        for (std::size_t q = 0; q < spec.positions.size(); ++q) {
-            if (!mine(spec.positions[q])) continue;
-            s.add(spec.positions[q], spec.velocity, mass,
-                  p.empty() ? eos_.rho0() : eos_.density(p[q]),
-                  initialIds_[k].first + static_cast<std::int64_t>(q));
-            if (!p.empty()) s.p.back() = p[q];
-        }
-        std::vector<double>().swap(pressure[k]);
-    }
+    const std::optional<Decomposition> cuts = makeParticles(config_.sets);
     // The walls' volumes, from their particles at t = 0 (every process the whole walls').
     std::vector<WallBody> bodies;
     for (std::size_t s = 0; s < config_.sets.size(); ++s) {
@@ -170,16 +132,79 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
     start(0.0);
 }
 
-void Simulation::distribute() {
-    // Each process holds a share of every set here (a restart): the cuts are found
-    // together from the shares, one reduction a step of their bisection (the same cuts as from
-    // the whole sets: the work is counted in whole units), and every particle goes to its
-    // owner.
-    halo_ = Halo(comm_, decomposeParticles(*config_.decomposition, sets_, comm_), h_);
-    dropGhosts();
-    halo_.migrate(sets_);
-    halo_.releaseBuffers();
-    balanced_ = imbalance();
+std::optional<Decomposition> Simulation::makeParticles(std::vector<ParticleSetSpec>& specs) {
+    std::vector<std::vector<double>> pressure(specs.size()); // hydrostatic, by set
+    for (std::size_t k = 0; k < specs.size(); ++k)
+        if (specs[k].hydrostatic)
+            pressure[k] = startHydrostatic(specs[k].positions, config_.particles.spacing);
+    // Each process makes its own particles only: in parallel, the cuts are found together from
+    // a share of every set on each process (one reduction a step of their bisection: the same
+    // cuts as from the whole sets), and no particle is made twice or sent anywhere.
+    std::optional<Decomposition> cuts;
+    if (comm_.parallel()) {
+        std::vector<PointBlock> shares;
+        for (const ParticleSetSpec& spec : specs) {
+            const IdRange share = shareOf({0, static_cast<std::int64_t>(spec.positions.size())});
+            shares.push_back(pointBlock(
+                spec.positions.data() + share.first, static_cast<std::size_t>(share.count),
+                spec.kind == ParticleKind::wall ? wallWorkUnits : fluidWorkUnits));
+        }
+        cuts = decompose(shares);
+    }
+    const auto mine = [&](const Vec3& x) { return !cuts || cuts->subdomainOf(x) == comm_.rank(); };
+    for (std::size_t k = 0; k < specs.size(); ++k) {
+        const ParticleSetSpec& spec = specs[k];
+        const std::vector<double>& p = pressure[k];
+        ParticleSet& s = sets_[k];
+        s.reserve(static_cast<std::size_t>(
+            std::count_if(spec.positions.begin(), spec.positions.end(), mine)));
+        for (std::size_t q = 0; q < spec.positions.size(); ++q) {
+            if (!mine(spec.positions[q])) continue;
+            s.add(spec.positions[q], spec.velocity, particleMass_,
+                  p.empty() ? eos_.rho0() : eos_.density(p[q]),
+                  initialIds_[k].first + static_cast<std::int64_t>(q));
+            if (!p.empty()) s.p.back() = p[q];
+        }
+        std::vector<double>().swap(pressure[k]);
+    }
+    return cuts;
+}
+
+void Simulation::releaseParticles() {
+    for (ParticleSet& s : sets_) s = ParticleSet(s.name(), s.kind());
+}
+
+void Simulation::remakeParticles(std::vector<ParticleSetSpec> specs) {
+    for (std::size_t k = 0; k < sets_.size(); ++k)
+        if (k >= specs.size() || specs[k].name != sets_[k].name() ||
+            static_cast<std::int64_t>(specs[k].positions.size()) != initialIds_[k].count)
+            throw InputError(config_.caseDir.string(), 0, "",
+                             "the particle set '" + sets_[k].name() +
+                                 "' of the case changed since the run started: run it again");
+    releaseParticles();
+    if (const std::optional<Decomposition> cuts = makeParticles(specs)) {
+        halo_ = Halo(comm_, *cuts, h_);
+        balanced_ = imbalance();
+    }
+    countFluid();
+    start(0.0);
+}
+
+Decomposition Simulation::decompose(const std::vector<PointBlock>& shares) const {
+    if (!config_.decomposition || config_.decomposition->numberOfSubdomains != comm_.size())
+        throw std::invalid_argument(
+            "a parallel run of " + std::to_string(comm_.size()) +
+            " processes needs system/decomposeParDict.yaml with numberOfSubdomains " +
+            std::to_string(comm_.size()));
+    return Decomposition(*config_.decomposition, shares, comm_);
+}
+
+Decomposition Simulation::cutsOf(const std::vector<std::vector<Vec3>>& shares) const {
+    std::vector<PointBlock> blocks;
+    for (std::size_t s = 0; s < shares.size() && s < sets_.size(); ++s)
+        blocks.push_back(pointBlock(shares[s].data(), shares[s].size(),
+                                    sets_[s].isWall() ? wallWorkUnits : fluidWorkUnits));
+    return decompose(blocks);
 }
 
 std::vector<std::string> Simulation::setNames() const {
@@ -352,10 +377,13 @@ void Simulation::start(double t) {
     statistics_ = computeStatistics();
 }
 
-void Simulation::restart(std::vector<ParticleSet> sets, double t, double previousDeltaT) {
+void Simulation::restart(std::vector<ParticleSet> sets, double t, double previousDeltaT,
+                         std::optional<Decomposition> cuts) {
     if (sets.size() != sets_.size())
         throw std::invalid_argument("restart: " + std::to_string(sets.size()) +
                                     " particle sets for a case of " + std::to_string(sets_.size()));
+    if (comm_.parallel() && !cuts)
+        throw std::invalid_argument("restart: a parallel run's needs the cuts of its particles");
     for (std::size_t s = 0; s < sets.size(); ++s) {
         if (sets[s].name() != sets_[s].name() || sets[s].kind() != sets_[s].kind())
             throw std::invalid_argument("restart: set " + sets[s].name() + " in place of " +
@@ -364,7 +392,10 @@ void Simulation::restart(std::vector<ParticleSet> sets, double t, double previou
     }
     previousDeltaT_ = previousDeltaT;
     countFluid();
-    if (comm_.parallel()) distribute(); // every process read its share of the time
+    if (cuts) {
+        halo_ = Halo(comm_, *cuts, h_);
+        balanced_ = imbalance();
+    }
     start(t);
 }
 

@@ -22,6 +22,7 @@
 #include "time/TimeStep.hpp"
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace sph {
@@ -113,7 +114,19 @@ public:
     void start(double t);
     /// Start at time t from particles read back (a restart): one set per set of the case, in
     /// its order; `previousDeltaT` is the step that led to them (the next one grows from it).
-    void restart(std::vector<ParticleSet> sets, double t, double previousDeltaT);
+    /// Parallel runs: each process's own particles of `cuts` (cutsOf).
+    void restart(std::vector<ParticleSet> sets, double t, double previousDeltaT,
+                 std::optional<Decomposition> cuts = std::nullopt);
+    /// Parallel runs: the cuts of the case's decomposeParDict, found together from each
+    /// process's share of every set's positions (`shares`, by set; a restart's).
+    Decomposition cutsOf(const std::vector<std::vector<Vec3>>& shares) const;
+    /// Frees every particle (a restart's, before it reads a time: the initial particles would
+    /// be held beside the time's), keeping the sets, their ids and the walls' motions.
+    void releaseParticles();
+    /// The initial particles again, after releaseParticles, from the case's sets read anew
+    /// (a restart that found no time it could read starts from the start): as the constructor
+    /// made them. InputError when the sets are not those of the start.
+    void remakeParticles(std::vector<ParticleSetSpec> specs);
 
     /// One step of the solver's own time control: the stable step (controlDict's maxCo,
     /// maxDeltaT, growth from the last step; or its fixed deltaT), shortened to land on
@@ -176,9 +189,13 @@ private:
     /// The hydrostatic pressure below a fluid set's free surface, for each of its positions
     /// (compressed in place to match: the density is the equation of state's inverse of it).
     std::vector<double> startHydrostatic(std::vector<Vec3>& positions, double spacing) const;
-    /// Parallel runs: from the share of every set each process holds (a restart), the
-    /// decomposition, found together, and each particle sent to its owner.
-    void distribute();
+    /// The particles at t = 0 of the case's sets, each process its own (the cuts found
+    /// together from a share of every set), the hydrostatic ones moved and pressed as asked,
+    /// and their ghosts.
+    /// Returns the cuts (parallel runs).
+    std::optional<Decomposition> makeParticles(std::vector<ParticleSetSpec>& specs);
+    /// Parallel runs: the cuts, found together from each process's share of every set.
+    Decomposition decompose(const std::vector<PointBlock>& shares) const;
     /// The fluid particles now, over every process.
     void countFluid();
     /// Parallel runs: repartition (every redistributionInterval steps) when the work imbalance

@@ -126,6 +126,9 @@ void TimeLoop::restoreLatestTime() {
              << "--> steps to that time: " << timeIndex_ << "\n";
         return;
     }
+    // Every time tried was refused, its particles read after the initial ones were released:
+    // those again, from the case's files.
+    if (!times.empty()) sim_.remakeParticles(readCase(caseDir_).sets);
     log_ << "--> startFrom latestTime: no complete time directory written yet, starting from "
          << startTime_ << "\n";
 }
@@ -190,32 +193,49 @@ double TimeLoop::restoreTimeDirectory(const std::string& name, double nameTime) 
     double exactTime = nameTime;
     double previousDeltaT = control_.deltaT;
     std::int64_t timeIndex = -1;
-    std::vector<ParticleSet> restored;
     const Communicator& comm = sim_.communicator();
-    for (std::size_t q = 0; q < sim_.sets().size(); ++q) {
+    const std::size_t setCount = sim_.sets().size();
+    sim_.releaseParticles(); // not held beside the time's
+    // Every process reads the whole time (a serial run's .vtp, or every piece of a parallel
+    // one, of any number of processes, a piece at a time), in parallel twice: first its share
+    // of each set's ids (Simulation::shareOf), which it checks, keeping only their positions,
+    // from which the cuts are found together; then the particles of its own subdomain, so that
+    // none is sent anywhere. The first read keeps the particles of no id of the set's too, to
+    // name them.
+    const auto read = [&](std::size_t q, const KeepParticle& keep) {
+        const std::string& set = sim_.sets()[q].name();
+        const fs::path file = caseDir_ / name / (set + ".vtp");
+        VtpParticles in = readTimeDirectorySet(caseDir_ / name, set,
+                                               std::numeric_limits<double>::infinity(), keep);
+        if (in.hasTime && !(std::isfinite(in.time) && in.time >= 0.0))
+            throw InputError(file.string(), 0, "",
+                             "its TimeValue " + numberText(in.time) +
+                                 " is not a time (a finite number, 0 or more)");
+        if (in.velocity.size() != in.points.size() || in.density.size() != in.points.size() ||
+            in.mass.size() != in.points.size() || in.id.size() != in.points.size())
+            throw InputError(file.string(), 0, "", "the file lacks velocity, density, mass or id");
+        return in;
+    };
+    std::vector<ParticleSet> restored;
+    const auto keepRead = [&](std::size_t q, const VtpParticles& in) {
         const ParticleSet& s = sim_.sets()[q];
-        // Every process reads the whole time (a serial run's .vtp, or all the pieces of a
-        // parallel one, of any number of processes, a piece at a time) and keeps its share of
-        // the set's ids (Simulation::shareOf; then Simulation::restart sends each particle to
-        // its owner), and the particles of no id of the set's, to name them.
+        ParticleSet& r = restored.emplace_back(s.name(), s.kind());
+        r.reserve(in.points.size());
+        for (std::size_t i = 0; i < in.points.size(); ++i)
+            r.add(in.points[i], in.velocity[i], in.mass[i], in.density[i], in.id[i]);
+    };
+    std::vector<std::vector<Vec3>> shares(setCount); // parallel: the positions of each share
+    for (std::size_t q = 0; q < setCount; ++q) {
+        const ParticleSet& s = sim_.sets()[q];
         const Simulation::IdRange ids = sim_.initialIds()[q], mine = sim_.shareOf(ids);
-        const auto keep = [&](std::int64_t id) {
+        const auto share = [&](std::int64_t id, const Vec3&) {
             return (id >= mine.first && id < mine.first + mine.count) || id < ids.first ||
                    id >= ids.first + ids.count;
         };
         const fs::path file = caseDir_ / name / (s.name() + ".vtp");
         VtpParticles in;
         inputErrorsTogether(comm, [&] {
-            in = readTimeDirectorySet(caseDir_ / name, s.name(),
-                                      std::numeric_limits<double>::infinity(), keep);
-            if (in.hasTime && !(std::isfinite(in.time) && in.time >= 0.0))
-                throw InputError(file.string(), 0, "",
-                                 "its TimeValue " + numberText(in.time) +
-                                     " is not a time (a finite number, 0 or more)");
-            if (in.velocity.size() != in.points.size() || in.density.size() != in.points.size() ||
-                in.mass.size() != in.points.size() || in.id.size() != in.points.size())
-                throw InputError(file.string(), 0, "",
-                                 "the file lacks velocity, density, mass or id");
+            in = read(q, share);
             std::vector<char> seen(static_cast<std::size_t>(mine.count), 0);
             checkRestartedSet(in, file, s, ids, mine, sim_.particleMass(), seen);
         });
@@ -229,10 +249,23 @@ double TimeLoop::restoreTimeDirectory(const std::string& name, double nameTime) 
         if (in.deltaT > 0.0 && std::isfinite(in.deltaT)) previousDeltaT = in.deltaT;
         if (in.hasTime) exactTime = in.time; // the directory's name is rounded
         timeIndex = std::max(timeIndex, in.timeIndex);
-        ParticleSet& r = restored.emplace_back(s.name(), s.kind());
-        r.reserve(in.points.size());
-        for (std::size_t i = 0; i < in.points.size(); ++i)
-            r.add(in.points[i], in.velocity[i], in.mass[i], in.density[i], in.id[i]);
+        if (comm.parallel())
+            shares[q] = std::move(in.points);
+        else
+            keepRead(q, in);
+    }
+    std::optional<Decomposition> cuts;
+    if (comm.parallel()) {
+        cuts = sim_.cutsOf(shares);
+        std::vector<std::vector<Vec3>>().swap(shares);
+        const auto ours = [&](std::int64_t, const Vec3& x) {
+            return cuts->subdomainOf(x) == comm.rank();
+        };
+        for (std::size_t q = 0; q < setCount; ++q) {
+            VtpParticles in;
+            inputErrorsTogether(comm, [&] { in = read(q, ours); });
+            keepRead(q, in);
+        }
     }
     if (!sim_.bodies().empty()) { // the rigid bodies' state, which the walls' particles follow
         const fs::path file = caseDir_ / name / FloatingBodies::fileName;
@@ -242,7 +275,7 @@ double TimeLoop::restoreTimeDirectory(const std::string& name, double nameTime) 
                              "from this file of the time directory");
         sim_.restoreBodies(file);
     }
-    sim_.restart(std::move(restored), exactTime, previousDeltaT);
+    sim_.restart(std::move(restored), exactTime, previousDeltaT, std::move(cuts));
     timeIndex_ = std::max<std::int64_t>(timeIndex, 0); // files written before it: from 0
     return exactTime;
 }
