@@ -107,6 +107,34 @@ TEST(ParallelFaults, ARestartFileWrongInOneProcessesShareIsSkippedByEvery) {
     }
 }
 
+TEST(ParallelFaults, AnIdInTwoPiecesReadByTwoProcessesIsFound) {
+    // Each process reads and checks its own pieces of a time (rank r the pieces k = r mod P);
+    // an id given twice, once in each process's piece, is found where the set's share of ids
+    // meets (uniqueIds), and the time is skipped by every process.
+    const fs::path dir = damBreakOnTwo("twicePieces", "0.02", "0.01");
+    ASSERT_EQ(runParallel(2, dir, dir / "log"), 0) << readText(dir / "log");
+    const fs::path first = dir / "processor0" / "0.02" / "water.vtp",
+                   second = dir / "processor1" / "0.02" / "water.vtp";
+    const VtpParticles a = readVtp(first), b = readVtp(second);
+    ASSERT_FALSE(a.id.empty());
+    ASSERT_FALSE(b.id.empty());
+    ParticleSet s("water", ParticleKind::fluid);
+    for (std::size_t i = 0; i < b.points.size(); ++i)
+        s.add(b.points[i], b.velocity[i], b.mass[i], b.density[i], i == 0 ? a.id[0] : b.id[i]);
+    writeVtp(s, second, b.time, VtpEncoding{});
+    test::replaceInFile(dir / "system/controlDict.yaml", "startFrom: startTime",
+                        "startFrom: latestTime");
+    ASSERT_EQ(runParallel(2, dir, dir / "log2"), 0) << readText(dir / "log2");
+    const std::string log = readText(dir / "log2");
+    EXPECT_NE(log.find("skipping time directory 0.02: "), std::string::npos) << log;
+    EXPECT_NE(log.find("(id " + std::to_string(a.id[0]) +
+                       ") has the id of another particle of this time"),
+              std::string::npos)
+        << log;
+    EXPECT_NE(log.find("restarting from time 0.01\n"), std::string::npos) << log;
+    fs::remove_all(dir);
+}
+
 TEST(ParallelFaults, ARestartThatCanReadNoTimeStartsEveryProcessAsAFreshRunWould) {
     // Every process frees its initial particles before a restart reads a time; when every time
     // is refused (rho0 changed: every mass is another case's), each makes its own again from

@@ -89,13 +89,21 @@ VtpParticles readPvtp(const fs::path& file, double maxPoints, const KeepParticle
     return all;
 }
 
+std::vector<fs::path> timeDirectorySetFiles(const fs::path& dir, const std::string& set) {
+    const fs::path serial = dir / (set + ".vtp");
+    std::error_code ec;
+    if (fs::exists(serial, ec) || !fs::exists(dir / (set + ".pvtp"), ec)) return {serial};
+    std::vector<fs::path> pieces = pvtpPieces(dir / (set + ".pvtp"));
+    for (fs::path& p : pieces) p = p.lexically_normal();
+    return pieces;
+}
+
 VtpParticles readTimeDirectorySet(const fs::path& dir, const std::string& set, double maxPoints,
                                   const KeepParticle& keep) {
     const fs::path serial = dir / (set + ".vtp");
     std::error_code ec;
-    if (fs::exists(serial, ec) || !fs::exists(dir / (set + ".pvtp"), ec)) {
+    if (fs::exists(serial, ec) || !fs::exists(dir / (set + ".pvtp"), ec))
         return readVtp(serial, maxPoints, false, keep);
-    }
     return readPvtp(dir / (set + ".pvtp"), maxPoints, keep);
 }
 

@@ -34,6 +34,12 @@ VtpParticles readPvtp(const std::filesystem::path& file,
                       double maxPoints = std::numeric_limits<double>::infinity(),
                       const KeepParticle& keep = {});
 
+/// The files of a set at a written time: <dir>/<set>.vtp (a serial run's, or reconstructPar's),
+/// or else the pieces <dir>/<set>.pvtp names, in piece order (pvtpPieces' InputError when it
+/// is not one sphFoam can read).
+std::vector<std::filesystem::path> timeDirectorySetFiles(const std::filesystem::path& dir,
+                                                         const std::string& set);
+
 /// A set's particles at a written time: <dir>/<set>.vtp (a serial run's, or reconstructPar's),
 /// or else every piece of <dir>/<set>.pvtp (a parallel run's, of any number of processes), in
 /// piece order. InputError naming the file that cannot be read. `keep`: as readPvtp's (VTK

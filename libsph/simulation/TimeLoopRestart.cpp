@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <optional>
@@ -137,12 +138,10 @@ namespace {
 /// What a restart file must hold to be this case's set: finite positions, velocities and
 /// densities, densities and masses above 0, the case's particle mass (to 5 %: a run at another
 /// spacing has another; runs before the mass became rho0 dp^d differ by 0.3-3.8 %), ids among those
-/// the case gave the set at t = 0 (`ids`), each once: `seen`, by id - mine.first, for the ids of
-/// `mine` (the share this process keeps: ids outside it but in the set's are not given it).
-/// InputError naming the file, the particle and what is wrong.
+/// the case gave the set at t = 0 (`ids`; each once is checked by uniqueIds). InputError naming
+/// the file, the particle and what is wrong.
 void checkRestartedSet(const VtpParticles& in, const fs::path& file, const ParticleSet& set,
-                       Simulation::IdRange ids, Simulation::IdRange mine, double mass,
-                       std::vector<char>& seen) {
+                       Simulation::IdRange ids, double mass) {
     const auto fail = [&](std::size_t i, const std::string& what) {
         throw InputError(file.string(), 0, "",
                          "particle " + std::to_string(i) + " (id " + std::to_string(in.id[i]) +
@@ -157,8 +156,6 @@ void checkRestartedSet(const VtpParticles& in, const fs::path& file, const Parti
                                  std::to_string(ids.first) + " to " +
                                  std::to_string(ids.first + ids.count - 1) +
                                  "): the file is another set's, or another case's");
-        if (seen[static_cast<std::size_t>(id - mine.first)]++)
-            fail(i, "has the id of another particle of this time: ids must be unique");
         if (!in.points[i].allFinite() || !in.velocity[i].allFinite())
             fail(i, "has a position or velocity that is not a finite number");
         if (!(std::isfinite(in.density[i]) && in.density[i] > 0.0))
@@ -187,26 +184,61 @@ template <class Fn> void inputErrorsTogether(const Communicator& comm, Fn&& what
         throw InputError(e->substr(0, cut), 0, "", e->substr(cut + 1));
     }
 }
+
+/// The rank whose share of `whole` (Simulation::shareOf) holds `id`: the largest r with
+/// floor(count r / size) <= id - first.
+int shareOwner(Simulation::IdRange whole, std::int64_t id, int size) {
+    const std::int64_t o = id - whole.first;
+    const std::int64_t r = ((o + 1) * size + whole.count - 1) / whole.count - 1;
+    return static_cast<int>(std::clamp<std::int64_t>(r, 0, size - 1));
+}
+
+/// Each id of a set's at most once in the time: every process sends the ids it read, with
+/// where (file k, row i), to the rank whose share of the set's ids holds them, which marks
+/// them (`mine`, this rank's share). `read`, for each rank: the id bit for bit and k 2^32 + i
+/// (exact in a double below 2^53), two doubles a particle. InputError naming the file and the
+/// particle whose id came before.
+void uniqueIds(const Communicator& comm, Simulation::IdRange mine,
+               std::vector<std::vector<double>> read, const std::vector<fs::path>& files) {
+    std::vector<std::vector<double>> received;
+    if (comm.parallel()) {
+        std::vector<int> everyone(static_cast<std::size_t>(comm.size()));
+        for (int r = 0; r < comm.size(); ++r) everyone[static_cast<std::size_t>(r)] = r;
+        comm.exchange(everyone, read, received);
+    } else {
+        received = std::move(read);
+    }
+    std::vector<char> seen(static_cast<std::size_t>(mine.count), 0);
+    for (const std::vector<double>& from : received)
+        for (std::size_t m = 0; m + 1 < from.size(); m += 2) {
+            std::int64_t id;
+            std::memcpy(&id, &from[m], sizeof id);
+            const auto at = static_cast<std::uint64_t>(from[m + 1]);
+            if (seen[static_cast<std::size_t>(id - mine.first)]++)
+                throw InputError(files[at >> 32].string(), 0, "",
+                                 "particle " + std::to_string(at & 0xffffffffu) + " (id " +
+                                     std::to_string(id) +
+                                     ") has the id of another particle of this time: ids must "
+                                     "be unique");
+        }
+}
 } // namespace
 
 double TimeLoop::restoreTimeDirectory(const std::string& name, double nameTime) {
-    double exactTime = nameTime;
-    double previousDeltaT = control_.deltaT;
-    std::int64_t timeIndex = -1;
     const Communicator& comm = sim_.communicator();
+    const int rank = comm.rank(), size = comm.size();
     const std::size_t setCount = sim_.sets().size();
+    const fs::path dir = caseDir_ / name;
     sim_.releaseParticles(); // not held beside the time's
-    // Every process reads the whole time (a serial run's .vtp, or every piece of a parallel
-    // one, of any number of processes, a piece at a time), in parallel twice: first its share
-    // of each set's ids (Simulation::shareOf), which it checks, keeping only their positions,
-    // from which the cuts are found together; then the particles of its own subdomain, so that
-    // none is sent anywhere. The first read keeps the particles of no id of the set's too, to
-    // name them.
-    const auto read = [&](std::size_t q, const KeepParticle& keep) {
-        const std::string& set = sim_.sets()[q].name();
-        const fs::path file = caseDir_ / name / (set + ".vtp");
-        VtpParticles in = readTimeDirectorySet(caseDir_ / name, set,
-                                               std::numeric_limits<double>::infinity(), keep);
+    // A time is read a file at a time (a serial run's <set>.vtp, or the pieces of a parallel
+    // run's <set>.pvtp, of any number of processes). First each process reads the files k with
+    // k = rank mod P, whole, and checks them (each id once: uniqueIds); it keeps their
+    // positions, from which the cuts are found together, and their bounds. Then each process
+    // reads the files that overlap its subdomain, keeping the particles in it: none is sent
+    // anywhere, and a restart on as many processes as wrote the time reads a piece or a few.
+    // A serial run keeps what it read the first time.
+    const auto readFile = [&](const fs::path& file, bool serialFile, const KeepParticle& keep) {
+        VtpParticles in = readVtp(file, std::numeric_limits<double>::infinity(), !serialFile, keep);
         if (in.hasTime && !(std::isfinite(in.time) && in.time >= 0.0))
             throw InputError(file.string(), 0, "",
                              "its TimeValue " + numberText(in.time) +
@@ -217,66 +249,113 @@ double TimeLoop::restoreTimeDirectory(const std::string& name, double nameTime) 
         return in;
     };
     std::vector<ParticleSet> restored;
-    const auto keepRead = [&](std::size_t q, const VtpParticles& in) {
-        const ParticleSet& s = sim_.sets()[q];
-        ParticleSet& r = restored.emplace_back(s.name(), s.kind());
-        r.reserve(in.points.size());
+    const auto keepRead = [&](ParticleSet& r, const VtpParticles& in) {
+        if (const std::size_t needed = r.size() + in.points.size(); needed > r.capacity())
+            r.reserve(std::max(needed, r.capacity() + r.capacity() / 2));
         for (std::size_t i = 0; i < in.points.size(); ++i)
             r.add(in.points[i], in.velocity[i], in.mass[i], in.density[i], in.id[i]);
     };
-    std::vector<std::vector<Vec3>> shares(setCount); // parallel: the positions of each share
+    std::vector<std::vector<fs::path>> files(setCount);
+    std::vector<std::vector<Vec3>> shares(setCount); // parallel: the positions read first
+    std::vector<std::vector<double>> lo(setCount), hi(setCount); // each file's bounds
+    // What the files carry of the time, the largest over every process (-1: none).
+    std::vector<double> carried = {-1.0, -1.0, -1.0}; // time, deltaT, timeIndex
     for (std::size_t q = 0; q < setCount; ++q) {
         const ParticleSet& s = sim_.sets()[q];
-        const Simulation::IdRange ids = sim_.initialIds()[q], mine = sim_.shareOf(ids);
-        const auto share = [&](std::int64_t id, const Vec3&) {
-            return (id >= mine.first && id < mine.first + mine.count) || id < ids.first ||
-                   id >= ids.first + ids.count;
-        };
-        const fs::path file = caseDir_ / name / (s.name() + ".vtp");
-        VtpParticles in;
+        const Simulation::IdRange ids = sim_.initialIds()[q];
+        const fs::path serialFile = dir / (s.name() + ".vtp");
+        std::vector<std::vector<double>> where(static_cast<std::size_t>(size));
+        std::int64_t n = 0;
+        if (!comm.parallel()) restored.emplace_back(s.name(), s.kind());
         inputErrorsTogether(comm, [&] {
-            in = read(q, share);
-            std::vector<char> seen(static_cast<std::size_t>(mine.count), 0);
-            checkRestartedSet(in, file, s, ids, mine, sim_.particleMass(), seen);
+            files[q] = timeDirectorySetFiles(dir, s.name());
+            const bool serial = files[q].size() == 1 && files[q][0] == serialFile;
+            lo[q].assign(3 * files[q].size(), std::numeric_limits<double>::infinity());
+            hi[q].assign(3 * files[q].size(), -std::numeric_limits<double>::infinity());
+            for (std::size_t k = static_cast<std::size_t>(rank); k < files[q].size();
+                 k += static_cast<std::size_t>(size)) {
+                const VtpParticles in = readFile(files[q][k], serial, {});
+                checkRestartedSet(in, files[q][k], s, ids, sim_.particleMass());
+                for (std::size_t i = 0; i < in.points.size(); ++i) {
+                    for (int a = 0; a < 3; ++a) {
+                        lo[q][3 * k + a] = std::min(lo[q][3 * k + a], in.points[i][a]);
+                        hi[q][3 * k + a] = std::max(hi[q][3 * k + a], in.points[i][a]);
+                    }
+                    std::vector<double>& to =
+                        where[static_cast<std::size_t>(shareOwner(ids, in.id[i], size))];
+                    double id;
+                    std::memcpy(&id, &in.id[i], sizeof id);
+                    to.insert(to.end(), {id, static_cast<double>((std::uint64_t{k} << 32) + i)});
+                }
+                n += static_cast<std::int64_t>(in.points.size());
+                if (in.hasTime) carried[0] = std::max(carried[0], in.time);
+                if (in.deltaT > 0.0 && std::isfinite(in.deltaT))
+                    carried[1] = std::max(carried[1], in.deltaT);
+                carried[2] = std::max(carried[2], static_cast<double>(in.timeIndex));
+                if (comm.parallel())
+                    shares[q].insert(shares[q].end(), in.points.begin(), in.points.end());
+                else
+                    keepRead(restored.back(), in);
+            }
         });
+        inputErrorsTogether(
+            comm, [&] { uniqueIds(comm, sim_.shareOf(ids), std::move(where), files[q]); });
+        n = comm.sum(n);
+        if (n == 0)
+            throw InputError((dir / (s.name() + ".pvtp")).string(), 0, "",
+                             "its pieces hold no points");
         // A wall set, all of its particles.
-        const std::int64_t n = comm.sum(static_cast<std::int64_t>(in.points.size()));
         if (s.isWall() && n != ids.count)
-            throw InputError(file.string(), 0, "",
+            throw InputError(serialFile.string(), 0, "",
                              "wall set '" + s.name() + "' has " + std::to_string(n) +
                                  " particles, and the case " + std::to_string(ids.count) +
                                  ": the file is another case's");
-        if (in.deltaT > 0.0 && std::isfinite(in.deltaT)) previousDeltaT = in.deltaT;
-        if (in.hasTime) exactTime = in.time; // the directory's name is rounded
-        timeIndex = std::max(timeIndex, in.timeIndex);
-        if (comm.parallel())
-            shares[q] = std::move(in.points);
-        else
-            keepRead(q, in);
+        comm.min(lo[q]);
+        comm.max(hi[q]);
     }
+    comm.max(carried);
     std::optional<Decomposition> cuts;
     if (comm.parallel()) {
         cuts = sim_.cutsOf(shares);
+        // Each process's particles, counted from the positions read first, to reserve them.
+        std::vector<std::int64_t> counts(setCount * static_cast<std::size_t>(size), 0);
+        for (std::size_t q = 0; q < setCount; ++q)
+            for (const Vec3& x : shares[q])
+                ++counts[q * static_cast<std::size_t>(size) +
+                         static_cast<std::size_t>(cuts->subdomainOf(x))];
+        comm.sum(counts);
         std::vector<std::vector<Vec3>>().swap(shares);
-        const auto ours = [&](std::int64_t, const Vec3& x) {
-            return cuts->subdomainOf(x) == comm.rank();
-        };
+        const Box box = cuts->box(rank);
+        const auto ours = [&](std::int64_t, const Vec3& x) { return cuts->subdomainOf(x) == rank; };
         for (std::size_t q = 0; q < setCount; ++q) {
-            VtpParticles in;
-            inputErrorsTogether(comm, [&] { in = read(q, ours); });
-            keepRead(q, in);
+            ParticleSet& r = restored.emplace_back(sim_.sets()[q].name(), sim_.sets()[q].kind());
+            r.reserve(static_cast<std::size_t>(
+                counts[q * static_cast<std::size_t>(size) + static_cast<std::size_t>(rank)]));
+            const bool serial =
+                files[q].size() == 1 && files[q][0] == dir / (sim_.sets()[q].name() + ".vtp");
+            inputErrorsTogether(comm, [&] {
+                for (std::size_t k = 0; k < files[q].size(); ++k) {
+                    bool overlaps = true; // the file's bounds and the box (lo <= x < hi)
+                    for (int a = 0; a < 3; ++a)
+                        overlaps = overlaps && hi[q][3 * k + a] >= box.lo[a] &&
+                                   lo[q][3 * k + a] < box.hi[a];
+                    if (overlaps) keepRead(r, readFile(files[q][k], serial, ours));
+                }
+            });
         }
     }
     if (!sim_.bodies().empty()) { // the rigid bodies' state, which the walls' particles follow
-        const fs::path file = caseDir_ / name / FloatingBodies::fileName;
+        const fs::path file = dir / FloatingBodies::fileName;
         if (!fs::exists(file))
             throw InputError(file.string(), 0, "",
                              "missing: the case has rigid bodies, whose state a restart reads "
                              "from this file of the time directory");
         sim_.restoreBodies(file);
     }
-    sim_.restart(std::move(restored), exactTime, previousDeltaT, std::move(cuts));
-    timeIndex_ = std::max<std::int64_t>(timeIndex, 0); // files written before it: from 0
+    const double exactTime = carried[0] >= 0.0 ? carried[0] : nameTime; // the name is rounded
+    sim_.restart(std::move(restored), exactTime, carried[1] > 0.0 ? carried[1] : control_.deltaT,
+                 std::move(cuts));
+    timeIndex_ = std::max<std::int64_t>(static_cast<std::int64_t>(carried[2]), 0); // from 0
     return exactTime;
 }
 
