@@ -24,14 +24,16 @@ Peak memory of a process, from bench/AllrunMemory and bench/AllrunLarge (bench/R
 "Memory per process"), the larger of
 
     run   = base + (n + g n) m_particle + peers buffer       the run's particles and ghosts
-    start = base + N m_whole + n m_fields                    the start: the reader's positions
-                                                             of the whole case, on every process
+    start = base + W m_wall + n (m_part + m_fields)          the start: every wall set read
+                                                             whole, the fluid in parts
 
 with base the resident memory of a process before it reads the case (libraries, MPI), m_particle
 a particle's bytes in a run (its fields, cell lists and neighbour search; a ghost the same),
-buffer the ghosts' exchange buffers a peer (Halo::build's rounds of 4096), m_whole the reader's
-bytes a particle of the whole case (its position, the wall check's and the hydrostatic start's
-share) and m_fields a made particle's fields.
+buffer the ghosts' exchange buffers a peer (Halo::build's rounds of 4096), W the case's wall
+particles, c N^(2/3) for a tank's walls (c = 40 for damBreak3D's: 367 944 at 1.04 million
+particles, 2.06 million at 11.2 million), m_wall a wall particle's bytes in the reader (its
+position and the wall check's), m_part a fluid particle's in a process's part (its position
+and index) and m_fields a made particle's fields.
 """
 import argparse
 import math
@@ -51,7 +53,8 @@ def memory(N, P, a):
     n = N / P
     g = (1.0 + 2.0 * a.ratio / n ** (1.0 / 3.0)) ** 3 - 1.0 if P > 1 else 0.0
     run = a.base_mb + (n + g * n) * a.bytes_per_particle / 1e6 + min(a.peers, P - 1) * a.buffer_mb
-    start = a.base_mb + N * a.bytes_whole / 1e6 + n * a.bytes_fields / 1e6
+    walls = a.wall_factor * N ** (2.0 / 3.0)
+    start = a.base_mb + walls * a.bytes_wall / 1e6 + n * (a.bytes_part + a.bytes_fields) / 1e6
     return run, start
 
 
@@ -76,8 +79,13 @@ def main():
                    help="a particle's bytes in a run (serial peak over the particles, 11 M)")
     p.add_argument("--buffer-mb", type=float, default=1.7,
                    help="the ghosts' exchange buffers a peer, both ways [MB]")
-    p.add_argument("--bytes-whole", type=float, default=40.0,
-                   help="the reader's bytes a particle of the whole case, on every process")
+    p.add_argument("--wall-factor", type=float, default=40.0,
+                   help="c in the wall particles c N^(2/3) (damBreak3D's tank and obstacle)")
+    p.add_argument("--bytes-wall", type=float, default=56.0,
+                   help="the reader's bytes a wall particle, every wall set whole on every "
+                        "process")
+    p.add_argument("--bytes-part", type=float, default=32.0,
+                   help="the reader's bytes a fluid particle of a process's part")
     p.add_argument("--bytes-fields", type=float, default=208.0,
                    help="a made particle's fields [B]")
     a = p.parse_args()
@@ -103,8 +111,8 @@ def main():
             row.append("%.0f (%.0f %%)" % (t1 / t, 100.0 * t1 / t / P))
         print("| %.0e | %s |" % (N, " | ".join(row)))
 
-    print("\nPeak memory a process [MB]: the run's / the start's (the whole case's positions read"
-          " on every process)")
+    print("\nPeak memory a process [MB]: the run's / the start's (the walls read whole on every"
+          " process, the fluid in parts)")
     print("| N | " + " | ".join("P = %d" % P for P in procs[1:]) + " |")
     print("|---|" + "---|" * (len(procs) - 1))
     for N in [1e7, 1e8, 1e9]:

@@ -12,6 +12,7 @@
 #include "io/StopSignals.hpp"
 #include "parallel/Communicator.hpp"
 #include "parallel/Decomposition.hpp"
+#include "parallel/ErrorsTogether.hpp"
 #include "particles/MemoryEstimate.hpp"
 #include "simulation/DecomposeReconstruct.hpp"
 #include "simulation/TimeLoop.hpp"
@@ -100,20 +101,22 @@ void printDecomposition(const sph::CaseConfig& c, std::ostream& out) {
         << d.maxMemoryImbalance << " of the mean particles\n"
         << "    a subdomain: fluid particles " << range(fluidIn) << "; work " << range(workIn)
         << "; all particles " << range(allIn) << "\n";
-    // A process's memory: its particles at the estimate a particle, and what every process
-    // reads of the whole case at the start (docs/parallel.md, limits): the sets' positions, 24
-    // bytes a particle, and 32 a wall particle for the check that no fluid overlaps a wall.
+    // A process's memory: its particles at the estimate a particle, and what it reads of the
+    // case at the start (docs/parallel.md, limits): every wall set whole (24 bytes a particle,
+    // and 32 for the check that no fluid overlaps a wall) and its share of the fluid (a
+    // position and an index, 32 bytes a particle).
     double walls = 0.0;
     for (const auto& s : c.sets)
         if (s.kind == sph::ParticleKind::wall) walls += static_cast<double>(s.positions.size());
     const double perParticle = sph::estimatedBytesPerParticle(
         c.particles.dimension, c.particles.supportRadius / c.particles.spacing);
-    const double whole = 24.0 * static_cast<double>(all.size()) + 32.0 * walls;
+    const double fluidParticles = static_cast<double>(all.size()) - walls;
+    const double read = 56.0 * walls + 32.0 * fluidParticles / d.numberOfSubdomains;
     const double largest = *std::max_element(allIn.begin(), allIn.end());
     out << "    estimated memory a process: up to " << std::setprecision(4)
-        << (largest * perParticle + whole) / (1 << 20) << " MiB (its particles "
-        << largest * perParticle / (1 << 20) << " MiB, the whole case's positions read at the "
-        << "start " << whole / (1 << 20) << " MiB)\n";
+        << (largest * perParticle + read) / (1 << 20) << " MiB (its particles "
+        << largest * perParticle / (1 << 20) << " MiB, the walls and its share of the fluid "
+        << "read at the start " << read / (1 << 20) << " MiB)\n";
 }
 
 void printDryRun(const sph::Simulation& sim, std::ostream& out) {
@@ -305,7 +308,21 @@ int main(int argc, char** argv) {
 
     try {
         if (std::filesystem::is_directory(caseDir)) sph::requireCaseDirectory(caseDir);
-        sph::CaseConfig config = sph::readCase(caseDir);
+        // In parallel each process keeps a part of the fluid as the case is read, and checks
+        // its part: a fault found by some processes is raised by all together.
+        const auto readCase = [&](sph::ParticleSelection keep) {
+            sph::ReadLimits limits;
+            limits.keep = std::move(keep);
+            sph::CaseConfig c;
+            sph::inputErrorsTogether(comm, [&] { c = sph::readCase(caseDir, limits); });
+            return c;
+        };
+        // A parallel run: every process reads every P-th fluid particle first, from which the
+        // cuts are found together, and then the particles of its own subdomain; no process
+        // holds the whole fluid (the wall sets are read whole).
+        std::optional<sph::Decomposition> cuts;
+        sph::CaseConfig config =
+            comm.parallel() ? readCase(sph::Simulation::shareOfTheCase(comm)) : readCase({});
         if (parallel) {
             const int n = config.decomposition ? config.decomposition->numberOfSubdomains : 0;
             const auto dict = (caseDir / "system" / "decomposeParDict.yaml").string();
@@ -318,6 +335,13 @@ int main(int argc, char** argv) {
                     dict, 0, "numberOfSubdomains",
                     std::to_string(n) + " subdomains for " + std::to_string(comm.size()) +
                         " processes: run mpirun -np " + std::to_string(n) + " sphFoam -parallel");
+        }
+        if (comm.parallel()) {
+            cuts = sph::Simulation::cutsOfTheCase(config, comm);
+            const sph::Vec3 g = config.physics.g;
+            const double dp = config.particles.spacing;
+            config = sph::CaseConfig(); // the shares freed before the part is read
+            config = readCase(sph::Simulation::partOfTheCase(*cuts, comm, g, dp));
         }
         if (noFunctionObjects || writeInitial) config.control.functions.clear();
         if (writeInitial) {
@@ -349,8 +373,8 @@ int main(int argc, char** argv) {
         // The split of the case's particles, before the simulation takes them over (it keeps
         // no copy of the case's positions).
         std::ostringstream split;
-        if (dryRun && config.decomposition) printDecomposition(config, split);
-        sph::Simulation sim(std::move(config), comm);
+        if (dryRun && config.decomposition && !parallel) printDecomposition(config, split);
+        sph::Simulation sim(std::move(config), comm, std::move(cuts));
         if (dryRun) {
             printDryRun(sim, log);
             log << split.str();

@@ -13,6 +13,7 @@ add_executable(unitTests
   testViscosity.cpp
   testCaseReading.cpp
   testCaseReadingErrors.cpp
+  testCaseReadingParts.cpp
   testMotion.cpp
   testVtkFormats.cpp
   testSurfaces.cpp

@@ -154,6 +154,28 @@ TEST(Parallel, MovingWallSloshingIsBitwiseTheSerialRun) {
     for (const fs::path& dir : {serial, two, four}) fs::remove_all(dir);
 }
 
+TEST(Parallel, AFillReadInPartsIsBitwiseTheSerialRun) {
+    // Each process keeps only its part of the fluid as the case is read: every third particle
+    // first (the cuts), then its subdomain's, or the columns through it for a hydrostatic
+    // start. sloshingTank2D's water is a fill of an STL surface up to a level, pressed
+    // hydrostatically column by column; cut across gravity (y) on 3 processes, each column
+    // crosses every subdomain, and along x on 2.
+    const fs::path serial = shortCopy("sloshingTank2D", "fillSerial", 0.5, 0.5);
+    const fs::path across = shortCopy("sloshingTank2D", "fillAcross", 0.5, 0.5);
+    const fs::path along = shortCopy("sloshingTank2D", "fillAlong", 0.5, 0.5);
+    writeDecomposeParDict(across, 3, "simple", "[1, 3, 1]");
+    writeDecomposeParDict(along, 2, "simple", "[2, 1, 1]");
+    ASSERT_EQ(runSolver(SPH_SOLVER, serial, serial / "log"), 0) << readText(serial / "log");
+    ASSERT_EQ(runParallel(3, across, across / "log"), 0) << readText(across / "log");
+    ASSERT_EQ(runParallel(2, along, along / "log"), 0) << readText(along / "log");
+    for (const fs::path& run : {across, along})
+        for (const std::string set : {"water", "tank"}) {
+            EXPECT_TRUE(bitwiseEqualFields(serial / "0", run / "0", set)) << run;
+            EXPECT_TRUE(bitwiseEqualFields(serial / "0.5", run / "0.5", set)) << run;
+        }
+    for (const fs::path& dir : {serial, across, along}) fs::remove_all(dir);
+}
+
 TEST(Parallel, RestartsOnAnotherNumberOfProcesses) {
     // Written by 2 processes at 0.05 s, then continued to 0.1 s by 4, and by 1 (a serial run
     // reads the pieces too): both bitwise the uninterrupted serial run.

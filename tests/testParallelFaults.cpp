@@ -107,6 +107,28 @@ TEST(ParallelFaults, ARestartFileWrongInOneProcessesShareIsSkippedByEvery) {
     }
 }
 
+TEST(ParallelFaults, ACaseFaultInOneProcessesPartIsAnErrorOfEveryProcess) {
+    // Each process checks the part of the fluid it keeps as the case is read: water inside the
+    // obstacle (a second box of it, three particles wide, at x = 0.29-0.3 m) is an error of
+    // every process, exit 1, one message, the serial run's but for the particle it names (the
+    // lowest rank's first: each process checks every second particle first).
+    const fs::path dir = damBreakOnTwo("faultInAPart", "0.01", "0.01");
+    test::replaceInFile(dir / "0/particles.yaml", "max: \\[0.1461, 0.292\\]\\}",
+                        "max: [0.1461, 0.292]}\n    - box: {min: [0.29, 0.0], max: [0.3, 0.01]}");
+    const int serial = test::runSolver(SPH_SOLVER, dir, dir / "log");
+    const int parallel = runParallel(2, dir, dir / "log2");
+    const std::string one = readText(dir / "log"), two = readText(dir / "log2");
+    EXPECT_EQ(WEXITSTATUS(serial), 1) << one;
+    EXPECT_EQ(WEXITSTATUS(parallel), 1) << two;
+    const std::regex what(R"(particles.yaml: 'water': the fluid overlaps the wall set 'walls': )"
+                          R"(a fluid particle at \(0.29[0-9]* 0.00[0-9]* 0\) is closer than dp/2 )"
+                          R"(to a wall particle)");
+    EXPECT_TRUE(std::regex_search(one, what)) << one;
+    EXPECT_TRUE(std::regex_search(two, what)) << two;
+    EXPECT_EQ(count(two, "FOAM FATAL IO ERROR"), 1u) << two;
+    fs::remove_all(dir);
+}
+
 TEST(ParallelFaults, AnIdInTwoPiecesReadByTwoProcessesIsFound) {
     // Each process reads and checks its own pieces of a time (rank r the pieces k = r mod P);
     // an id given twice, once in each process's piece, is found where the set's share of ids

@@ -45,11 +45,7 @@ std::vector<std::pair<std::string, Vec3>> pointsRead(const FunctionObjectConfig&
 /// bounds grown by half their size on each side.
 std::pair<Vec3, Vec3> caseDomain(const CaseConfig& c) {
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
-    for (const ParticleSetSpec& s : c.sets)
-        for (const Vec3& x : s.positions) {
-            lo = lo.cwiseMin(x);
-            hi = hi.cwiseMax(x);
-        }
+    for (const ParticleSetSpec& s : c.sets) s.addBounds(lo, hi);
     const Vec3 grow = 0.5 * (hi - lo);
     return {c.particles.domainMin.value_or(lo - grow), c.particles.domainMax.value_or(hi + grow)};
 }
@@ -135,13 +131,20 @@ void checkSets(const CaseConfig& c, const fs::path& file) {
 /// Legal but likely wrong: a slow speed of sound, a first step above the acoustic bound.
 void addWarnings(CaseConfig& c) {
     const Vec3 up = c.physics.g.norm() > 0 ? Vec3(-c.physics.g.normalized()) : Vec3::UnitY();
+    // The fluid's extent along up, from its bounds' corners (exact where gravity is along an
+    // axis; a parallel run's process holds a part of the fluid, and the bounds of the whole).
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const ParticleSetSpec& s : c.sets)
-        if (s.kind == ParticleKind::fluid)
-            for (const Vec3& x : s.positions) {
-                lo = std::min(lo, x.dot(up));
-                hi = std::max(hi, x.dot(up));
-            }
+    for (const ParticleSetSpec& s : c.sets) {
+        if (s.kind != ParticleKind::fluid || s.count() == 0) continue;
+        Vec3 a = Vec3::Constant(std::numeric_limits<double>::max()), b = -a;
+        s.addBounds(a, b);
+        for (int corner = 0; corner < 8; ++corner) {
+            const Vec3 x((corner & 1) ? b.x() : a.x(), (corner & 2) ? b.y() : a.y(),
+                         (corner & 4) ? b.z() : a.z());
+            lo = std::min(lo, x.dot(up));
+            hi = std::max(hi, x.dot(up));
+        }
+    }
     const double H = hi - lo + c.particles.spacing;
     const double c0 = EquationOfState(c.physics.eos).soundSpeed();
     const double uMax = std::sqrt(2.0 * c.physics.g.norm() * H);

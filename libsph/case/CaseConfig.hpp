@@ -17,7 +17,9 @@
 #include "physics/Viscosity.hpp"
 #include "physics/density/DensityModel.hpp"
 
+#include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -100,7 +102,36 @@ struct ParticleSetSpec {
     /// density (initialPressure hydrostatic), instead of p = 0 and rho0
     bool hydrostatic = false;
     int hydrostaticLine = 0;     ///< where the file asked for it
-    std::vector<Vec3> positions; ///< at t = 0
+    std::vector<Vec3> positions; ///< at t = 0 (a parallel run's fluid: this process's, `part`)
+    /// fluid, read for one process of a parallel run (ReadLimits::keep): the set's particles
+    /// over every process, their bounds, and the index in the set of each of `positions`
+    struct Part {
+        std::int64_t count = 0;
+        Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
+        std::vector<std::int64_t> index;
+    };
+    std::optional<Part> part;
+    /// The set's particles over every process.
+    std::int64_t count() const {
+        return part ? part->count : static_cast<std::int64_t>(positions.size());
+    }
+    /// The index in the set of positions[k].
+    std::int64_t indexOf(std::size_t k) const {
+        return part ? part->index[k] : static_cast<std::int64_t>(k);
+    }
+    /// [lo, hi] grown to hold the set's particles over every process.
+    void addBounds(Vec3& lo, Vec3& hi) const {
+        if (part) {
+            if (part->count == 0) return;
+            lo = lo.cwiseMin(part->lo);
+            hi = hi.cwiseMax(part->hi);
+            return;
+        }
+        for (const Vec3& x : positions) {
+            lo = lo.cwiseMin(x);
+            hi = hi.cwiseMax(x);
+        }
+    }
     /// fluid only: the levels its fills ask (along y in 2D, z in 3D), and where
     struct FillLevel {
         double level = 0.0;
@@ -130,11 +161,19 @@ struct CaseConfig {
 
 /// Bounds on what a case may ask for, checked before any particle is made, so that a typo (a
 /// spacing of 1e-7 for 1e-3) is an error instead of filling the memory.
+/// Which of a fluid set's particles a process of a parallel run keeps as the case is read (the
+/// others are made and counted, never stored): keep(set, index in the set, position on the
+/// lattice, before a hydrostatic start moves it). Wall sets are read whole.
+using ParticleSelection = std::function<bool(const ParticleSetSpec&, std::int64_t, const Vec3&)>;
+
+/// `keep`: a process's part of the fluid (ParticleSelection); all of it when empty. The checks
+/// of the fluid's particles are then each process's for its part.
 struct ReadLimits {
     double maxParticles = 1e9; ///< over all the sets together
     /// Why maxParticles is what it is, for the message of a case that exceeds it; readCase
     /// lowers maxParticles to what the memory available holds (particles/MemoryEstimate.hpp).
     std::string why;
+    ParticleSelection keep;
 };
 
 /// Read and validate every file of a case directory. Throws InputError on the first problem.

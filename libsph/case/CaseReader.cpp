@@ -552,7 +552,7 @@ CaseConfig readCase(const fs::path& caseDir, const ReadLimits& limits) {
     c.sets = readParticleSets(caseDir / "0" / "particles.yaml", c.particles, c.warnings, fit);
     if (const fs::path dict = caseDir / "system" / "decomposeParDict.yaml"; fs::exists(dict)) {
         std::size_t particles = 0;
-        for (const ParticleSetSpec& s : c.sets) particles += s.positions.size();
+        for (const ParticleSetSpec& s : c.sets) particles += static_cast<std::size_t>(s.count());
         c.decomposition = readDecomposeParDict(dict, c.particles.dimension, particles);
     }
     checkSets(c, caseDir / "0" / "particles.yaml");

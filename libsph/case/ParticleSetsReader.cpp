@@ -269,15 +269,12 @@ std::vector<Vec3> readSurfaceWalls(Dictionary& d, const ParticleProperties& pp,
 /// (a level of 0.21 m at dp = 0.025 fills to 0.2 m). Where that misses the level by more than a
 /// quarter of a spacing, a warning with the level obtained and, for walls that rise straight
 /// up from the water's lowest cells, the water's volume against that asked; true if so.
-bool warnLevel(const Dictionary& d, const Region& region, const std::vector<Vec3>& points, int dim,
+/// `lowest`, `highest`: the fill's particles' extremes along the level's axis.
+bool warnLevel(const Dictionary& d, const Region& region, double lowest, double highest, int dim,
                double dp, std::vector<std::string>& warnings) {
     const int up = dim == 2 ? 1 : 2;
     const double level = region.below.front().point[up];
-    double lo = points.front()[up], hi = lo;
-    for (const Vec3& x : points) {
-        lo = std::min(lo, x[up]);
-        hi = std::max(hi, x[up]);
-    }
+    const double lo = lowest, hi = highest;
     const double top = hi + 0.5 * dp, bottom = lo - 0.5 * dp;
     if (std::abs(top - level) <= 0.25 * dp) return false;
     std::ostringstream w;
@@ -307,12 +304,59 @@ void warnVolume(const Dictionary& d, const Region& region, const Lattice& lattic
     warnings.push_back(w.str());
 }
 
+/// A box: the bounds of some points.
+struct Bounds {
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    void add(const Vec3& x) {
+        lo = lo.cwiseMin(x);
+        hi = hi.cwiseMax(x);
+    }
+    bool holds(const Vec3& x, double margin, int dim) const {
+        for (int k = 0; k < dim; ++k)
+            if (x[k] < lo[k] - margin || x[k] > hi[k] + margin) return false;
+        return true;
+    }
+};
+
+/// A shape's points as they are made: every one counted and bounded, and stored unless `keep`
+/// (a process's part of a fluid set: ReadLimits::keep) does not take it.
+struct ShapePoints {
+    std::function<bool(std::int64_t, const Vec3&)> keep; ///< by index in the set; none: all
+    std::int64_t first = 0;                              ///< the set's points before this shape's
+    std::int64_t count = 0;
+    Bounds bounds;
+    std::vector<Vec3> points;
+    std::vector<std::int64_t> index; ///< with keep: each point's index in the set
+    void add(const Vec3& x) {
+        bounds.add(x);
+        if (!keep) {
+            points.push_back(x);
+        } else if (keep(first + count, x)) {
+            points.push_back(x);
+            index.push_back(first + count);
+        }
+        ++count;
+    }
+    /// A shape's points made whole (a file, a surface's walls, a box's walls): taken, not
+    /// copied, where every one is kept.
+    void add(std::vector<Vec3>&& xs) {
+        if (keep || !points.empty()) {
+            for (const Vec3& x : xs) add(x);
+            return;
+        }
+        for (const Vec3& x : xs) bounds.add(x);
+        count += static_cast<std::int64_t>(xs.size());
+        points = std::move(xs);
+    }
+};
+
 /// `budget`: how many particles the case may still hold (ReadLimits), lowered by this shape's;
 /// `solids`, `surfaces`: a box's or boxWalls' solid, a closed surface's, is added to them.
-std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const ParticleProperties& pp,
-                            const fs::path& caseDir, std::vector<std::string>& warnings,
-                            double& budget, const std::string& why, std::vector<WallSolid>& solids,
-                            std::vector<std::shared_ptr<const SurfaceSolid>>& surfaces) {
+/// `out`: the shape's points.
+void readShape(Dictionary& entry, ParticleKind kind, const ParticleProperties& pp,
+               const fs::path& caseDir, std::vector<std::string>& warnings, double& budget,
+               const std::string& why, std::vector<WallSolid>& solids,
+               std::vector<std::shared_ptr<const SurfaceSolid>>& surfaces, ShapePoints& out) {
     const int dim = pp.dimension;
     const double dp = pp.spacing;
     const std::vector<std::string> keys = entry.keys();
@@ -330,11 +374,12 @@ std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const Particle
     if (keys[0] == "surface" && kind == ParticleKind::fluid)
         entry.fail("surface", "a surface shape lays wall layers; fill a surface with fluid "
                               "with fill: {inside: [surface: {file: ...}]}");
-    std::vector<Vec3> points;
+    const auto add = [&](const Vec3& x) { out.add(x); };
     if (keys[0] == "file") {
         const fs::path name = entry.getWord("file");
         const fs::path file = name.is_absolute() ? name : caseDir / name;
         try {
+            std::vector<Vec3> points;
             if (file.extension() == ".vtp") {
                 points = readVtp(file, budget).points; // its header's count checked first
                 for (auto& p : points)
@@ -343,6 +388,7 @@ std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const Particle
                 points = readCsvPoints(file, dim);
             }
             checkParticlePoints(points, file, dp);
+            out.add(std::move(points));
         } catch (const InputError& e) {
             // The particle file's own error (its file and row), and where the case names it.
             throw InputError(e.file(), e.line(), e.key(),
@@ -353,20 +399,22 @@ std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const Particle
     } else if (keys[0] == "surface" || keys[0] == "fill") {
         Dictionary d = entry.subDict(keys[0]);
         if (keys[0] == "surface") {
-            points = readSurfaceWalls(d, pp, caseDir, warnings, surfaces);
+            out.add(readSurfaceWalls(d, pp, caseDir, warnings, surfaces));
         } else {
             const Region region = readRegion(d, pp, caseDir, warnings);
             const Lattice lattice{dp, dim};
             Vec3 lo, hi;
             regionBounds(region, dim, lo, hi);
             checkTested(d, "inside", lattice, lo, hi);
-            points = fillRegion(region, lattice);
-            if (!points.empty() &&
-                !(d.has("level") && warnLevel(d, region, points, dim, dp, warnings)))
-                warnVolume(d, region, lattice, points.size(), warnings);
+            forEachRegionPoint(region, lattice, add);
+            const int up = dim == 2 ? 1 : 2;
+            if (out.count > 0 &&
+                !(d.has("level") &&
+                  warnLevel(d, region, out.bounds.lo[up], out.bounds.hi[up], dim, dp, warnings)))
+                warnVolume(d, region, lattice, static_cast<std::size_t>(out.count), warnings);
         }
         d.finish();
-        if (points.empty())
+        if (out.count == 0)
             entry.fail(keys[0], "the shape holds no particle at this spacing (" + numberText(dp) +
                                     " m): check the surface's scale and place, and level");
     } else {
@@ -382,7 +430,7 @@ std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const Particle
         };
         if (keys[0] == "box") {
             checkCount(particlesInBox(min, max, dp, dim, 0, BoxFaces{}));
-            points = fillBox(min, max, dp, dim);
+            forEachBoxPoint(min, max, dp, dim, add);
             solids.push_back(boxSolid(min, max));
             // A box fills round((max - min) / dp) lattice cells along each axis from min: where
             // that misses max by more than a quarter of a spacing, or the volume by more than
@@ -431,39 +479,24 @@ std::vector<Vec3> readShape(Dictionary& entry, ParticleKind kind, const Particle
                 }
             }
             checkCount(particlesInBox(min, max, dp, dim, layers, faces));
-            points = boxWalls(min, max, dp, layers, faces, dim);
+            out.add(boxWalls(min, max, dp, layers, faces, dim));
             solids.push_back(boxWallsSolid(min, max, dp, layers, faces, dim));
         }
         box.finish();
-        if (points.empty()) entry.fail(keys[0], "the shape holds no particle at this spacing");
+        if (out.count == 0) entry.fail(keys[0], "the shape holds no particle at this spacing");
     }
     entry.finish();
-    if (static_cast<double>(points.size()) > budget)
-        entry.fail(keys[0], "the shape holds " + countText(static_cast<double>(points.size())) +
+    if (static_cast<double>(out.count) > budget)
+        entry.fail(keys[0], "the shape holds " + countText(static_cast<double>(out.count)) +
                                 " particles, more than the case may hold (" + countText(budget) +
                                 " more" + limitText(why) + ")");
-    budget -= static_cast<double>(points.size());
-    return points;
+    budget -= static_cast<double>(out.count);
 }
 /// The wall particles of one `surface` shape, and where the case file asks for them.
 struct PlacedWalls {
     std::vector<Vec3> points;
     std::string where;
     std::size_t shape; ///< its index among every shape of the case
-};
-
-/// A box: the bounds of some points.
-struct Bounds {
-    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    void add(const Vec3& x) {
-        lo = lo.cwiseMin(x);
-        hi = hi.cwiseMax(x);
-    }
-    bool holds(const Vec3& x, double margin, int dim) const {
-        for (int k = 0; k < dim; ++k)
-            if (x[k] < lo[k] - margin || x[k] > hi[k] + margin) return false;
-        return true;
-    }
 };
 
 /// A surface's walls far from the rest of the case (further than the kernel's support from
@@ -639,13 +672,26 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
         }
         std::vector<std::pair<Vec3, Vec3>> boxes; // the solid boxes, while every shape is one
         bool allBoxes = true;
+        // A process's part of a fluid set (a parallel run): the indices it keeps, and what the
+        // whole set counts and spans.
+        const bool part = limits.keep && spec.kind == ParticleKind::fluid;
+        std::int64_t setCount = 0;
+        Bounds setBounds;
+        std::vector<std::int64_t> index;
         for (Dictionary& entry : s.subDictList("shapes")) {
             const std::vector<std::string> shapeKeys = entry.keys();
             const bool isBox = shapeKeys.size() == 1 && shapeKeys[0] == "box";
             std::vector<WallSolid> solids;
             std::vector<std::shared_ptr<const SurfaceSolid>> surfaces;
-            std::vector<Vec3> pts = readShape(entry, spec.kind, pp, caseDir, warnings, budget,
-                                              limits.why, solids, surfaces);
+            ShapePoints shape;
+            shape.first = setCount;
+            if (part)
+                shape.keep = [&](std::int64_t index, const Vec3& x) {
+                    return limits.keep(spec, index, x);
+                };
+            readShape(entry, spec.kind, pp, caseDir, warnings, budget, limits.why, solids, surfaces,
+                      shape);
+            std::vector<Vec3>& pts = shape.points;
             allBoxes = allBoxes && isBox && solids.size() == 1;
             if (allBoxes) boxes.emplace_back(solids[0].outerMin, solids[0].outerMax);
             if (spec.kind == ParticleKind::wall) {
@@ -661,14 +707,19 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
                                         entry.file() + ":" + std::to_string(entry.line("surface")) +
                                             ": '" + entry.prefix() + "surface'",
                                         shapeBounds.size()});
-            Bounds b;
-            for (const Vec3& x : pts) b.add(x);
-            shapeBounds.push_back(b);
-            if (spec.positions.empty()) // the first shape's, moved: no second copy
+            shapeBounds.push_back(shape.bounds);
+            setBounds.add(shape.bounds.lo);
+            setBounds.add(shape.bounds.hi);
+            setCount += shape.count;
+            if (spec.positions.empty()) { // the first shape's, moved: no second copy
                 spec.positions = std::move(pts);
-            else
+                index = std::move(shape.index);
+            } else {
                 spec.positions.insert(spec.positions.end(), pts.begin(), pts.end());
+                index.insert(index.end(), shape.index.begin(), shape.index.end());
+            }
         }
+        if (part) spec.part = ParticleSetSpec::Part{setCount, setBounds.lo, setBounds.hi, index};
         if (rigidBody) {
             // A rigid body stands alone (a prescribed motion with it: not yet).
             rigidBody->expectKeys({"rigidBody"});
@@ -682,7 +733,7 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
         sets.push_back(std::move(spec));
     }
     const bool anyFluid = std::any_of(sets.begin(), sets.end(), [](const ParticleSetSpec& s) {
-        return s.kind == ParticleKind::fluid && !s.positions.empty();
+        return s.kind == ParticleKind::fluid && s.count() > 0;
     });
     if (!anyFluid)
         throw InputError(file.string(), 0, "", "no fluid particles: add a set with type fluid");

@@ -133,9 +133,15 @@ void wallBounds(const Surface& surface, WallSide side, double thickness, Vec3& l
 }
 
 std::vector<Vec3> fillRegion(const Region& region, const Lattice& lattice) {
+    std::vector<Vec3> filled;
+    forEachRegionPoint(region, lattice, [&](const Vec3& x) { filled.push_back(x); });
+    return filled;
+}
+
+void forEachRegionPoint(const Region& region, const Lattice& lattice,
+                        const std::function<void(const Vec3&)>& fn) {
     Vec3 lo, hi;
     regionBounds(region, lattice.dim, lo, hi);
-    std::vector<Vec3> filled;
     forEachSlab(lo, hi, lattice, [&](const std::vector<Vec3>& slab, std::size_t rowLength) {
         std::vector<char> keep(slab.size(), 0);
         for (const Solid& s : region.inside) {
@@ -158,9 +164,8 @@ std::vector<Vec3> fillRegion(const Region& region, const Lattice& lattice) {
                 if (!out[i]) kept[n++] = kept[i];
             kept.resize(n);
         }
-        filled.insert(filled.end(), kept.begin(), kept.end());
+        for (const Vec3& x : kept) fn(x);
     });
-    return filled;
 }
 
 namespace {

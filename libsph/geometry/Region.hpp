@@ -9,6 +9,7 @@
 #include "core/Vector.hpp"
 #include "geometry/Surface.hpp"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <variant>
@@ -56,6 +57,9 @@ void wallBounds(const Surface& surface, WallSide side, double thickness, Vec3& l
 
 /// The lattice points inside the region.
 std::vector<Vec3> fillRegion(const Region& region, const Lattice& lattice);
+/// The same points, in the same order, one at a time: fn(point), none kept beyond a slab.
+void forEachRegionPoint(const Region& region, const Lattice& lattice,
+                        const std::function<void(const Vec3&)>& fn);
 
 /// The region's volume (its area in 2D), to compare with what its lattice points hold
 /// (n dp^d): the cells of the lattice points, whole where a point and its 2 d face neighbours

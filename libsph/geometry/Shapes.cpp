@@ -1,5 +1,6 @@
 #include "geometry/Shapes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -15,15 +16,23 @@ std::vector<double> interiorCoordinates(double lo, double hi, double dp) {
 }
 } // namespace
 
-std::vector<Vec3> fillBox(const Vec3& min, const Vec3& max, double dp, int dim) {
+void forEachBoxPoint(const Vec3& min, const Vec3& max, double dp, int dim,
+                     const std::function<void(const Vec3&)>& fn) {
     std::array<std::vector<double>, 3> axis;
     for (int k = 0; k < 3; ++k)
         axis[k] = k < dim ? interiorCoordinates(min[k], max[k], dp) : std::vector<double>{0.0};
-    std::vector<Vec3> points;
-    points.reserve(axis[0].size() * axis[1].size() * axis[2].size());
     for (double z : axis[2])
         for (double y : axis[1])
-            for (double x : axis[0]) points.emplace_back(x, y, z);
+            for (double x : axis[0]) fn(Vec3(x, y, z));
+}
+
+std::vector<Vec3> fillBox(const Vec3& min, const Vec3& max, double dp, int dim) {
+    std::vector<Vec3> points;
+    std::size_t n = 1;
+    for (int k = 0; k < dim; ++k)
+        n *= static_cast<std::size_t>(std::max(0L, std::lround((max[k] - min[k]) / dp)));
+    points.reserve(n);
+    forEachBoxPoint(min, max, dp, dim, [&](const Vec3& x) { points.push_back(x); });
     return points;
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <vector>
 
 namespace sph {
@@ -14,8 +15,11 @@ namespace sph {
 using BoxFaces = std::array<bool, 6>;
 
 /// Particles filling the box [min, max]: centres at min + (i + 1/2) dp along each axis, with
-/// round(L/dp) particles along an edge of length L.
+/// round(L/dp) particles along an edge of length L, x fastest, then y, then z.
 std::vector<Vec3> fillBox(const Vec3& min, const Vec3& max, double dp, int dim);
+/// The same points, one at a time: fn(point), none stored.
+void forEachBoxPoint(const Vec3& min, const Vec3& max, double dp, int dim,
+                     const std::function<void(const Vec3&)>& fn);
 
 /// `layers` layers of wall particles outside the chosen faces of the box [min, max] (its
 /// inside is the fluid's space): centres at min - (l + 1/2) dp below a face, max + (l + 1/2) dp

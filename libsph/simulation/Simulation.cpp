@@ -35,11 +35,13 @@ private:
 };
 } // namespace
 
-Simulation::Simulation(CaseConfig config, const Communicator& comm)
-    : config_(std::move(config)), comm_(comm), dim_(config_.particles.dimension),
-      h_(config_.particles.supportRadius), kernel_(makeKernel(config_.schemes.kernel, dim_, h_)),
-      eos_(config_.physics.eos), viscosity_(config_.schemes.viscosity, dim_, config_.physics.nu,
-                                            eos_.soundSpeed(), h_, config_.particles.spacing),
+Simulation::Simulation(CaseConfig config, const Communicator& comm,
+                       std::optional<Decomposition> cuts)
+    : config_(std::move(config)), comm_(comm), startCuts_(std::move(cuts)),
+      dim_(config_.particles.dimension), h_(config_.particles.supportRadius),
+      kernel_(makeKernel(config_.schemes.kernel, dim_, h_)), eos_(config_.physics.eos),
+      viscosity_(config_.schemes.viscosity, dim_, config_.physics.nu, eos_.soundSpeed(), h_,
+                 config_.particles.spacing),
       integrator_(makeIntegrator(config_.schemes.integrator)),
       density_(makeDensityScheme(
           config_.schemes.density,
@@ -64,13 +66,10 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
     Vec3 hi = -lo;
     for (std::size_t k = 0; k < config_.sets.size(); ++k) {
         const ParticleSetSpec& spec = config_.sets[k];
-        const auto n = static_cast<std::int64_t>(spec.positions.size());
+        const std::int64_t n = spec.count();
         sets_.emplace_back(spec.name, spec.kind);
         initialIds_.push_back({nextId, n});
-        for (const Vec3& x : spec.positions) {
-            lo = lo.cwiseMin(x);
-            hi = hi.cwiseMax(x);
-        }
+        spec.addBounds(lo, hi);
         // A moving wall's positions at t = 0, by id: the whole set's, on every process.
         if (spec.motion && n > 0)
             movingWalls_.push_back(
@@ -82,7 +81,7 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
         nextId += n;
         conditions_.push_back(spec.condition);
     }
-    const std::optional<Decomposition> cuts = makeParticles(config_.sets);
+    makeParticles(config_.sets);
     // The walls' volumes, from their particles at t = 0 (every process the whole walls').
     std::vector<WallBody> bodies;
     for (std::size_t s = 0; s < config_.sets.size(); ++s) {
@@ -125,23 +124,23 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm)
     }
     interactions_.resize(sets_.size());
     countFluid();
-    if (cuts) {
-        halo_ = Halo(comm_, *cuts, h_);
+    if (startCuts_) {
+        halo_ = Halo(comm_, *startCuts_, h_);
         balanced_ = imbalance();
     }
     start(0.0);
 }
 
-std::optional<Decomposition> Simulation::makeParticles(std::vector<ParticleSetSpec>& specs) {
+void Simulation::makeParticles(std::vector<ParticleSetSpec>& specs) {
     std::vector<std::vector<double>> pressure(specs.size()); // hydrostatic, by set
     for (std::size_t k = 0; k < specs.size(); ++k)
         if (specs[k].hydrostatic)
             pressure[k] = startHydrostatic(specs[k].positions, config_.particles.spacing);
-    // Each process makes its own particles only: in parallel, the cuts are found together from
+    // Each process makes its own particles only: in parallel, from the cuts found before the
+    // case was read for its part (sphFoam's start: cutsOfTheCase), or else found together from
     // a share of every set on each process (one reduction a step of their bisection: the same
-    // cuts as from the whole sets), and no particle is made twice or sent anywhere.
-    std::optional<Decomposition> cuts;
-    if (comm_.parallel()) {
+    // cuts as from the whole sets); no particle is made twice or sent anywhere.
+    if (comm_.parallel() && !startCuts_) {
         std::vector<PointBlock> shares;
         for (const ParticleSetSpec& spec : specs) {
             const IdRange share = shareOf({0, static_cast<std::int64_t>(spec.positions.size())});
@@ -149,9 +148,11 @@ std::optional<Decomposition> Simulation::makeParticles(std::vector<ParticleSetSp
                 spec.positions.data() + share.first, static_cast<std::size_t>(share.count),
                 spec.kind == ParticleKind::wall ? wallWorkUnits : fluidWorkUnits));
         }
-        cuts = decompose(shares);
+        startCuts_ = decompose(config_.decomposition, shares, comm_);
     }
-    const auto mine = [&](const Vec3& x) { return !cuts || cuts->subdomainOf(x) == comm_.rank(); };
+    const auto mine = [&](const Vec3& x) {
+        return !startCuts_ || startCuts_->subdomainOf(x) == comm_.rank();
+    };
     for (std::size_t k = 0; k < specs.size(); ++k) {
         const ParticleSetSpec& spec = specs[k];
         const std::vector<double>& p = pressure[k];
@@ -162,12 +163,58 @@ std::optional<Decomposition> Simulation::makeParticles(std::vector<ParticleSetSp
             if (!mine(spec.positions[q])) continue;
             s.add(spec.positions[q], spec.velocity, particleMass_,
                   p.empty() ? eos_.rho0() : eos_.density(p[q]),
-                  initialIds_[k].first + static_cast<std::int64_t>(q));
+                  initialIds_[k].first + spec.indexOf(q));
             if (!p.empty()) s.p.back() = p[q];
         }
         std::vector<double>().swap(pressure[k]);
     }
-    return cuts;
+}
+
+ParticleSelection Simulation::shareOfTheCase(const Communicator& comm) {
+    const int size = comm.size(), rank = comm.rank();
+    return [=](const ParticleSetSpec&, std::int64_t index, const Vec3&) {
+        return index % size == rank;
+    };
+}
+
+Decomposition Simulation::cutsOfTheCase(const CaseConfig& shares, const Communicator& comm) {
+    // The fluid as each process read it (shareOfTheCase), the walls, whole on every process,
+    // a share of each (Simulation::shareOf's).
+    std::vector<PointBlock> blocks;
+    for (const ParticleSetSpec& spec : shares.sets) {
+        const std::int64_t n = spec.part ? 0 : static_cast<std::int64_t>(spec.positions.size());
+        const std::int64_t first = n * comm.rank() / comm.size(),
+                           last = spec.part ? static_cast<std::int64_t>(spec.positions.size())
+                                            : n * (comm.rank() + 1) / comm.size();
+        blocks.push_back(
+            pointBlock(spec.positions.data() + first, static_cast<std::size_t>(last - first),
+                       spec.kind == ParticleKind::wall ? wallWorkUnits : fluidWorkUnits));
+    }
+    return decompose(shares.decomposition, blocks, comm);
+}
+
+ParticleSelection Simulation::partOfTheCase(const Decomposition& cuts, const Communicator& comm,
+                                            const Vec3& g, double spacing) {
+    const Box box = cuts.box(comm.rank());
+    // Gravity along one axis (the up axis): a hydrostatic set's columns run along it.
+    int along = -1;
+    for (int a = 0; a < 3; ++a)
+        if (g[a] != 0.0) along = along == -1 ? a : 3;
+    return [=](const ParticleSetSpec& spec, std::int64_t, const Vec3& x) {
+        if (!spec.hydrostatic || g.isZero()) return cuts.subdomainOf(x) == comm.rank();
+        if (along == 3) return true; // columns across the axes: the set whole
+        // The columns through the box: the start presses each whole (startHydrostatic's
+        // columns are dp wide, so a spacing's margin holds every member of one that meets it).
+        for (int a = 0; a < 3; ++a)
+            if (a != along && (x[a] < box.lo[a] - spacing || x[a] >= box.hi[a] + spacing))
+                return false;
+        return true;
+    };
+}
+
+ParticleSelection Simulation::partOfTheCase() const {
+    if (!startCuts_) return {};
+    return partOfTheCase(*startCuts_, comm_, config_.physics.g, config_.particles.spacing);
 }
 
 void Simulation::releaseParticles() {
@@ -177,26 +224,29 @@ void Simulation::releaseParticles() {
 void Simulation::remakeParticles(std::vector<ParticleSetSpec> specs) {
     for (std::size_t k = 0; k < sets_.size(); ++k)
         if (k >= specs.size() || specs[k].name != sets_[k].name() ||
-            static_cast<std::int64_t>(specs[k].positions.size()) != initialIds_[k].count)
+            specs[k].count() != initialIds_[k].count)
             throw InputError(config_.caseDir.string(), 0, "",
                              "the particle set '" + sets_[k].name() +
                                  "' of the case changed since the run started: run it again");
     releaseParticles();
-    if (const std::optional<Decomposition> cuts = makeParticles(specs)) {
-        halo_ = Halo(comm_, *cuts, h_);
+    makeParticles(specs);
+    if (startCuts_) {
+        halo_ = Halo(comm_, *startCuts_, h_);
         balanced_ = imbalance();
     }
     countFluid();
     start(0.0);
 }
 
-Decomposition Simulation::decompose(const std::vector<PointBlock>& shares) const {
-    if (!config_.decomposition || config_.decomposition->numberOfSubdomains != comm_.size())
+Decomposition Simulation::decompose(const std::optional<DecompositionConfig>& config,
+                                    const std::vector<PointBlock>& shares,
+                                    const Communicator& comm) {
+    if (!config || config->numberOfSubdomains != comm.size())
         throw std::invalid_argument(
-            "a parallel run of " + std::to_string(comm_.size()) +
+            "a parallel run of " + std::to_string(comm.size()) +
             " processes needs system/decomposeParDict.yaml with numberOfSubdomains " +
-            std::to_string(comm_.size()));
-    return Decomposition(*config_.decomposition, shares, comm_);
+            std::to_string(comm.size()));
+    return Decomposition(*config, shares, comm);
 }
 
 Decomposition Simulation::cutsOf(const std::vector<std::vector<Vec3>>& shares) const {
@@ -204,7 +254,7 @@ Decomposition Simulation::cutsOf(const std::vector<std::vector<Vec3>>& shares) c
     for (std::size_t s = 0; s < shares.size() && s < sets_.size(); ++s)
         blocks.push_back(pointBlock(shares[s].data(), shares[s].size(),
                                     sets_[s].isWall() ? wallWorkUnits : fluidWorkUnits));
-    return decompose(blocks);
+    return decompose(config_.decomposition, blocks, comm_);
 }
 
 std::vector<std::string> Simulation::setNames() const {

@@ -80,8 +80,28 @@ class Simulation {
 public:
     /// Particle sets are made from the case's specifications (ids numbered in set order), and
     /// started at t = 0. With a parallel communicator, the case must have a decomposeParDict
-    /// for as many subdomains as processes; each process keeps the particles of its own.
-    explicit Simulation(CaseConfig config, const Communicator& comm = {});
+    /// for as many subdomains as processes; each process keeps the particles of its own
+    /// subdomain of `cuts` (the case read for its part: partOfTheCase), or of cuts found from
+    /// the whole case's positions (every process read it whole).
+    explicit Simulation(CaseConfig config, const Communicator& comm = {},
+                        std::optional<Decomposition> cuts = std::nullopt);
+
+    // A parallel run's start, each process reading only its part of the case's fluid: first
+    // shareOfTheCase (every P-th particle of each fluid set), from which cutsOfTheCase finds
+    // the cuts together; then partOfTheCase (the particles of its subdomain), for the
+    // Simulation of those cuts.
+    /// Every comm.size()-th particle of each fluid set, from the rank-th.
+    static ParticleSelection shareOfTheCase(const Communicator& comm);
+    /// The cuts of the case's decomposeParDict, found together from what each process read
+    /// with shareOfTheCase (the fluid it kept, and a share of each wall set, read whole).
+    static Decomposition cutsOfTheCase(const CaseConfig& shares, const Communicator& comm);
+    /// A process's part: the fluid in its subdomain of `cuts`; of a set started hydrostatic
+    /// the columns through it (the start presses each column whole), or with gravity along no
+    /// axis the whole set. `g`, `spacing`: the case's.
+    static ParticleSelection partOfTheCase(const Decomposition& cuts, const Communicator& comm,
+                                           const Vec3& g, double spacing);
+    /// This run's part (empty in a serial run, or when every process read the whole case).
+    ParticleSelection partOfTheCase() const;
 
     const CaseConfig& config() const { return config_; }
     const Communicator& communicator() const { return comm_; }
@@ -192,10 +212,11 @@ private:
     /// The particles at t = 0 of the case's sets, each process its own (the cuts found
     /// together from a share of every set), the hydrostatic ones moved and pressed as asked,
     /// and their ghosts.
-    /// Returns the cuts (parallel runs).
-    std::optional<Decomposition> makeParticles(std::vector<ParticleSetSpec>& specs);
-    /// Parallel runs: the cuts, found together from each process's share of every set.
-    Decomposition decompose(const std::vector<PointBlock>& shares) const;
+    void makeParticles(std::vector<ParticleSetSpec>& specs);
+    /// Parallel runs: the cuts, found together from each process's share of every set;
+    /// std::invalid_argument without a decomposeParDict for as many subdomains as processes.
+    static Decomposition decompose(const std::optional<DecompositionConfig>& config,
+                                   const std::vector<PointBlock>& shares, const Communicator& comm);
     /// The fluid particles now, over every process.
     void countFluid();
     /// Parallel runs: repartition (every redistributionInterval steps) when the work imbalance
@@ -220,6 +241,8 @@ private:
 
     CaseConfig config_;
     Communicator comm_;
+    /// Parallel runs: the cuts the particles were made in (ownership of the initial ones).
+    std::optional<Decomposition> startCuts_;
     Halo halo_;
     FluidStatistics statistics_;
     int dim_;

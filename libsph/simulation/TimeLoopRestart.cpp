@@ -5,6 +5,7 @@
 #include "core/TimeName.hpp"
 #include "io/PvtpFile.hpp"
 #include "io/VtkParticleIO.hpp"
+#include "parallel/ErrorsTogether.hpp"
 #include "simulation/TimeLoop.hpp"
 
 #include <algorithm>
@@ -128,8 +129,14 @@ void TimeLoop::restoreLatestTime() {
         return;
     }
     // Every time tried was refused, its particles read after the initial ones were released:
-    // those again, from the case's files.
-    if (!times.empty()) sim_.remakeParticles(readCase(caseDir_).sets);
+    // those again, from the case's files (each process its part).
+    if (!times.empty()) {
+        ReadLimits part;
+        part.keep = sim_.partOfTheCase();
+        CaseConfig again;
+        inputErrorsTogether(sim_.communicator(), [&] { again = readCase(caseDir_, part); });
+        sim_.remakeParticles(std::move(again.sets));
+    }
     log_ << "--> startFrom latestTime: no complete time directory written yet, starting from "
          << startTime_ << "\n";
 }
@@ -166,22 +173,6 @@ void checkRestartedSet(const VtpParticles& in, const fs::path& file, const Parti
             fail(i, "has the mass " + numberText(in.mass[i]) + " kg, and this case's particles " +
                         numberText(mass) +
                         " kg: the file is from a run at another spacing or density");
-    }
-}
-
-/// `what()`, whose InputError may be raised on some processes only (a parallel restart's checks
-/// of each process's share): raised on every process, the lowest rank's.
-template <class Fn> void inputErrorsTogether(const Communicator& comm, Fn&& what) {
-    if (!comm.parallel()) return what();
-    std::optional<std::string> failed;
-    try {
-        what();
-    } catch (const InputError& e) {
-        failed = e.file() + '\n' + e.message();
-    }
-    if (const auto e = comm.firstError(failed)) {
-        const std::size_t cut = e->find('\n');
-        throw InputError(e->substr(0, cut), 0, "", e->substr(cut + 1));
     }
 }
 
