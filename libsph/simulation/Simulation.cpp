@@ -143,6 +143,9 @@ void Simulation::makeParticles(std::vector<ParticleSetSpec>& specs) {
     if (comm_.parallel() && !startCuts_) {
         std::vector<PointBlock> shares;
         for (const ParticleSetSpec& spec : specs) {
+            if (spec.part)
+                throw std::invalid_argument("set " + spec.name +
+                                            ": a process's part of the case needs its cuts");
             const IdRange share = shareOf({0, static_cast<std::int64_t>(spec.positions.size())});
             shares.push_back(pointBlock(
                 spec.positions.data() + share.first, static_cast<std::size_t>(share.count),
