@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <new>
 #include <numeric>
 #include <sstream>
@@ -120,10 +121,11 @@ void printDecomposition(const sph::CaseConfig& c, std::ostream& out) {
 }
 
 void printDryRun(const sph::Simulation& sim, std::ostream& out) {
+    // Collective in a parallel run (every process calls it; the master prints): the sets over
+    // every process.
     const auto& c = sim.config();
-    double mass = 0.0;
-    for (const auto& s : sim.sets())
-        if (!s.isWall() && !s.empty()) mass = s.mass.front();
+    const sph::Communicator& comm = sim.communicator();
+    const double mass = sim.particleMass();
     const auto b = sim.stableDeltaT(c.control.maxCo);
     out << "Case checked: " << sim.count(sph::ParticleKind::fluid) << " fluid and "
         << sim.count(sph::ParticleKind::wall) << " wall particles\n"
@@ -138,25 +140,31 @@ void printDryRun(const sph::Simulation& sim, std::ostream& out) {
     const int dim = c.particles.dimension;
     out << "  sets, as their particles make them (each the cell of side dp around it):\n";
     for (const auto& s : sim.sets()) {
-        if (s.empty()) {
+        std::vector<double> lo(3, std::numeric_limits<double>::infinity()), hi(3, -lo[0]);
+        double m = 0.0;
+        for (std::size_t i = 0; i < s.owned(); ++i) {
+            for (int a = 0; a < 3; ++a) {
+                lo[a] = std::min(lo[a], s.position(i)[a]);
+                hi[a] = std::max(hi[a], s.position(i)[a]);
+            }
+            m += s.mass[i];
+        }
+        const std::int64_t n = comm.sum(static_cast<std::int64_t>(s.owned()));
+        comm.min(lo);
+        comm.max(hi);
+        m = comm.sum(m);
+        if (n == 0) {
             out << "    " << s.name() << ": no particles\n";
             continue;
         }
-        sph::Vec3 lo = s.position(0), hi = lo;
-        double m = 0.0;
-        for (std::size_t i = 0; i < s.owned(); ++i) {
-            lo = lo.cwiseMin(s.position(i));
-            hi = hi.cwiseMax(s.position(i));
-            m += s.mass[i];
-        }
-        const auto corner = [&](const sph::Vec3& x, double shift) {
+        const auto corner = [&](const std::vector<double>& x, double shift) {
             std::ostringstream c;
             for (int a = 0; a < dim; ++a) c << (a ? " " : "") << x[a] + shift;
             return c.str();
         };
-        out << "    " << s.name() << " (" << (s.isWall() ? "wall" : "fluid") << "): " << s.owned()
+        out << "    " << s.name() << " (" << (s.isWall() ? "wall" : "fluid") << "): " << n
             << " particles, from (" << corner(lo, -0.5 * dp) << ") to (" << corner(hi, 0.5 * dp)
-            << "), volume " << static_cast<double>(s.owned()) * std::pow(dp, dim)
+            << "), volume " << static_cast<double>(n) * std::pow(dp, dim)
             << (dim == 3 ? " m^3" : " m^2");
         if (!s.isWall()) out << ", mass " << m << (dim == 3 ? " kg" : " kg/m");
         // a fill's level asked, and where the set's top cells reach (along y in 2D, z in 3D)
@@ -378,6 +386,12 @@ int main(int argc, char** argv) {
         if (dryRun) {
             printDryRun(sim, log);
             log << split.str();
+            if (comm.parallel()) { // the split made: the processes' particles, over the mean
+                const sph::Imbalance made = sim.imbalance();
+                log << "  decomposition on " << comm.size()
+                    << " processes: work imbalance (largest/mean) " << made.work
+                    << ", memory imbalance (most particles/mean) " << made.memory << "\n";
+            }
             if (!writeInitial) return 0;
         }
         // One run per case, and a writable case directory: the master holds the lock, and

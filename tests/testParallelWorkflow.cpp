@@ -264,6 +264,31 @@ TEST(ParallelWorkflow, ReconstructParOfATimeThatIsNotThereNamesThoseThatAre) {
     fs::remove_all(dir);
 }
 
+TEST(ParallelWorkflow, DryRunOnFourProcessesReportsTheWholeCaseAsTheSerialOne) {
+    // -parallel -dry-run: the counts, the neighbours, each set's particles, bounds, volume and
+    // mass over every process, as the serial -dry-run (it had reported the master's subdomain
+    // only: 13200 of damBreak3D's 43120 water particles).
+    const fs::path dir = test::shortCopy("damBreak3D", "dryRun", "0.01", "0.01");
+    writeDecomposeParDict(dir, 4, "hierarchical", "[4, 1, 1]");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "serial.log", " -dry-run"), 0)
+        << readText(dir / "serial.log");
+    ASSERT_EQ(runParallel(4, dir, dir / "parallel.log", " -dry-run"), 0)
+        << readText(dir / "parallel.log");
+    const auto report = [](const std::string& log) {
+        const auto from = log.find("Case checked"), to = log.find("  estimated steps");
+        return from == std::string::npos || to == std::string::npos ? std::string()
+                                                                    : log.substr(from, to - from);
+    };
+    const std::string serial = report(readText(dir / "serial.log"));
+    EXPECT_NE(serial.find("water (fluid): 43120 particles"), std::string::npos) << serial;
+    EXPECT_EQ(report(readText(dir / "parallel.log")), serial);
+    EXPECT_NE(readText(dir / "parallel.log")
+                  .find("decomposition on 4 processes: work imbalance (largest/mean) "),
+              std::string::npos)
+        << readText(dir / "parallel.log");
+    fs::remove_all(dir);
+}
+
 TEST(ParallelWorkflow, MpirunWithoutParallelSaysSo) {
     // mpirun -np 2 sphFoam, -parallel forgotten: two serial runs of one case, one of which had
     // stopped at the other's lock with only that to say. Both stop, saying what happened and

@@ -616,7 +616,10 @@ double Simulation::meanNeighbourCount() const {
         particles += sets_[q].owned();
         pairs += search_.countPairs(sets_[q], q);
     }
-    return particles ? static_cast<double>(pairs) / particles : 0.0;
+    std::vector<std::int64_t> n = {static_cast<std::int64_t>(pairs),
+                                   static_cast<std::int64_t>(particles)};
+    comm_.sum(n); // over every process
+    return n[1] > 0 ? static_cast<double>(n[0]) / static_cast<double>(n[1]) : 0.0;
 }
 
 FieldView Simulation::fieldView() const {

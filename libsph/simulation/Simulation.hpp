@@ -75,7 +75,7 @@ struct StepReport {
 /// subdomain (system/decomposeParDict.yaml) and holds the ghosts of its neighbours' within the
 /// support radius (parallel/Halo.hpp); the invariant holds for the ghosts too. Every public
 /// member that is not const is collective (every process calls it), and so are count(),
-/// setSizes() and imbalance(); statistics() is the whole run's.
+/// setSizes(), imbalance() and meanNeighbourCount(); statistics() is the whole run's.
 class Simulation {
 public:
     /// Particle sets are made from the case's specifications (ids numbered in set order), and
@@ -178,7 +178,7 @@ public:
     const FluidStatistics& statistics() const { return statistics_; }
     const PhaseTimes& phaseTimes() const { return times_; }
     /// Mean number of neighbours (within the support, any set, itself included) of a fluid
-    /// particle, from the last neighbour search.
+    /// particle, from the last neighbour search, over every process (collective).
     double meanNeighbourCount() const;
     /// What function objects read: the sets and their current cell lists.
     FieldView fieldView() const;
