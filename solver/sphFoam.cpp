@@ -3,6 +3,7 @@
 //           -latestTime] | -listTimes] [-noFunctionObjects] [-version] [-help]
 //   mpirun -np N sphFoam -parallel: N processes, system/decomposeParDict.yaml's N subdomains
 
+#include "case/CaseChecks.hpp"
 #include "case/CaseConfig.hpp"
 #include "core/Error.hpp"
 #include "core/MemoryPolicy.hpp"
@@ -103,20 +104,24 @@ void printDecomposition(const sph::CaseConfig& c, std::ostream& out) {
         << "    a subdomain: fluid particles " << range(fluidIn) << "; work " << range(workIn)
         << "; all particles " << range(allIn) << "\n";
     // A process's memory: its particles at the estimate a particle, and what it reads of the
-    // case at the start (docs/parallel.md, limits): every wall set whole (24 bytes a particle,
-    // and 32 for the check that no fluid overlaps a wall) and its share of the fluid (a
-    // position and an index, 32 bytes a particle).
-    double walls = 0.0;
-    for (const auto& s : c.sets)
-        if (s.kind == sph::ParticleKind::wall) walls += static_cast<double>(s.positions.size());
+    // case at the start (docs/parallel.md, limits): the wall sets read whole (a moving wall's,
+    // one with a surface shape: 24 bytes a particle, and 32 for the check that no fluid
+    // overlaps a wall) and its share of the others (a position and an index, 32 bytes a
+    // particle, and the wall check's 32 for a wall's).
+    double whole = 0.0, walls = 0.0;
+    for (const auto& s : c.sets) {
+        const auto n = static_cast<double>(s.positions.size());
+        if (s.kind == sph::ParticleKind::wall) (s.readWhole ? whole : walls) += n;
+    }
     const double perParticle = sph::estimatedBytesPerParticle(
         c.particles.dimension, c.particles.supportRadius / c.particles.spacing);
-    const double fluidParticles = static_cast<double>(all.size()) - walls;
-    const double read = 56.0 * walls + 32.0 * fluidParticles / d.numberOfSubdomains;
+    const double fluidParticles = static_cast<double>(all.size()) - walls - whole;
+    const double read =
+        56.0 * whole + (32.0 * fluidParticles + 64.0 * walls) / d.numberOfSubdomains;
     const double largest = *std::max_element(allIn.begin(), allIn.end());
     out << "    estimated memory a process: up to " << std::setprecision(4)
         << (largest * perParticle + read) / (1 << 20) << " MiB (its particles "
-        << largest * perParticle / (1 << 20) << " MiB, the walls and its share of the fluid "
+        << largest * perParticle / (1 << 20) << " MiB, its share of the case "
         << "read at the start " << read / (1 << 20) << " MiB)\n";
 }
 
@@ -316,8 +321,8 @@ int main(int argc, char** argv) {
 
     try {
         if (std::filesystem::is_directory(caseDir)) sph::requireCaseDirectory(caseDir);
-        // In parallel each process keeps a part of the fluid as the case is read, and checks
-        // its part: a fault found by some processes is raised by all together.
+        // In parallel each process keeps a part of the case as it is read, and checks its
+        // part: a fault found by some processes is raised by all together.
         const auto readCase = [&](sph::ParticleSelection keep) {
             sph::ReadLimits limits;
             limits.keep = std::move(keep);
@@ -325,9 +330,10 @@ int main(int argc, char** argv) {
             sph::inputErrorsTogether(comm, [&] { c = sph::readCase(caseDir, limits); });
             return c;
         };
-        // A parallel run: every process reads every P-th fluid particle first, from which the
-        // cuts are found together, and then the particles of its own subdomain; no process
-        // holds the whole fluid (the wall sets are read whole).
+        // A parallel run: every process reads every P-th particle first, from which the cuts
+        // are found together, and then the particles of its own subdomain; no process holds
+        // the whole fluid or the whole walls (but a moving wall's or one with a surface shape:
+        // ParticleSetSpec::readWhole).
         std::optional<sph::Decomposition> cuts;
         sph::CaseConfig config =
             comm.parallel() ? readCase(sph::Simulation::shareOfTheCase(comm)) : readCase({});
@@ -350,6 +356,9 @@ int main(int argc, char** argv) {
             const double dp = config.particles.spacing;
             config = sph::CaseConfig(); // the shares freed before the part is read
             config = readCase(sph::Simulation::partOfTheCase(*cuts, comm, g, dp));
+            // The walls read in parts: their volumes made together, then the probes in them.
+            sph::Simulation::makeWallVolumes(config, comm, &*cuts);
+            sph::warnMisplacedProbes(config);
         }
         if (noFunctionObjects || writeInitial) config.control.functions.clear();
         if (writeInitial) {

@@ -1,17 +1,22 @@
-// A process of a parallel run reads only its part of the case's fluid (ReadLimits::keep):
-// every particle is made, counted and bounded, and only those it keeps are stored, with their
-// index in the set; wall sets are read whole. What it keeps is the whole read's, point for
-// point: the parallel tests then check that the runs are bitwise the serial ones.
+// A process of a parallel run reads only its part of the case (ReadLimits::keep): every
+// particle is made, counted and bounded, and only those it keeps are stored, with their index
+// in the set; a moving wall or one with a surface shape is read whole (readWhole). What it
+// keeps is the whole read's, point for point: the parallel tests then check that the runs are
+// bitwise the serial ones.
 
 #include "case/CaseConfig.hpp"
 
+#include <algorithm>
 #include <gtest/gtest.h>
 #include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
 namespace sph {
 namespace {
 
-/// The fluid particles `keep` takes, read whole and in a part, compared.
+/// The particles `keep` takes, read whole and in a part, compared.
 void expectThePartOfTheWhole(const std::filesystem::path& dir, const ParticleSelection& keep) {
     const CaseConfig whole = readCase(dir);
     ReadLimits limits;
@@ -23,8 +28,9 @@ void expectThePartOfTheWhole(const std::filesystem::path& dir, const ParticleSel
         const ParticleSetSpec& p = part.sets[s];
         SCOPED_TRACE(w.name);
         EXPECT_EQ(p.count(), w.count());
-        if (w.kind == ParticleKind::wall) {
-            EXPECT_FALSE(p.part) << "a wall set is read whole";
+        EXPECT_EQ(p.readWhole, w.readWhole);
+        if (w.readWhole) {
+            EXPECT_FALSE(p.part) << "a wall set read whole";
             EXPECT_EQ(p.positions, w.positions);
             continue;
         }
@@ -60,6 +66,24 @@ TEST(CaseReadingParts, EveryThirdParticleOfABoxAndOfAFill) {
     };
     expectThePartOfTheWhole(SPH_SOURCE_DIR "/tutorials/damBreak", third);
     expectThePartOfTheWhole(SPH_SOURCE_DIR "/tutorials/sloshingTank2D", third);
+}
+
+TEST(CaseReadingParts, AWallThatStandsStillIsReadInPartsAMovingOneOrASurfaceWhole) {
+    // damBreak's and damBreak3D's tanks (boxWalls) stand still; damBreak3D's obstacle is an
+    // STL surface; sloshingTank2D's tank is one, and moves.
+    const std::vector<std::pair<std::string, std::vector<std::string>>> wholeWalls = {
+        {"damBreak", {}}, {"damBreak3D", {"obstacle"}}, {"sloshingTank2D", {"tank"}}};
+    for (const auto& [tutorial, whole] : wholeWalls) {
+        const CaseConfig c =
+            readCase(std::filesystem::path(SPH_SOURCE_DIR "/tutorials") / tutorial);
+        for (const ParticleSetSpec& s : c.sets)
+            EXPECT_EQ(s.readWhole, std::find(whole.begin(), whole.end(), s.name) != whole.end())
+                << tutorial << " " << s.name;
+    }
+    const auto half = [](const ParticleSetSpec&, std::int64_t, const Vec3& x) {
+        return x.y() < 0.5;
+    };
+    expectThePartOfTheWhole(SPH_SOURCE_DIR "/tutorials/damBreak3D", half);
 }
 
 TEST(CaseReadingParts, TheParticlesInABoxOfAFill) {

@@ -569,15 +569,16 @@ TEST(DataSafety, DryRunEstimatesMemoryAndWallTime) {
     EXPECT_NEAR(std::stod(w[1]), 3370.25 / 4, 30.0);
     EXPECT_NEAR(std::stod(w[2]), 3370.25 / 4, 30.0);
     // And the memory a process needs: the largest subdomain's particles (about a quarter of the
-    // 5243, at most 450 bytes each in 2D: 0.6 MiB) and what each process reads: the walls
-    // whole (56 bytes each) and a quarter of the fluid (32 bytes each): 0.13 MiB.
+    // 5243, at most 450 bytes each in 2D: 0.6 MiB) and what each process reads: a quarter of
+    // the fluid (32 bytes each) and of the tank's walls, which stand still (read in parts: 32
+    // bytes each and 32 for the wall check): 0.056 MiB.
     std::smatch mem;
     ASSERT_TRUE(std::regex_search(
         split, mem,
         std::regex(
-            R"(estimated memory a process: up to ([0-9.]+) MiB \(its particles ([0-9.]+) MiB, the walls and its share of the fluid read at the start ([0-9.]+) MiB\))")))
+            R"(estimated memory a process: up to ([0-9.]+) MiB \(its particles ([0-9.]+) MiB, its share of the case read at the start ([0-9.]+) MiB\))")))
         << split;
-    EXPECT_NEAR(std::stod(mem[3]), (56.0 * 2043 + 32.0 * (5243 - 2043) / 4) / (1 << 20), 0.001);
+    EXPECT_NEAR(std::stod(mem[3]), (64.0 * 2043 + 32.0 * (5243 - 2043)) / 4 / (1 << 20), 0.001);
     EXPECT_GT(std::stod(mem[2]), 0.2);
     EXPECT_LT(std::stod(mem[2]), 1.0);
     fs::remove_all(dir);

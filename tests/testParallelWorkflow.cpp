@@ -10,7 +10,10 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <limits>
+#include <sstream>
+#include <string>
 #include <sys/wait.h>
+#include <vector>
 
 namespace sph {
 namespace {
@@ -286,6 +289,37 @@ TEST(ParallelWorkflow, DryRunOnFourProcessesReportsTheWholeCaseAsTheSerialOne) {
                   .find("decomposition on 4 processes: work imbalance (largest/mean) "),
               std::string::npos)
         << readText(dir / "parallel.log");
+    fs::remove_all(dir);
+}
+
+TEST(ParallelWorkflow, ProbesInsideWallsReadInPartsAreWarnedOfAsInTheSerialRun) {
+    // Each process reads only its part of a wall that stands still (the tank); the walls'
+    // volumes are made together, so that a probe inside the floor or a side wall, in any
+    // process's part, is warned of once, as in the serial run, and one on the face is not.
+    const fs::path dir = test::shortCopy("damBreak3D", "buried", "0.01", "0.01");
+    test::replaceInFile(
+        dir / "system/controlDict.yaml", "\nfunctions:\n",
+        "\nfunctions:\n  buried:\n    type: probes\n    writeControl: runTime\n"
+        "    writeInterval: 0.001\n    fields: [p]\n"
+        "    probeLocations: [[0.3, 0.5, -0.04], [1.5, 0.5, -0.04], [2.9, 0.5, -0.04], "
+        "[3.26, 0.5, 0.3], [1.5, 0.5, 0.0]]\n");
+    writeDecomposeParDict(dir, 4, "hierarchical", "[4, 1, 1]");
+    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "serial.log", " -dry-run"), 0)
+        << readText(dir / "serial.log");
+    ASSERT_EQ(runParallel(4, dir, dir / "parallel.log", " -dry-run"), 0)
+        << readText(dir / "parallel.log");
+    const auto buried = [](const std::string& log) {
+        std::vector<std::string> lines;
+        std::istringstream in(log);
+        for (std::string line; std::getline(in, line);)
+            if (line.find("functions.buried") != std::string::npos) lines.push_back(line);
+        return lines;
+    };
+    const std::vector<std::string> serial = buried(readText(dir / "serial.log"));
+    ASSERT_EQ(serial.size(), 4u) << readText(dir / "serial.log"); // the face's is not warned of
+    for (const std::string& w : serial)
+        EXPECT_NE(w.find("lies inside wall set 'tank'"), std::string::npos) << w;
+    EXPECT_EQ(buried(readText(dir / "parallel.log")), serial) << readText(dir / "parallel.log");
     fs::remove_all(dir);
 }
 

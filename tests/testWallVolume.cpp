@@ -120,7 +120,9 @@ TEST(WallVolume, FarApartParticlesKeepTheirCellsInASparseSet) {
 
 TEST(NoPenetration, StopsAParticleAtAFixedFloorAndTakesItsVelocityIntoIt) {
     std::vector<WallBody> walls;
-    walls.push_back({WallVolume(tankWalls(), {}, dp, 3), nullptr, Vec3::Zero()});
+    walls.push_back(
+        {std::make_shared<const WallVolume>(tankWalls(), std::vector<WallSolid>{}, dp, 3), nullptr,
+         Vec3::Zero()});
     NoPenetration np(std::move(walls));
     std::vector<ParticleSet> sets;
     sets.push_back(oneFluidParticle(Vec3(0.3, 0.4, -0.01), Vec3(1.0, 0.5, -2.0)));
@@ -150,7 +152,9 @@ TEST(NoPenetration, AWallsOwnVelocityIsWhatTheParticleKeeps) {
     // A floor sliding down at 1 m/s (a wall's own velocity): a particle under it going down at
     // 2 m/s keeps going down with it, at 1 m/s.
     std::vector<WallBody> walls;
-    walls.push_back({WallVolume(tankWalls(), {}, dp, 3), nullptr, Vec3(0.0, 0.0, -1.0)});
+    walls.push_back(
+        {std::make_shared<const WallVolume>(tankWalls(), std::vector<WallSolid>{}, dp, 3), nullptr,
+         Vec3(0.0, 0.0, -1.0)});
     NoPenetration np(std::move(walls));
     std::vector<ParticleSet> sets;
     sets.push_back(oneFluidParticle(Vec3(0.3, 0.4, -0.01), Vec3(0.0, 0.0, -2.0)));
@@ -168,7 +172,9 @@ TEST(NoPenetration, FollowsARotatingTank) {
     m.table = MotionTable{{0.0, 2.0}, {Vec3::Zero(), Vec3::Zero()}, {0.0, std::numbers::pi}, {}};
     const RigidMotion motion(m);
     std::vector<WallBody> walls;
-    walls.push_back({WallVolume(tankWalls(), {}, dp, 3), &motion, Vec3::Zero()});
+    walls.push_back(
+        {std::make_shared<const WallVolume>(tankWalls(), std::vector<WallSolid>{}, dp, 3), &motion,
+         Vec3::Zero()});
     NoPenetration np(std::move(walls));
     std::vector<ParticleSet> sets;
     sets.push_back(oneFluidParticle(Vec3(0.7, -0.01, 0.5), Vec3(0.0, -3.0, 0.0)));
@@ -189,10 +195,13 @@ TEST(NoPenetration, PutsAParticleOutOfAnObstacleOnTheFloorIntoTheWater) {
     // particle 5 mm into its bottom corner is nearest the block's underside, but that is the
     // floor; it goes out through the block's side (1 cm) instead.
     std::vector<WallBody> walls;
-    walls.push_back({WallVolume(tankWalls(), {}, dp, 3), nullptr, Vec3::Zero()});
     walls.push_back(
-        {WallVolume(fillBox(Vec3(0.4, 0.4, 0.0), Vec3(0.6, 0.6, 0.2), dp, 3), {}, dp, 3), nullptr,
+        {std::make_shared<const WallVolume>(tankWalls(), std::vector<WallSolid>{}, dp, 3), nullptr,
          Vec3::Zero()});
+    walls.push_back({std::make_shared<const WallVolume>(
+                         fillBox(Vec3(0.4, 0.4, 0.0), Vec3(0.6, 0.6, 0.2), dp, 3),
+                         std::vector<WallSolid>{}, dp, 3),
+                     nullptr, Vec3::Zero()});
     NoPenetration np(std::move(walls));
     std::vector<ParticleSet> sets;
     sets.push_back(oneFluidParticle(Vec3(0.41, 0.5, 0.005), Vec3(1.0, 0.0, -1.0)));

@@ -29,12 +29,15 @@ Vec3 latticeOffset(const Vec3& x, double dp, int dim) {
 
 } // namespace
 
-LatticeCells::LatticeCells(const std::vector<Vec3>& centres, const Vec3& offset, double dp, int dim)
+LatticeCells::LatticeCells(const std::vector<Vec3>& centres, const Vec3& offset, double dp, int dim,
+                           const Communicator* comm)
     : offset_(offset), dp_(dp), invDp_(1.0 / dp), dim_(dim) {
-    if (centres.empty()) return;
-    std::array<std::int64_t, 3> hi{};
-    lo_.fill(std::numeric_limits<std::int64_t>::max());
-    hi.fill(std::numeric_limits<std::int64_t>::min());
+    const bool parts = comm && comm->parallel();
+    if (centres.empty() && !parts) return;
+    // The cells' bounding box, as numbers (exact: below maxCells), over every process's.
+    std::array<double, 3> lo, hi;
+    lo.fill(std::numeric_limits<double>::infinity());
+    hi.fill(-std::numeric_limits<double>::infinity());
     std::vector<std::array<std::int64_t, 3>> cells;
     cells.reserve(centres.size());
     for (const Vec3& x : centres) {
@@ -48,27 +51,41 @@ LatticeCells::LatticeCells(const std::vector<Vec3>& centres, const Vec3& offset,
             c[a] = static_cast<std::int64_t>(f);
         }
         for (int a = 0; a < 3; ++a) {
-            lo_[a] = std::min(lo_[a], c[a]);
-            hi[a] = std::max(hi[a], c[a]);
+            lo[a] = std::min(lo[a], static_cast<double>(c[a]));
+            hi[a] = std::max(hi[a], static_cast<double>(c[a]));
         }
         cells.push_back(c);
     }
+    std::int64_t particles = static_cast<std::int64_t>(centres.size());
+    if (parts) {
+        comm->min(lo);
+        comm->max(hi);
+        particles = comm->sum(particles);
+        if (particles == 0) return;
+    }
     double count = 1.0;
     for (int a = 0; a < 3; ++a) {
-        n_[a] = hi[a] - lo_[a] + 1;
+        lo_[a] = static_cast<std::int64_t>(lo[a]);
+        n_[a] = static_cast<std::int64_t>(hi[a]) - lo_[a] + 1;
         count *= static_cast<double>(n_[a]);
     }
     // A bitmap while it costs at most 64 bits a particle (a tank's walls: a few bits each),
     // else the cells' keys (a wall of a few particles spread far apart).
-    dense_ = count <= 64.0 * static_cast<double>(centres.size()) + 4096.0;
+    dense_ = count <= 64.0 * static_cast<double>(particles) + 4096.0;
     if (dense_) bits_.assign(static_cast<std::size_t>(count) / 64 + 1, 0);
+    std::vector<std::int64_t> keys;
     for (const auto& c : cells) {
         const std::int64_t k = key(c);
         if (dense_)
             bits_[static_cast<std::size_t>(k) / 64] |= std::uint64_t{1} << (k % 64);
+        else if (parts)
+            keys.push_back(k);
         else
             sparse_.insert(k);
     }
+    if (parts && dense_) comm->bitOr(bits_);
+    if (parts && !dense_)
+        for (const std::int64_t k : comm->allGather(keys)) sparse_.insert(k);
 }
 
 double LatticeCells::cellCoordinate(const Vec3& x, int a) const {
@@ -191,6 +208,57 @@ WallVolume::WallVolume(const std::vector<Vec3>& positions, const std::vector<Wal
         cells_.emplace_back(members[g], offsets[g], dp, dim);
 }
 
+WallVolume::WallVolume(const std::vector<Vec3>& positions, const std::vector<std::int64_t>& index,
+                       const std::vector<WallSolid>& solids, double dp, int dim,
+                       std::vector<std::shared_ptr<const SurfaceSolid>> surfaces,
+                       const Communicator& comm)
+    : solids_(solids), surfaces_(std::move(surfaces)), dp_(dp), dim_(dim) {
+    // This process's lattices, each with the first index of its particles here (one more
+    // than maxLattices at most: then the wall is on none), gathered from every process: the
+    // lattices of the set in the order their first particles come in it, as the serial run's.
+    std::vector<Vec3> offsets;
+    std::vector<std::int64_t> first;
+    for (std::size_t q = 0; q < positions.size() && offsets.size() <= maxLattices; ++q) {
+        const Vec3 o = latticeOffset(positions[q], dp, dim);
+        const auto g = std::find(offsets.begin(), offsets.end(), o) - offsets.begin();
+        if (g == static_cast<std::ptrdiff_t>(offsets.size())) {
+            offsets.push_back(o);
+            first.push_back(index[q]);
+        } else {
+            first[static_cast<std::size_t>(g)] =
+                std::min(first[static_cast<std::size_t>(g)], index[q]);
+        }
+    }
+    std::vector<double> mine;
+    for (std::size_t g = 0; g < offsets.size(); ++g)
+        mine.insert(mine.end(), {offsets[g].x(), offsets[g].y(), offsets[g].z(),
+                                 static_cast<double>(first[g])});
+    const std::vector<double> all = comm.allGather(mine);
+    std::vector<std::pair<std::int64_t, Vec3>> lattices; // (first index, offset)
+    for (std::size_t k = 0; k + 3 < all.size(); k += 4) {
+        const Vec3 o(all[k], all[k + 1], all[k + 2]);
+        const auto at = static_cast<std::int64_t>(all[k + 3]);
+        const auto it = std::find_if(lattices.begin(), lattices.end(),
+                                     [&](const auto& l) { return l.second == o; });
+        if (it == lattices.end())
+            lattices.emplace_back(at, o);
+        else
+            it->first = std::min(it->first, at);
+    }
+    if (lattices.size() > maxLattices) { // every particle on the case's lattice
+        cells_.emplace_back(positions, Vec3::Zero(), dp, dim, &comm);
+        return;
+    }
+    std::sort(lattices.begin(), lattices.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [at, o] : lattices) {
+        std::vector<Vec3> members;
+        for (const Vec3& x : positions)
+            if (latticeOffset(x, dp, dim) == o) members.push_back(x);
+        cells_.emplace_back(members, o, dp, dim, &comm);
+    }
+}
+
 bool WallVolume::contains(const Vec3& x) const {
     for (const LatticeCells& c : cells_)
         if (c.contains(x)) return true;
@@ -298,7 +366,7 @@ void removeInward(double& vx, double& vy, double& vz, const Vec3& n, const Vec3&
 /// The first wall x is inside, if any.
 const PlacedWall* wallAt(const std::vector<PlacedWall>& walls, const Vec3& x) {
     for (const PlacedWall& w : walls)
-        if (w.wall.volume.contains(w.toBody(x))) return &w;
+        if (w.wall.volume->contains(w.toBody(x))) return &w;
     return nullptr;
 }
 
@@ -308,7 +376,7 @@ std::optional<Vec3> wayOut(const std::vector<PlacedWall>& walls, const Vec3& x) 
     std::optional<Vec3> best;
     double nearest = std::numeric_limits<double>::infinity();
     for (const PlacedWall& w : walls)
-        w.wall.volume.forEachWayOut(w.toBody(x), NoPenetration::reach, [&](const Vec3& out0) {
+        w.wall.volume->forEachWayOut(w.toBody(x), NoPenetration::reach, [&](const Vec3& out0) {
             const Vec3 out = w.fromBody(out0);
             const double d = (out - x).squaredNorm();
             if (d < nearest && !wallAt(walls, out)) {
@@ -337,7 +405,7 @@ void NoPenetration::touches(const std::vector<Vec3>& centres, double dp, double 
             const PlacedWall& p = placed[w];
             if (p.wall.body == self) continue;
             const std::optional<WallVolume::Surface> s =
-                p.wall.volume.nearestSurface(p.toBody(centres[i]));
+                p.wall.volume->nearestSurface(p.toBody(centres[i]));
             if (!s || !(s->distance < 0.5 * dp)) continue;
             const Vec3 point = p.fromBody(s->point);
             const Vec3 d = centres[i] - point;

@@ -34,6 +34,7 @@
 #include "geometry/SurfaceSolid.hpp"
 #include "motion/RigidBody.hpp"
 #include "motion/RigidMotion.hpp"
+#include "parallel/Communicator.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <array>
@@ -50,7 +51,10 @@ namespace sph {
 class LatticeCells {
 public:
     /// The cells centred on `centres`, all on the lattice of offset `offset` (in spacings).
-    LatticeCells(const std::vector<Vec3>& centres, const Vec3& offset, double dp, int dim);
+    /// `comm`: the wall's particles lie on several processes, `centres` this one's (each
+    /// particle on one): the cells of all of them, the same on every process (collective).
+    LatticeCells(const std::vector<Vec3>& centres, const Vec3& offset, double dp, int dim,
+                 const Communicator* comm = nullptr);
 
     const Vec3& offset() const { return offset_; }
     bool contains(const Vec3& x) const;
@@ -87,6 +91,13 @@ class WallVolume {
 public:
     WallVolume(const std::vector<Vec3>& positions, const std::vector<WallSolid>& solids, double dp,
                int dim, std::vector<std::shared_ptr<const SurfaceSolid>> surfaces = {});
+    /// The volume of a wall read in parts (a parallel run): `positions` this process's
+    /// particles, each of the wall's on one process, and `index` each one's in the set. The
+    /// same volume on every process, and the serial run's, with the lattices in the order their
+    /// particles first appear in the set (collective).
+    WallVolume(const std::vector<Vec3>& positions, const std::vector<std::int64_t>& index,
+               const std::vector<WallSolid>& solids, double dp, int dim,
+               std::vector<std::shared_ptr<const SurfaceSolid>> surfaces, const Communicator& comm);
 
     /// Whether the point (in the frame of t = 0) lies in one of the cubes or solids.
     bool contains(const Vec3& x) const;
@@ -121,7 +132,7 @@ private:
 
 /// A wall whose volume the fluid must stay out of, and how it moves.
 struct WallBody {
-    WallVolume volume;
+    std::shared_ptr<const WallVolume> volume;
     const RigidMotion* motion = nullptr; ///< none: fixed
     Vec3 velocity = Vec3::Zero();        ///< a fixed wall's own velocity (a sliding lid)
     const RigidBody* body = nullptr;     ///< moved by the fluid (then no motion): where it is now

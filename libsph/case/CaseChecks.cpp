@@ -236,18 +236,23 @@ void warnImplausibleSetup(CaseConfig& c) {
 void warnMisplacedProbes(CaseConfig& c) {
     const double dp = c.particles.spacing;
     const int dim = c.particles.dimension;
-    std::vector<std::pair<const ParticleSetSpec*, WallVolume>> walls;
+    std::vector<std::pair<const ParticleSetSpec*, std::shared_ptr<const WallVolume>>> walls;
     const auto [domainMin, domainMax] = caseDomain(c);
     const fs::path controlDict = c.caseDir / "system" / "controlDict.yaml";
     for (const FunctionObjectConfig& f : c.control.functions) {
         const auto points = pointsRead(f);
         if (points.empty()) continue;
         const bool sensor = std::holds_alternative<PressureSensorsConfig>(f.settings);
+        // Each wall's volume, kept for the run (a wall read in parts has it once it is made
+        // together: Simulation::makeWallVolumes).
         if (walls.empty())
-            for (const ParticleSetSpec& s : c.sets)
-                if (s.kind == ParticleKind::wall && !s.positions.empty())
-                    walls.emplace_back(&s,
-                                       WallVolume(s.positions, s.solids, dp, dim, s.surfaceSolids));
+            for (ParticleSetSpec& s : c.sets) {
+                if (s.kind != ParticleKind::wall || s.count() == 0) continue;
+                if (!s.volume && !s.part)
+                    s.volume = std::make_shared<const WallVolume>(s.positions, s.solids, dp, dim,
+                                                                  s.surfaceSolids);
+                if (s.volume) walls.emplace_back(&s, s.volume);
+            }
         for (const auto& [label, x] : points) {
             const auto where = [&, &label = label, &x = x] {
                 std::ostringstream w;
@@ -267,8 +272,8 @@ void warnMisplacedProbes(CaseConfig& c) {
                 continue;
             }
             for (const auto& [set, volume] : walls) {
-                if (!volume.contains(x)) continue;
-                const auto out = volume.nearestOutside(x, 2);
+                if (!volume->contains(x)) continue;
+                const auto out = volume->nearestOutside(x, 2);
                 const double depth = out ? (*out - x).norm() : 2.0 * dp;
                 if (depth <= 0.25 * dp) continue;
                 std::ostringstream w;

@@ -3,6 +3,7 @@
 // default and its allowed values are documented in docs/caseFormat.md.
 
 #include "boundary/AdamiWall.hpp"
+#include "boundary/WallVolume.hpp"
 #include "core/Vector.hpp"
 #include "functionObjects/FunctionObjectConfig.hpp"
 #include "geometry/Shapes.hpp"
@@ -102,9 +103,14 @@ struct ParticleSetSpec {
     /// density (initialPressure hydrostatic), instead of p = 0 and rho0
     bool hydrostatic = false;
     int hydrostaticLine = 0;     ///< where the file asked for it
-    std::vector<Vec3> positions; ///< at t = 0 (a parallel run's fluid: this process's, `part`)
-    /// fluid, read for one process of a parallel run (ReadLimits::keep): the set's particles
-    /// over every process, their bounds, and the index in the set of each of `positions`
+    std::vector<Vec3> positions; ///< at t = 0 (read in parts: this process's, `part`)
+    /// wall only: read whole by every process of a parallel run: a moving wall or a rigid body
+    /// (its particles are moved from their positions at t = 0, by id) or a wall with a surface
+    /// shape (the far-surface check looks at its every point); other walls are read in parts
+    bool readWhole = false;
+    /// read for one process of a parallel run (ReadLimits::keep; a fluid set, or a wall not
+    /// `readWhole`): the set's particles over every process, their bounds, and the index in the
+    /// set of each of `positions`
     struct Part {
         std::int64_t count = 0;
         Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
@@ -144,6 +150,9 @@ struct ParticleSetSpec {
     /// wall only: the solids its surface shapes stand for, inside or outside a closed surface
     /// (geometry/SurfaceSolid.hpp), shared by the copies of the case
     std::vector<std::shared_ptr<const SurfaceSolid>> surfaceSolids;
+    /// wall only: its volume (boundary/WallVolume.hpp), once made from the whole set's particles
+    /// (Simulation::makeWallVolumes; in parts, together by every process)
+    std::shared_ptr<const WallVolume> volume;
 };
 
 struct CaseConfig {
@@ -161,13 +170,14 @@ struct CaseConfig {
 
 /// Bounds on what a case may ask for, checked before any particle is made, so that a typo (a
 /// spacing of 1e-7 for 1e-3) is an error instead of filling the memory.
-/// Which of a fluid set's particles a process of a parallel run keeps as the case is read (the
+/// Which of a set's particles a process of a parallel run keeps as the case is read (the
 /// others are made and counted, never stored): keep(set, index in the set, position on the
-/// lattice, before a hydrostatic start moves it). Wall sets are read whole.
+/// lattice, before a hydrostatic start moves it). Walls that are `readWhole` are read whole.
 using ParticleSelection = std::function<bool(const ParticleSetSpec&, std::int64_t, const Vec3&)>;
 
-/// `keep`: a process's part of the fluid (ParticleSelection); all of it when empty. The checks
-/// of the fluid's particles are then each process's for its part.
+/// `keep`: a process's part of the case (ParticleSelection); all of it when empty. The checks
+/// of the particles are then each process's for its part, and the probes' places in the walls
+/// are left for once the walls' volumes are made (warnMisplacedProbes).
 struct ReadLimits {
     double maxParticles = 1e9; ///< over all the sets together
     /// Why maxParticles is what it is, for the message of a case that exceeds it; readCase

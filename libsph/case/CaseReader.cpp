@@ -567,7 +567,7 @@ CaseConfig readCase(const fs::path& caseDir, const ReadLimits& limits) {
     for (FunctionObjectConfig& f : c.control.functions)
         if (auto* sensors = std::get_if<PressureSensorsConfig>(&f.settings))
             sensors->spacing = c.particles.spacing;
-    warnMisplacedProbes(c);
+    if (!limits.keep) warnMisplacedProbes(c); // in parts: once the walls' volumes are made
     warnImplausibleSetup(c);
     // A function object's frame, and the patches of forces, must be wall sets.
     std::string walls;

@@ -319,7 +319,7 @@ struct Bounds {
 };
 
 /// A shape's points as they are made: every one counted and bounded, and stored unless `keep`
-/// (a process's part of a fluid set: ReadLimits::keep) does not take it.
+/// (a process's part of a set: ReadLimits::keep) does not take it.
 struct ShapePoints {
     std::function<bool(std::int64_t, const Vec3&)> keep; ///< by index in the set; none: all
     std::int64_t first = 0;                              ///< the set's points before this shape's
@@ -479,7 +479,7 @@ void readShape(Dictionary& entry, ParticleKind kind, const ParticleProperties& p
                 }
             }
             checkCount(particlesInBox(min, max, dp, dim, layers, faces));
-            out.add(boxWalls(min, max, dp, layers, faces, dim));
+            forEachBoxWallsPoint(min, max, dp, layers, faces, dim, add);
             solids.push_back(boxWallsSolid(min, max, dp, layers, faces, dim));
         }
         box.finish();
@@ -672,13 +672,20 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
         }
         std::vector<std::pair<Vec3, Vec3>> boxes; // the solid boxes, while every shape is one
         bool allBoxes = true;
-        // A process's part of a fluid set (a parallel run): the indices it keeps, and what the
-        // whole set counts and spans.
-        const bool part = limits.keep && spec.kind == ParticleKind::fluid;
+        std::vector<Dictionary> entries = s.subDictList("shapes");
+        if (spec.kind == ParticleKind::wall)
+            spec.readWhole = spec.motion || rigidBody ||
+                             std::any_of(entries.begin(), entries.end(), [](const Dictionary& e) {
+                                 const std::vector<std::string> k = e.keys();
+                                 return std::find(k.begin(), k.end(), "surface") != k.end();
+                             });
+        // A process's part of a set (a parallel run): the indices it keeps, and what the whole
+        // set counts and spans.
+        const bool part = limits.keep && !spec.readWhole;
         std::int64_t setCount = 0;
         Bounds setBounds;
         std::vector<std::int64_t> index;
-        for (Dictionary& entry : s.subDictList("shapes")) {
+        for (Dictionary& entry : entries) {
             const std::vector<std::string> shapeKeys = entry.keys();
             const bool isBox = shapeKeys.size() == 1 && shapeKeys[0] == "box";
             std::vector<WallSolid> solids;

@@ -38,6 +38,15 @@ std::vector<Vec3> fillBox(const Vec3& min, const Vec3& max, double dp, int dim) 
 
 std::vector<Vec3> boxWalls(const Vec3& min, const Vec3& max, double dp, int layers,
                            const BoxFaces& faces, int dim) {
+    std::vector<Vec3> points;
+    forEachBoxWallsPoint(min, max, dp, layers, faces, dim,
+                         [&](const Vec3& x) { points.push_back(x); });
+    return points;
+}
+
+void forEachBoxWallsPoint(const Vec3& min, const Vec3& max, double dp, int layers,
+                          const BoxFaces& faces, int dim,
+                          const std::function<void(const Vec3&)>& fn) {
     // Per axis: the coordinates and whether each lies in a wall layer rather than inside.
     std::array<std::vector<std::pair<double, bool>>, 3> axis;
     for (int k = 0; k < 3; ++k) {
@@ -52,12 +61,10 @@ std::vector<Vec3> boxWalls(const Vec3& min, const Vec3& max, double dp, int laye
         if (faces[2 * k + 1])
             for (int l = 0; l < layers; ++l) axis[k].push_back({max[k] + (l + 0.5) * dp, true});
     }
-    std::vector<Vec3> points;
     for (const auto& [z, wz] : axis[2])
         for (const auto& [y, wy] : axis[1])
             for (const auto& [x, wx] : axis[0])
-                if (wx || wy || wz) points.emplace_back(x, y, z);
-    return points;
+                if (wx || wy || wz) fn(Vec3(x, y, z));
 }
 
 bool WallSolid::contains(const Vec3& x, int dim) const {

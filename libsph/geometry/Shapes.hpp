@@ -27,6 +27,10 @@ void forEachBoxPoint(const Vec3& min, const Vec3& max, double dp, int dim,
 /// but the top; a floor is one face.
 std::vector<Vec3> boxWalls(const Vec3& min, const Vec3& max, double dp, int layers,
                            const BoxFaces& faces, int dim);
+/// The same points, one at a time: fn(point), none stored.
+void forEachBoxWallsPoint(const Vec3& min, const Vec3& max, double dp, int layers,
+                          const BoxFaces& faces, int dim,
+                          const std::function<void(const Vec3&)>& fn);
 
 /// The solid a box-shaped wall stands for (the no-penetration condition's wall surface, exact
 /// where the lattice is not): the points inside `outer` and not inside `inner`. boxWalls: its

@@ -70,6 +70,15 @@ void Communicator::min(std::span<double> v) const {
         MPI_Allreduce(MPI_IN_PLACE, v.data(), count(v.size()), MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
 }
 
+void Communicator::bitOr(std::span<std::uint64_t> v) const {
+    if (!world_) return;
+    // In rounds of 2^27 words (1 GiB): MPI counts in int.
+    constexpr std::size_t round = std::size_t{1} << 27;
+    for (std::size_t first = 0; first < v.size(); first += round)
+        MPI_Allreduce(MPI_IN_PLACE, v.data() + first, count(std::min(round, v.size() - first)),
+                      MPI_UINT64_T, MPI_BOR, MPI_COMM_WORLD);
+}
+
 void Communicator::barrier() const {
     if (world_) MPI_Barrier(MPI_COMM_WORLD);
 }
@@ -114,6 +123,18 @@ std::vector<double> Communicator::allGather(const std::vector<double>& values) c
     return all;
 }
 
+std::vector<std::int64_t> Communicator::allGather(const std::vector<std::int64_t>& values) const {
+    if (!world_) return values;
+    std::vector<int> sizes(static_cast<std::size_t>(size_)), offsets(sizes.size() + 1, 0);
+    const int mine = count(values.size());
+    MPI_Allgather(&mine, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD);
+    for (std::size_t r = 0; r < sizes.size(); ++r) offsets[r + 1] = offsets[r] + sizes[r];
+    std::vector<std::int64_t> all(static_cast<std::size_t>(offsets.back()));
+    MPI_Allgatherv(values.data(), mine, MPI_INT64_T, all.data(), sizes.data(), offsets.data(),
+                   MPI_INT64_T, MPI_COMM_WORLD);
+    return all;
+}
+
 std::optional<std::string> Communicator::firstError(const std::optional<std::string>& mine) const {
     if (!world_) return mine;
     int first = mine ? rank_ : size_;
@@ -142,12 +163,16 @@ void Communicator::sum(std::span<std::int64_t>) const {}
 void Communicator::sum(std::span<double>) const {}
 void Communicator::max(std::span<double>) const {}
 void Communicator::min(std::span<double>) const {}
+void Communicator::bitOr(std::span<std::uint64_t>) const {}
 void Communicator::barrier() const {}
 void Communicator::exchange(const std::vector<int>& peers, const std::vector<std::vector<double>>&,
                             std::vector<std::vector<double>>& received, bool) const {
     received.resize(peers.size());
 }
 std::vector<double> Communicator::allGather(const std::vector<double>& values) const {
+    return values;
+}
+std::vector<std::int64_t> Communicator::allGather(const std::vector<std::int64_t>& values) const {
     return values;
 }
 std::optional<std::string> Communicator::firstError(const std::optional<std::string>& mine) const {

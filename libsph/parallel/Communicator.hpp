@@ -48,6 +48,8 @@ public:
     void sum(std::span<double> values) const;
     void max(std::span<double> values) const;
     void min(std::span<double> values) const;
+    /// Each word the bitwise or of every process's (bitmaps made in parts: a wall's cells).
+    void bitOr(std::span<std::uint64_t> values) const;
     std::int64_t sum(std::int64_t value) const;
     double sum(double value) const;
     double max(double value) const;
@@ -60,6 +62,7 @@ public:
                   std::vector<std::vector<double>>& received, bool sizesKnown = false) const;
     /// Every process's `values`, rank after rank, on every process.
     std::vector<double> allGather(const std::vector<double>& values) const;
+    std::vector<std::int64_t> allGather(const std::vector<std::int64_t>& values) const;
 
     /// The message of the lowest-ranked process that has one, on every process; none when no
     /// process has one. A fault found on one process is thus raised by all together (a blow-up,

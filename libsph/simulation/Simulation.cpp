@@ -82,15 +82,16 @@ Simulation::Simulation(CaseConfig config, const Communicator& comm,
         conditions_.push_back(spec.condition);
     }
     makeParticles(config_.sets);
-    // The walls' volumes, from their particles at t = 0 (every process the whole walls').
+    // The walls' volumes, from their particles at t = 0 (made together by every process for a
+    // wall read in parts).
+    makeWallVolumes(config_, comm_, startCuts_ ? &*startCuts_ : nullptr);
     std::vector<WallBody> bodies;
     for (std::size_t s = 0; s < config_.sets.size(); ++s) {
-        const ParticleSetSpec& spec = config_.sets[s];
-        if (spec.kind != ParticleKind::wall || spec.positions.empty()) continue;
+        ParticleSetSpec& spec = config_.sets[s];
+        if (!spec.volume) continue;
         const auto moving = std::find_if(movingWalls_.begin(), movingWalls_.end(),
                                          [&](const MovingWall& m) { return m.set == s; });
-        bodies.push_back({WallVolume(spec.positions, spec.solids, config_.particles.spacing, dim_,
-                                     spec.surfaceSolids),
+        bodies.push_back({std::move(spec.volume),
                           moving == movingWalls_.end() ? nullptr : &moving->motion, spec.velocity,
                           bodies_.ofSet(s)});
     }
@@ -203,16 +204,55 @@ ParticleSelection Simulation::partOfTheCase(const Decomposition& cuts, const Com
     int along = -1;
     for (int a = 0; a < 3; ++a)
         if (g[a] != 0.0) along = along == -1 ? a : 3;
+    // The columns through the box, `margin` wider (along the up axis, whole).
+    const auto inColumns = [=](const Vec3& x, double margin) {
+        for (int a = 0; a < 3; ++a)
+            if (a != along && (x[a] < box.lo[a] - margin || x[a] >= box.hi[a] + margin))
+                return false;
+        return true;
+    };
     return [=](const ParticleSetSpec& spec, std::int64_t, const Vec3& x) {
+        if (spec.kind == ParticleKind::wall) { // within a spacing of any fluid kept
+            if (g.isZero()) {
+                for (int a = 0; a < 3; ++a)
+                    if (x[a] < box.lo[a] - spacing || x[a] >= box.hi[a] + spacing) return false;
+                return true;
+            }
+            return along == 3 || inColumns(x, 2.0 * spacing);
+        }
         if (!spec.hydrostatic || g.isZero()) return cuts.subdomainOf(x) == comm.rank();
         if (along == 3) return true; // columns across the axes: the set whole
         // The columns through the box: the start presses each whole (startHydrostatic's
         // columns are dp wide, so a spacing's margin holds every member of one that meets it).
-        for (int a = 0; a < 3; ++a)
-            if (a != along && (x[a] < box.lo[a] - spacing || x[a] >= box.hi[a] + spacing))
-                return false;
-        return true;
+        return inColumns(x, spacing);
     };
+}
+
+void Simulation::makeWallVolumes(CaseConfig& config, const Communicator& comm,
+                                 const Decomposition* cuts) {
+    const double dp = config.particles.spacing;
+    const int dim = config.particles.dimension;
+    for (ParticleSetSpec& spec : config.sets) {
+        if (spec.kind != ParticleKind::wall || spec.count() == 0 || spec.volume) continue;
+        if (!spec.part) {
+            spec.volume = std::make_shared<const WallVolume>(spec.positions, spec.solids, dp, dim,
+                                                             spec.surfaceSolids);
+            continue;
+        }
+        if (!cuts)
+            throw std::invalid_argument("set " + spec.name +
+                                        ": a process's part of the case needs its cuts");
+        // Each particle on one process: its subdomain's.
+        std::vector<Vec3> own;
+        std::vector<std::int64_t> index;
+        for (std::size_t q = 0; q < spec.positions.size(); ++q)
+            if (cuts->subdomainOf(spec.positions[q]) == comm.rank()) {
+                own.push_back(spec.positions[q]);
+                index.push_back(spec.indexOf(q));
+            }
+        spec.volume = std::make_shared<const WallVolume>(own, index, spec.solids, dp, dim,
+                                                         spec.surfaceSolids, comm);
+    }
 }
 
 ParticleSelection Simulation::partOfTheCase() const {
@@ -698,8 +738,8 @@ std::size_t Simulation::removeEscaped(StepReport& report) {
         removed = static_cast<std::size_t>(comm_.sum(static_cast<std::int64_t>(removed)));
         if (removed > 0) { // the log names one: the last of the highest rank that removed any
             const Vec3& x = report.lastRemovedPosition;
-            const std::vector<double> all =
-                comm_.allGather({static_cast<double>(report.lastRemovedId), x.x(), x.y(), x.z()});
+            const std::vector<double> all = comm_.allGather(std::vector<double>{
+                static_cast<double>(report.lastRemovedId), x.x(), x.y(), x.z()});
             for (std::size_t r = 0; r < all.size(); r += 4)
                 if (all[r] >= 0.0) {
                     report.lastRemovedId = static_cast<std::int64_t>(all[r]);
