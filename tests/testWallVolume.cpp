@@ -118,6 +118,29 @@ TEST(WallVolume, FarApartParticlesKeepTheirCellsInASparseSet) {
     EXPECT_LT(v.bytes(), 1000u) << "two cells, not a bitmap of the 10 001 between them";
 }
 
+TEST(WallVolume, ATanksWallsTakeTheBlocksTheyLieInNotABitmapOfTheTank) {
+    // A 4 m cube tank, 3 layers at dp = 0.02: 741 816 wall particles in a box of 206^3 = 8.7
+    // million cells, whose bitmap took 1.09 MB (a bit a cell of the water's space too). Blocks
+    // of 8^3 cells: a bit a cell of the shell's blocks (3 layers in 8: some 3 bits a wall
+    // particle) and 4 bytes a block of the box: 0.31 MB here. At 10^9 particles the bitmap of
+    // damBreak3D's tank would take 0.6 GB on every process, the blocks some 50 MB.
+    const double spacing = 0.02;
+    const std::vector<Vec3> walls = boxWalls(Vec3::Zero(), Vec3::Constant(4.0), spacing, 3,
+                                             {true, true, true, true, true, true}, 3);
+    const WallVolume v(walls, {}, spacing, 3);
+    double cells = 1.0;
+    for (int a = 0; a < 3; ++a) cells *= 4.0 / spacing + 6.0;
+    const double n = static_cast<double>(walls.size());
+    EXPECT_LT(static_cast<double>(v.bytes()), 4.0 / 8.0 * n + 4.0 * cells / 512.0);
+    EXPECT_LT(static_cast<double>(v.bytes()), 0.3 * cells / 8.0);
+    // Every wall particle's cell is in, the water's and the air's out.
+    for (std::size_t k = 0; k < walls.size(); k += 97) EXPECT_TRUE(v.contains(walls[k]));
+    EXPECT_FALSE(v.contains(Vec3(2.0, 2.0, 2.0)));
+    EXPECT_FALSE(v.contains(Vec3(0.001, 2.0, 2.0)));
+    EXPECT_TRUE(v.contains(Vec3(-0.001, 2.0, 2.0)));
+    EXPECT_FALSE(v.contains(Vec3(-0.061, 2.0, 2.0)));
+}
+
 TEST(NoPenetration, StopsAParticleAtAFixedFloorAndTakesItsVelocityIntoIt) {
     std::vector<WallBody> walls;
     walls.push_back(

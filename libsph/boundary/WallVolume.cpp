@@ -69,23 +69,56 @@ LatticeCells::LatticeCells(const std::vector<Vec3>& centres, const Vec3& offset,
         n_[a] = static_cast<std::int64_t>(hi[a]) - lo_[a] + 1;
         count *= static_cast<double>(n_[a]);
     }
-    // A bitmap while it costs at most 64 bits a particle (a tank's walls: a few bits each),
-    // else the cells' keys (a wall of a few particles spread far apart).
+    // Blocks of cells while they cost at most 64 bits a particle's cell of the box (a tank's
+    // walls: a few bits each), else the cells' keys (a wall of a few particles spread far
+    // apart).
     dense_ = count <= 64.0 * static_cast<double>(particles) + 4096.0;
-    if (dense_) bits_.assign(static_cast<std::size_t>(count) / 64 + 1, 0);
+    const auto relative = [&](const std::array<std::int64_t, 3>& c) {
+        return std::array<std::int64_t, 3>{c[0] - lo_[0], c[1] - lo_[1], c[2] - lo_[2]};
+    };
+    if (dense_) {
+        // The blocks that hold a cell, over every process's, numbered in the order of the box.
+        for (int a = 0; a < 3; ++a) blocks_[a] = (n_[a] + blockSide - 1) / blockSide;
+        const auto nBlocks = static_cast<std::size_t>(blocks_[0] * blocks_[1] * blocks_[2]);
+        std::vector<std::uint64_t> used(nBlocks / 64 + 1, 0);
+        for (const auto& c : cells) {
+            const std::size_t b = blockOf(relative(c));
+            used[b / 64] |= std::uint64_t{1} << (b % 64);
+        }
+        if (parts) comm->bitOr(used);
+        block_.assign(nBlocks, 0);
+        std::uint32_t held = 0;
+        for (std::size_t b = 0; b < nBlocks; ++b)
+            if ((used[b / 64] >> (b % 64)) & 1u) block_[b] = ++held;
+        wordsPerBlock_ = dim == 3 ? 8 : 1; // 8^3 or 8^2 cells, a bit each
+        bits_.assign(static_cast<std::size_t>(held) * wordsPerBlock_, 0);
+    }
     std::vector<std::int64_t> keys;
     for (const auto& c : cells) {
-        const std::int64_t k = key(c);
-        if (dense_)
-            bits_[static_cast<std::size_t>(k) / 64] |= std::uint64_t{1} << (k % 64);
-        else if (parts)
-            keys.push_back(k);
-        else
-            sparse_.insert(k);
+        if (dense_) {
+            const auto [word, bit] = bitOf(relative(c));
+            bits_[word] |= std::uint64_t{1} << bit;
+        } else if (parts) {
+            keys.push_back(key(c));
+        } else {
+            sparse_.insert(key(c));
+        }
     }
     if (parts && dense_) comm->bitOr(bits_);
     if (parts && !dense_)
         for (const std::int64_t k : comm->allGather(keys)) sparse_.insert(k);
+}
+
+std::size_t LatticeCells::blockOf(const std::array<std::int64_t, 3>& r) const {
+    return static_cast<std::size_t>(
+        ((r[2] / blockSide) * blocks_[1] + r[1] / blockSide) * blocks_[0] + r[0] / blockSide);
+}
+
+std::pair<std::size_t, unsigned> LatticeCells::bitOf(const std::array<std::int64_t, 3>& r) const {
+    const std::size_t b = block_[blockOf(r)] - 1; // a block that holds a cell
+    const auto inBlock = static_cast<unsigned>(
+        ((r[2] % blockSide) * blockSide + r[1] % blockSide) * blockSide + r[0] % blockSide);
+    return {b * static_cast<std::size_t>(wordsPerBlock_) + inBlock / 64, inBlock % 64};
 }
 
 double LatticeCells::cellCoordinate(const Vec3& x, int a) const {
@@ -99,24 +132,25 @@ std::int64_t LatticeCells::key(const std::array<std::int64_t, 3>& c) const {
 bool LatticeCells::occupied(const std::array<std::int64_t, 3>& c) const {
     for (int a = 0; a < 3; ++a)
         if (c[a] < lo_[a] || c[a] >= lo_[a] + n_[a]) return false;
-    return holds(key(c));
+    return holds({c[0] - lo_[0], c[1] - lo_[1], c[2] - lo_[2]});
 }
 
-bool LatticeCells::holds(std::int64_t k) const {
-    return dense_ ? (bits_[static_cast<std::size_t>(k) / 64] >> (k % 64)) & 1u
-                  : sparse_.count(k) != 0;
+bool LatticeCells::holds(const std::array<std::int64_t, 3>& r) const {
+    if (!dense_) return sparse_.count((r[2] * n_[1] + r[1]) * n_[0] + r[0]) != 0;
+    if (block_[blockOf(r)] == 0) return false;
+    const auto [word, bit] = bitOf(r);
+    return (bits_[word] >> bit) & 1u;
 }
 
 bool LatticeCells::contains(const Vec3& x) const {
-    // Outside the box of cells (or not a finite number): not inside; only then the cell's key.
-    std::int64_t k = 0, stride = 1;
+    // Outside the box of cells (or not a finite number): not inside; only then the cell's.
+    std::array<std::int64_t, 3> r{0, 0, 0};
     for (int a = 0; a < dim_; ++a) {
         const double f = cellCoordinate(x, a) - static_cast<double>(lo_[a]);
         if (!(f >= 0.0 && f < static_cast<double>(n_[a]))) return false;
-        k += static_cast<std::int64_t>(f) * stride;
-        stride *= n_[a];
+        r[a] = static_cast<std::int64_t>(f);
     }
-    return holds(k);
+    return holds(r);
 }
 
 template <class Fn> void LatticeCells::forEachFreeNear(const Vec3& x, int reach, Fn&& fn) const {
@@ -179,7 +213,8 @@ std::optional<Vec3> LatticeCells::nearestOccupied(const Vec3& x) const {
 }
 
 std::size_t LatticeCells::bytes() const {
-    return bits_.capacity() * sizeof(std::uint64_t) + sparse_.size() * 3 * sizeof(std::int64_t);
+    return bits_.capacity() * sizeof(std::uint64_t) + block_.capacity() * sizeof(std::uint32_t) +
+           sparse_.size() * 3 * sizeof(std::int64_t);
 }
 
 WallVolume::WallVolume(const std::vector<Vec3>& positions, const std::vector<WallSolid>& solids,

@@ -25,9 +25,10 @@
 // the face it crossed.
 //
 // Cost: a bit of a bitmap looked up for each fluid particle, wall and step (a wall of N
-// particles: some bits each over its bounding box of cells, or a hash set when that box is
-// mostly empty), twice with symplecticEuler; the search for the way out only for a particle
-// found inside or going in. About 2 % of a step (docs/validation.md).
+// particles: some bits each in the blocks of 8^3 cells its particles lie in, 4 bytes a block
+// of its bounding box, or a hash set when that box is mostly empty), twice with symplecticEuler;
+// the search for the way out only for a particle found inside or going in. About 2 % of a step
+// (docs/validation.md).
 
 #include "core/Vector.hpp"
 #include "geometry/Shapes.hpp"
@@ -42,6 +43,7 @@
 #include <memory>
 #include <optional>
 #include <unordered_set>
+#include <utility>
 #include <vector>
 
 namespace sph {
@@ -67,7 +69,12 @@ public:
 
 private:
     bool occupied(const std::array<std::int64_t, 3>& c) const;
-    bool holds(std::int64_t key) const; ///< the cell of this key is one of them
+    /// The cell at `r` from the box's first (lo_) is one of them.
+    bool holds(const std::array<std::int64_t, 3>& r) const;
+    /// Dense: the block of the cell at r from lo_, and the word and bit of it (in a block
+    /// that holds a cell).
+    std::size_t blockOf(const std::array<std::int64_t, 3>& r) const;
+    std::pair<std::size_t, unsigned> bitOf(const std::array<std::int64_t, 3>& r) const;
     std::int64_t key(const std::array<std::int64_t, 3>& c) const;
     /// The cell of x along axis a, as a real number (floor(x / dp - offset)).
     double cellCoordinate(const Vec3& x, int a) const;
@@ -76,7 +83,15 @@ private:
     int dim_;
     std::array<std::int64_t, 3> lo_{}, n_{}; // the cells' bounding box: lo_ .. lo_ + n_ - 1
     bool dense_ = true;
-    std::vector<std::uint64_t> bits_;         // dense: one bit a cell of the box
+    // Dense: the box in blocks of blockSide^dim cells; a block that holds a cell has its
+    // number + 1 in block_ (0: none) and wordsPerBlock_ words of bits_, a bit a cell. A tank's
+    // walls hold a shell of blocks: some bits a wall particle and 4 bytes a block of the box
+    // (a bitmap of the whole box took a bit a cell of it, the water's space included).
+    static constexpr std::int64_t blockSide = 8;
+    std::array<std::int64_t, 3> blocks_{1, 1, 1};
+    std::vector<std::uint32_t> block_;
+    int wordsPerBlock_ = 1;
+    std::vector<std::uint64_t> bits_;
     std::unordered_set<std::int64_t> sparse_; // else: the keys of the cells
 };
 
