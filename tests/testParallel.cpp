@@ -10,6 +10,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <regex>
 #include <set>
@@ -174,6 +175,42 @@ TEST(Parallel, AFillReadInPartsIsBitwiseTheSerialRun) {
             EXPECT_TRUE(bitwiseEqualFields(serial / "0.5", run / "0.5", set)) << run;
         }
     for (const fs::path& dir : {serial, across, along}) fs::remove_all(dir);
+}
+
+TEST(Parallel, WallsReadInPartsAreBitwiseTheSerialRun) {
+    // Each process keeps only its part of a wall that stands still as the case is read (the
+    // columns through its subdomain, two spacings wider), and the walls' volumes are made
+    // together. damBreak with a second wall set, a baffle on the floor at x = 0.45-0.46 m that
+    // lies in one subdomain of three along x (the others hold none of it), and cut across
+    // gravity on 3, where the upper subdomains hold the floor only below their columns of
+    // water; to 0.3 s, when the surge has hit the obstacle, the baffle and the far wall.
+    const auto withBaffle = [](const std::string& tag) {
+        const fs::path dir = shortCopy("damBreak", tag, 0.3, 0.15);
+        test::replaceInFile(dir / "constant/particleProperties.yaml", "spacing: 0.00365",
+                            "spacing: 0.0073");
+        std::ofstream(dir / "0/particles.yaml", std::ios::app)
+            << "baffle:\n  type: wall\n  shapes:\n"
+               "    - box: {min: [0.45, 0.0], max: [0.46, 0.1]}\n";
+        return dir;
+    };
+    const fs::path serial = withBaffle("baffleSerial");
+    const fs::path along = withBaffle("baffleAlong");
+    const fs::path across = withBaffle("baffleAcross");
+    writeDecomposeParDict(along, 3, "simple", "[3, 1, 1]");
+    writeDecomposeParDict(across, 3, "simple", "[1, 3, 1]");
+    ASSERT_EQ(runSolver(SPH_SOLVER, serial, serial / "log"), 0) << readText(serial / "log");
+    ASSERT_EQ(runParallel(3, along, along / "log"), 0) << readText(along / "log");
+    ASSERT_EQ(runParallel(3, across, across / "log"), 0) << readText(across / "log");
+    EXPECT_NE(readText(serial / "log").find("stopped at a wall since the start: "),
+              std::string::npos);
+    for (const fs::path& run : {along, across})
+        for (const std::string time : {"0", "0.15", "0.3"})
+            for (const std::string set : {"water", "walls", "baffle"}) {
+                EXPECT_TRUE(bitwiseEqualFields(serial / time, run / time, set))
+                    << run << " " << time << " " << set;
+                EXPECT_EQ(count(run / time, set), count(serial / "0", set)) << set;
+            }
+    for (const fs::path& dir : {serial, along, across}) fs::remove_all(dir);
 }
 
 TEST(Parallel, RestartsOnAnotherNumberOfProcesses) {

@@ -293,16 +293,29 @@ TEST(ParallelWorkflow, DryRunOnFourProcessesReportsTheWholeCaseAsTheSerialOne) {
 }
 
 TEST(ParallelWorkflow, ProbesInsideWallsReadInPartsAreWarnedOfAsInTheSerialRun) {
-    // Each process reads only its part of a wall that stands still (the tank); the walls'
-    // volumes are made together, so that a probe inside the floor or a side wall, in any
-    // process's part, is warned of once, as in the serial run, and one on the face is not.
+    // Each process reads only its part of a wall that stands still; the walls' volumes are
+    // made together, so that a probe inside a wall, in any process's part, is warned of once,
+    // as in the serial run, and one on a face is not. A plate of wall particles read from a
+    // file (3 layers at z = 0.7-0.775 m over the whole tank) has no solid of its own, only its
+    // particles' cells: with a volume made from the master's part alone, the probes in the
+    // plate beyond its subdomain went unwarned.
     const fs::path dir = test::shortCopy("damBreak3D", "buried", "0.01", "0.01");
+    {
+        std::ofstream plate(dir / "constant/plate.csv");
+        for (int k = 0; k < 3; ++k)
+            for (int j = 0; j < 40; ++j)
+                for (int i = 0; i < 128; ++i)
+                    plate << (i + 0.5) * 0.025 << "," << (j + 0.5) * 0.025 << ","
+                          << 0.7 + (k + 0.5) * 0.025 << "\n";
+    }
+    std::ofstream(dir / "0/particles.yaml", std::ios::app)
+        << "plate:\n  type: wall\n  shapes:\n    - file: constant/plate.csv\n";
     test::replaceInFile(
         dir / "system/controlDict.yaml", "\nfunctions:\n",
         "\nfunctions:\n  buried:\n    type: probes\n    writeControl: runTime\n"
         "    writeInterval: 0.001\n    fields: [p]\n"
-        "    probeLocations: [[0.3, 0.5, -0.04], [1.5, 0.5, -0.04], [2.9, 0.5, -0.04], "
-        "[3.26, 0.5, 0.3], [1.5, 0.5, 0.0]]\n");
+        "    probeLocations: [[0.3, 0.5, 0.74], [1.5, 0.5, 0.74], [2.9, 0.5, 0.74], "
+        "[2.9, 0.5, -0.04], [1.5, 0.5, 0.0]]\n");
     writeDecomposeParDict(dir, 4, "hierarchical", "[4, 1, 1]");
     ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "serial.log", " -dry-run"), 0)
         << readText(dir / "serial.log");
@@ -317,8 +330,11 @@ TEST(ParallelWorkflow, ProbesInsideWallsReadInPartsAreWarnedOfAsInTheSerialRun) 
     };
     const std::vector<std::string> serial = buried(readText(dir / "serial.log"));
     ASSERT_EQ(serial.size(), 4u) << readText(dir / "serial.log"); // the face's is not warned of
-    for (const std::string& w : serial)
-        EXPECT_NE(w.find("lies inside wall set 'tank'"), std::string::npos) << w;
+    for (std::size_t k = 0; k < 4; ++k)
+        EXPECT_NE(
+            serial[k].find(k < 3 ? "lies inside wall set 'plate'" : "lies inside wall set 'tank'"),
+            std::string::npos)
+            << serial[k];
     EXPECT_EQ(buried(readText(dir / "parallel.log")), serial) << readText(dir / "parallel.log");
     fs::remove_all(dir);
 }
