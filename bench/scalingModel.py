@@ -23,17 +23,24 @@ r spacings (all six faces shared: the worst case; slabs of a long tank share two
 Peak memory of a process, from bench/AllrunMemory and bench/AllrunLarge (bench/README.md,
 "Memory per process"), the larger of
 
-    run   = base + (n + g n) m_particle + peers buffer       the run's particles and ghosts
-    start = base + W m_wall + n (m_part + m_fields)          the start: every wall set read
-                                                             whole, the fluid in parts
+    run   = base + (n + g n) m_particle + peers buffer + V   the run's particles and ghosts,
+                                                             the walls' volumes
+    start = base + f W m_wall + (1 - f) W/P m_wallpart       the start: the walls read whole
+            + n (m_part + m_fields) + V                      (a fraction f of them), the rest
+                                                             and the fluid in parts
 
 with base the resident memory of a process before it reads the case (libraries, MPI), m_particle
 a particle's bytes in a run (its fields, cell lists and neighbour search; a ghost the same),
 buffer the ghosts' exchange buffers a peer (Halo::build's rounds of 4096), W the case's wall
 particles, c N^(2/3) for a tank's walls (c = 40 for damBreak3D's: 367 944 at 1.04 million
-particles, 2.06 million at 11.2 million), m_wall a wall particle's bytes in the reader (its
-position and the wall check's), m_part a fluid particle's in a process's part (its position
-and index) and m_fields a made particle's fields.
+particles, 2.06 million at 11.2 million), f the fraction of them read whole (a moving wall, a
+rigid body, a wall with a surface shape: damBreak3D's obstacle, 2.3 %), m_wall a wall
+particle's bytes in the reader when read whole (its position and the wall check's), m_wallpart
+when read in parts (its index too), m_part a fluid particle's in a process's part (its position
+and index) and m_fields a made particle's fields. V is the walls' volumes every process holds
+whole (boundary/WallVolume.hpp): 4 bytes a block of 8^3 cells of their bounding box (damBreak3D's
+tank: 5.44 N cells) and some 4 bits a wall particle; a bitmap of the box had taken 5.44 N / 8
+bytes, 0.68 GB at 10^9 particles.
 """
 import argparse
 import math
@@ -52,9 +59,13 @@ def step_time(n, P, a):
 def memory(N, P, a):
     n = N / P
     g = (1.0 + 2.0 * a.ratio / n ** (1.0 / 3.0)) ** 3 - 1.0 if P > 1 else 0.0
-    run = a.base_mb + (n + g * n) * a.bytes_per_particle / 1e6 + min(a.peers, P - 1) * a.buffer_mb
     walls = a.wall_factor * N ** (2.0 / 3.0)
-    start = a.base_mb + walls * a.bytes_wall / 1e6 + n * (a.bytes_part + a.bytes_fields) / 1e6
+    volume = (4.0 * a.box_cells * N / 512.0 + 0.5 * walls) / 1e6
+    run = (a.base_mb + (n + g * n) * a.bytes_per_particle / 1e6 +
+           min(a.peers, P - 1) * a.buffer_mb + volume)
+    whole = a.whole_fraction * walls
+    start = (a.base_mb + whole * a.bytes_wall / 1e6 + (walls - whole) / P * a.bytes_wall_part / 1e6
+             + n * (a.bytes_part + a.bytes_fields) / 1e6 + volume)
     return run, start
 
 
@@ -81,9 +92,15 @@ def main():
                    help="the ghosts' exchange buffers a peer, both ways [MB]")
     p.add_argument("--wall-factor", type=float, default=40.0,
                    help="c in the wall particles c N^(2/3) (damBreak3D's tank and obstacle)")
+    p.add_argument("--whole-fraction", type=float, default=0.023,
+                   help="the walls read whole on every process (damBreak3D's obstacle, an STL "
+                        "surface: 46 464 of 2 056 008 at dp 0.0042)")
     p.add_argument("--bytes-wall", type=float, default=56.0,
-                   help="the reader's bytes a wall particle, every wall set whole on every "
-                        "process")
+                   help="the reader's bytes a wall particle read whole")
+    p.add_argument("--bytes-wall-part", type=float, default=64.0,
+                   help="the reader's bytes a wall particle of a process's part")
+    p.add_argument("--box-cells", type=float, default=5.44,
+                   help="cells of the walls' bounding box a particle (damBreak3D's tank)")
     p.add_argument("--bytes-part", type=float, default=32.0,
                    help="the reader's bytes a fluid particle of a process's part")
     p.add_argument("--bytes-fields", type=float, default=208.0,
@@ -111,8 +128,8 @@ def main():
             row.append("%.0f (%.0f %%)" % (t1 / t, 100.0 * t1 / t / P))
         print("| %.0e | %s |" % (N, " | ".join(row)))
 
-    print("\nPeak memory a process [MB]: the run's / the start's (the walls read whole on every"
-          " process, the fluid in parts)")
+    print("\nPeak memory a process [MB]: the run's / the start's (the fluid and the walls that"
+          " stand still read in parts, the walls' volumes whole)")
     print("| N | " + " | ".join("P = %d" % P for P in procs[1:]) + " |")
     print("|---|" + "---|" * (len(procs) - 1))
     for N in [1e7, 1e8, 1e9]:
