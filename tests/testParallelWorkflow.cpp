@@ -267,16 +267,21 @@ TEST(ParallelWorkflow, ReconstructParOfATimeThatIsNotThereNamesThoseThatAre) {
     fs::remove_all(dir);
 }
 
-TEST(ParallelWorkflow, DryRunOnFourProcessesReportsTheWholeCaseAsTheSerialOne) {
-    // -parallel -dry-run: the counts, the neighbours, each set's particles, bounds, volume and
-    // mass over every process, as the serial -dry-run (it had reported the master's subdomain
-    // only: 13200 of damBreak3D's 43120 water particles).
-    const fs::path dir = test::shortCopy("damBreak3D", "dryRun", "0.01", "0.01");
+/// A case's -dry-run serially (serial.log) and on 4 processes cut along x (parallel.log).
+void dryRunSerialAndOnFour(const fs::path& dir) {
     writeDecomposeParDict(dir, 4, "hierarchical", "[4, 1, 1]");
     ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "serial.log", " -dry-run"), 0)
         << readText(dir / "serial.log");
     ASSERT_EQ(runParallel(4, dir, dir / "parallel.log", " -dry-run"), 0)
         << readText(dir / "parallel.log");
+}
+
+TEST(ParallelWorkflow, DryRunOnFourProcessesReportsTheWholeCaseAsTheSerialOne) {
+    // -parallel -dry-run: the counts, the neighbours, each set's particles, bounds, volume and
+    // mass over every process, as the serial -dry-run (it had reported the master's subdomain
+    // only: 13200 of damBreak3D's 43120 water particles).
+    const fs::path dir = test::shortCopy("damBreak3D", "dryRun", "0.01", "0.01");
+    ASSERT_NO_FATAL_FAILURE(dryRunSerialAndOnFour(dir));
     const auto report = [](const std::string& log) {
         const auto from = log.find("Case checked"), to = log.find("  estimated steps");
         return from == std::string::npos || to == std::string::npos ? std::string()
@@ -316,11 +321,7 @@ TEST(ParallelWorkflow, ProbesInsideWallsReadInPartsAreWarnedOfAsInTheSerialRun) 
         "    writeInterval: 0.001\n    fields: [p]\n"
         "    probeLocations: [[0.3, 0.5, 0.74], [1.5, 0.5, 0.74], [2.9, 0.5, 0.74], "
         "[2.9, 0.5, -0.04], [1.5, 0.5, 0.0]]\n");
-    writeDecomposeParDict(dir, 4, "hierarchical", "[4, 1, 1]");
-    ASSERT_EQ(runSolver(SPH_SOLVER, dir, dir / "serial.log", " -dry-run"), 0)
-        << readText(dir / "serial.log");
-    ASSERT_EQ(runParallel(4, dir, dir / "parallel.log", " -dry-run"), 0)
-        << readText(dir / "parallel.log");
+    ASSERT_NO_FATAL_FAILURE(dryRunSerialAndOnFour(dir));
     const auto buried = [](const std::string& log) {
         std::vector<std::string> lines;
         std::istringstream in(log);
