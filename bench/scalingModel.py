@@ -24,7 +24,8 @@ Peak memory of a process, from bench/AllrunMemory and bench/AllrunLarge (bench/R
 "Memory per process"), the larger of
 
     run   = base + (n + g n) m_particle + peers buffer + V   the run's particles and ghosts,
-                                                             the walls' volumes
+            + f W 24                                         the walls' volumes, a moving
+                                                             wall's initial positions
     start = base + f W m_wall + (1 - f) W/P m_wallpart       the start: the walls read whole
             + n (m_part + m_fields) + V                      (a fraction f of them), the rest
                                                              and the fluid in parts
@@ -33,8 +34,8 @@ with base the resident memory of a process before it reads the case (libraries, 
 a particle's bytes in a run (its fields, cell lists and neighbour search; a ghost the same),
 buffer the ghosts' exchange buffers a peer (Halo::build's rounds of 4096), W the case's wall
 particles, c N^(2/3) for a tank's walls (c = 40 for damBreak3D's: 367 944 at 1.04 million
-particles, 2.06 million at 11.2 million), f the fraction of them read whole (a moving wall, a
-rigid body, a wall with a surface shape: damBreak3D's obstacle, 2.3 %), m_wall a wall
+particles, 2.06 million at 11.2 million), f the fraction of them read whole (moving walls and
+rigid bodies: none in damBreak3D; a sloshing tank's walls are all of them), m_wall a wall
 particle's bytes in the reader when read whole (its position and the wall check's), m_wallpart
 when read in parts (its index too), m_part a fluid particle's in a process's part (its position
 and index) and m_fields a made particle's fields. V is the walls' volumes every process holds
@@ -61,9 +62,9 @@ def memory(N, P, a):
     g = (1.0 + 2.0 * a.ratio / n ** (1.0 / 3.0)) ** 3 - 1.0 if P > 1 else 0.0
     walls = a.wall_factor * N ** (2.0 / 3.0)
     volume = (4.0 * a.box_cells * N / 512.0 + 0.5 * walls) / 1e6
-    run = (a.base_mb + (n + g * n) * a.bytes_per_particle / 1e6 +
-           min(a.peers, P - 1) * a.buffer_mb + volume)
     whole = a.whole_fraction * walls
+    run = (a.base_mb + (n + g * n) * a.bytes_per_particle / 1e6 +
+           min(a.peers, P - 1) * a.buffer_mb + volume + whole * 24.0 / 1e6)
     start = (a.base_mb + whole * a.bytes_wall / 1e6 + (walls - whole) / P * a.bytes_wall_part / 1e6
              + n * (a.bytes_part + a.bytes_fields) / 1e6 + volume)
     return run, start
@@ -92,9 +93,9 @@ def main():
                    help="the ghosts' exchange buffers a peer, both ways [MB]")
     p.add_argument("--wall-factor", type=float, default=40.0,
                    help="c in the wall particles c N^(2/3) (damBreak3D's tank and obstacle)")
-    p.add_argument("--whole-fraction", type=float, default=0.023,
-                   help="the walls read whole on every process (damBreak3D's obstacle, an STL "
-                        "surface: 46 464 of 2 056 008 at dp 0.0042)")
+    p.add_argument("--whole-fraction", type=float, default=0.0,
+                   help="the fraction of the walls read whole on every process: moving walls "
+                        "and rigid bodies (damBreak3D has none)")
     p.add_argument("--bytes-wall", type=float, default=56.0,
                    help="the reader's bytes a wall particle read whole")
     p.add_argument("--bytes-wall-part", type=float, default=64.0,

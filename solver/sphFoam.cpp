@@ -104,9 +104,9 @@ void printDecomposition(const sph::CaseConfig& c, std::ostream& out) {
         << "    a subdomain: fluid particles " << range(fluidIn) << "; work " << range(workIn)
         << "; all particles " << range(allIn) << "\n";
     // A process's memory: its particles at the estimate a particle, and what it reads of the
-    // case at the start (docs/parallel.md, limits): the wall sets read whole (a moving wall's,
-    // one with a surface shape: 24 bytes a particle, and 32 for the check that no fluid
-    // overlaps a wall) and its share of the others (a position and an index, 32 bytes a
+    // case at the start (docs/parallel.md, limits): the wall sets read whole (a moving wall's
+    // or a rigid body's: 24 bytes a particle, and 32 for the check that no fluid overlaps a
+    // wall) and its share of the others (a position and an index, 32 bytes a
     // particle, and the wall check's 32 for a wall's).
     double whole = 0.0, walls = 0.0;
     for (const auto& s : c.sets) {
@@ -323,17 +323,18 @@ int main(int argc, char** argv) {
         if (std::filesystem::is_directory(caseDir)) sph::requireCaseDirectory(caseDir);
         // In parallel each process keeps a part of the case as it is read, and checks its
         // part: a fault found by some processes is raised by all together.
-        const auto readCase = [&](sph::ParticleSelection keep) {
+        const auto readCase = [&](sph::ParticleSelection keep,
+                                  std::vector<std::pair<sph::Vec3, sph::Vec3>> shapeBounds = {}) {
             sph::ReadLimits limits;
             limits.keep = std::move(keep);
+            limits.shapeBounds = std::move(shapeBounds);
             sph::CaseConfig c;
             sph::inputErrorsTogether(comm, [&] { c = sph::readCase(caseDir, limits); });
             return c;
         };
         // A parallel run: every process reads every P-th particle first, from which the cuts
         // are found together, and then the particles of its own subdomain; no process holds
-        // the whole fluid or the whole walls (but a moving wall's or one with a surface shape:
-        // ParticleSetSpec::readWhole).
+        // the whole fluid or the whole walls (but a moving wall's: ParticleSetSpec::readWhole).
         std::optional<sph::Decomposition> cuts;
         sph::CaseConfig config =
             comm.parallel() ? readCase(sph::Simulation::shareOfTheCase(comm)) : readCase({});
@@ -354,8 +355,11 @@ int main(int argc, char** argv) {
             cuts = sph::Simulation::cutsOfTheCase(config, comm);
             const sph::Vec3 g = config.physics.g;
             const double dp = config.particles.spacing;
+            std::vector<std::pair<sph::Vec3, sph::Vec3>> shapes; // for the far-surface check
+            for (const sph::ParticleSetSpec& s : config.sets)
+                shapes.insert(shapes.end(), s.shapeBounds.begin(), s.shapeBounds.end());
             config = sph::CaseConfig(); // the shares freed before the part is read
-            config = readCase(sph::Simulation::partOfTheCase(*cuts, comm, g, dp));
+            config = readCase(sph::Simulation::partOfTheCase(*cuts, comm, g, dp), shapes);
             // The walls read in parts: their volumes made together, then the probes in them.
             sph::Simulation::makeWallVolumes(config, comm, &*cuts);
             sph::warnMisplacedProbes(config);

@@ -547,9 +547,10 @@ TEST(CaseReading, ShapeBeyondTheParticleLimit) {
     EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD(1e-6)), "particles.yaml",
                        4, "water.shapes[0].box", "the shape would hold 5000000000 particles");
     std::vector<std::string> warnings;
-    EXPECT_INPUT_ERROR(readParticleSets(c.path("0/particles.yaml"), twoD(), warnings, {60, "", {}}),
-                       "particles.yaml", 8, "walls.shapes[0].boxWalls",
-                       "the shape would hold 68 particles", "(10 more)");
+    EXPECT_INPUT_ERROR(
+        readParticleSets(c.path("0/particles.yaml"), twoD(), warnings, {60, "", {}, {}}),
+        "particles.yaml", 8, "walls.shapes[0].boxWalls", "the shape would hold 68 particles",
+        "(10 more)");
     // A huge number of layers counts too.
     c.write("0/particles.yaml", "water:\n  type: fluid\n  shapes:\n"
                                 "    - box: {min: [0, 0], max: [0.05, 0.1]}\n"

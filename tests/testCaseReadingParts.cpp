@@ -7,9 +7,12 @@
 #include "case/CaseConfig.hpp"
 
 #include <algorithm>
+#include <fstream>
 #include <gtest/gtest.h>
+#include <iterator>
 #include <limits>
 #include <string>
+#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -68,11 +71,11 @@ TEST(CaseReadingParts, EveryThirdParticleOfABoxAndOfAFill) {
     expectThePartOfTheWhole(SPH_SOURCE_DIR "/tutorials/sloshingTank2D", third);
 }
 
-TEST(CaseReadingParts, AWallThatStandsStillIsReadInPartsAMovingOneOrASurfaceWhole) {
-    // damBreak's and damBreak3D's tanks (boxWalls) stand still; damBreak3D's obstacle is an
-    // STL surface; sloshingTank2D's tank is one, and moves.
+TEST(CaseReadingParts, AWallThatStandsStillIsReadInPartsAMovingOneWhole) {
+    // damBreak's and damBreak3D's tanks (boxWalls) and damBreak3D's obstacle (an STL surface)
+    // stand still; sloshingTank2D's tank (an STL surface) moves.
     const std::vector<std::pair<std::string, std::vector<std::string>>> wholeWalls = {
-        {"damBreak", {}}, {"damBreak3D", {"obstacle"}}, {"sloshingTank2D", {"tank"}}};
+        {"damBreak", {}}, {"damBreak3D", {}}, {"sloshingTank2D", {"tank"}}};
     for (const auto& [tutorial, whole] : wholeWalls) {
         const CaseConfig c =
             readCase(std::filesystem::path(SPH_SOURCE_DIR "/tutorials") / tutorial);
@@ -84,6 +87,57 @@ TEST(CaseReadingParts, AWallThatStandsStillIsReadInPartsAMovingOneOrASurfaceWhol
         return x.y() < 0.5;
     };
     expectThePartOfTheWhole(SPH_SOURCE_DIR "/tutorials/damBreak3D", half);
+}
+
+TEST(CaseReadingParts, ASurfaceFarFromTheRestIsWarnedOfInAPartAsWhole) {
+    // A surface's walls read in parts are checked point by point as they are made against
+    // every shape's bounds from the read before (sphFoam's first): the warning is the whole
+    // read's, whether the part holds any of the surface or not. damBreak3D's obstacle stands
+    // in its tank (no warning); moved 100 times too far (a translate in cm), it is warned of.
+    const auto warned = [](const CaseConfig& c) {
+        std::vector<std::string> far;
+        for (const std::string& w : c.warnings)
+            if (w.find("further than the kernel's support") != std::string::npos) far.push_back(w);
+        return far;
+    };
+    const auto partsOf = [&](const std::filesystem::path& dir, const ParticleSelection& keep) {
+        const CaseConfig before = readCase(dir);
+        ReadLimits limits;
+        limits.keep = keep;
+        for (const ParticleSetSpec& s : before.sets)
+            limits.shapeBounds.insert(limits.shapeBounds.end(), s.shapeBounds.begin(),
+                                      s.shapeBounds.end());
+        return readCase(dir, limits);
+    };
+    const auto low = [](const ParticleSetSpec&, std::int64_t, const Vec3& x) {
+        return x.x() < 1.0;
+    };
+    const auto high = [](const ParticleSetSpec&, std::int64_t, const Vec3& x) {
+        return x.x() >= 1.0;
+    };
+    const std::filesystem::path tutorial = SPH_SOURCE_DIR "/tutorials/damBreak3D";
+    EXPECT_TRUE(warned(readCase(tutorial)).empty());
+    EXPECT_TRUE(warned(partsOf(tutorial, low)).empty());
+    EXPECT_TRUE(warned(partsOf(tutorial, high)).empty());
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("sphFarSurface" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::copy(tutorial, dir, std::filesystem::copy_options::recursive);
+    std::string text;
+    {
+        std::ifstream in(dir / "0/particles.yaml");
+        text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    const std::string obstacle = "obstacle.stl, side: inside";
+    ASSERT_NE(text.find(obstacle), std::string::npos);
+    text.replace(text.find(obstacle), obstacle.size(),
+                 "obstacle.stl, side: inside, translate: [200, 0, 0]");
+    std::ofstream(dir / "0/particles.yaml") << text;
+    const std::vector<std::string> whole = warned(readCase(dir));
+    ASSERT_EQ(whole.size(), 1u);
+    EXPECT_EQ(warned(partsOf(dir, low)), whole);  // none of the obstacle in the part
+    EXPECT_EQ(warned(partsOf(dir, high)), whole); // all of it
+    std::filesystem::remove_all(dir);
 }
 
 TEST(CaseReadingParts, TheParticlesInABoxOfAFill) {

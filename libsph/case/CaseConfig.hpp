@@ -25,6 +25,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sph {
@@ -105,8 +106,8 @@ struct ParticleSetSpec {
     int hydrostaticLine = 0;     ///< where the file asked for it
     std::vector<Vec3> positions; ///< at t = 0 (read in parts: this process's, `part`)
     /// wall only: read whole by every process of a parallel run: a moving wall or a rigid body
-    /// (its particles are moved from their positions at t = 0, by id) or a wall with a surface
-    /// shape (the far-surface check looks at its every point); other walls are read in parts
+    /// (its particles are moved from their positions at t = 0, by id); other walls are read in
+    /// parts
     bool readWhole = false;
     /// read for one process of a parallel run (ReadLimits::keep; a fluid set, or a wall not
     /// `readWhole`): the set's particles over every process, their bounds, and the index in the
@@ -150,6 +151,8 @@ struct ParticleSetSpec {
     /// wall only: the solids its surface shapes stand for, inside or outside a closed surface
     /// (geometry/SurfaceSolid.hpp), shared by the copies of the case
     std::vector<std::shared_ptr<const SurfaceSolid>> surfaceSolids;
+    /// each shape's points' bounds, over every process, in the order read
+    std::vector<std::pair<Vec3, Vec3>> shapeBounds;
     /// wall only: its volume (boundary/WallVolume.hpp), once made from the whole set's particles
     /// (Simulation::makeWallVolumes; in parts, together by every process)
     std::shared_ptr<const WallVolume> volume;
@@ -184,6 +187,10 @@ struct ReadLimits {
     /// lowers maxParticles to what the memory available holds (particles/MemoryEstimate.hpp).
     std::string why;
     ParticleSelection keep;
+    /// Read in parts: every shape's bounds from a read of the case before (the sets'
+    /// shapeBounds, in order), against which a surface's walls are checked as they are made
+    /// (a surface far from every other shape is warned of); none: not checked.
+    std::vector<std::pair<Vec3, Vec3>> shapeBounds;
 };
 
 /// Read and validate every file of a case directory. Throws InputError on the first problem.

@@ -235,11 +235,12 @@ void checkTested(const Dictionary& d, const std::string& key, const Lattice& lat
                         "needs scale: 0.001) and the spacing");
 }
 
-/// A `surface` shape (wall sets): layers along the surface on `side`; `surfaces` gets the
-/// solid they stand for (none for a baffle, side both).
-std::vector<Vec3> readSurfaceWalls(Dictionary& d, const ParticleProperties& pp,
-                                   const fs::path& caseDir, std::vector<std::string>& warnings,
-                                   std::vector<std::shared_ptr<const SurfaceSolid>>& surfaces) {
+/// A `surface` shape (wall sets): layers along the surface on `side`, fn(point) for each;
+/// `surfaces` gets the solid they stand for (none for a baffle, side both).
+void readSurfaceWalls(Dictionary& d, const ParticleProperties& pp, const fs::path& caseDir,
+                      std::vector<std::string>& warnings,
+                      std::vector<std::shared_ptr<const SurfaceSolid>>& surfaces,
+                      const std::function<void(const Vec3&)>& fn) {
     const std::string sideName = d.getChoice("side", {"outside", "inside", "both"});
     const WallSide side = sideName == "outside"  ? WallSide::outside
                           : sideName == "inside" ? WallSide::inside
@@ -262,7 +263,7 @@ std::vector<Vec3> readSurfaceWalls(Dictionary& d, const ParticleProperties& pp,
             *surface,
             side == WallSide::inside ? SurfaceSolid::Side::inside : SurfaceSolid::Side::outside,
             pp.spacing, pp.dimension));
-    return surfaceWalls(*surface, side, layers, lattice);
+    forEachSurfaceWallPoint(*surface, side, layers, lattice, fn);
 }
 
 /// A fill's level lands on the lattice: its particles' cells reach the nearest multiple of dp
@@ -327,8 +328,13 @@ struct ShapePoints {
     Bounds bounds;
     std::vector<Vec3> points;
     std::vector<std::int64_t> index; ///< with keep: each point's index in the set
+    /// With keep, for a surface's walls: whether a point lies near the case's other shapes
+    /// (warnFarSurfaces), asked of every point as it is made; `near` once one does.
+    std::function<bool(const Vec3&)> nearOthers;
+    bool near = false;
     void add(const Vec3& x) {
         bounds.add(x);
+        if (nearOthers && !near) near = nearOthers(x);
         if (!keep) {
             points.push_back(x);
         } else if (keep(first + count, x)) {
@@ -399,7 +405,7 @@ void readShape(Dictionary& entry, ParticleKind kind, const ParticleProperties& p
     } else if (keys[0] == "surface" || keys[0] == "fill") {
         Dictionary d = entry.subDict(keys[0]);
         if (keys[0] == "surface") {
-            out.add(readSurfaceWalls(d, pp, caseDir, warnings, surfaces));
+            readSurfaceWalls(d, pp, caseDir, warnings, surfaces, add);
         } else {
             const Region region = readRegion(d, pp, caseDir, warnings);
             const Lattice lattice{dp, dim};
@@ -496,8 +502,17 @@ void readShape(Dictionary& entry, ParticleKind kind, const ParticleProperties& p
 struct PlacedWalls {
     std::vector<Vec3> points;
     std::string where;
-    std::size_t shape; ///< its index among every shape of the case
+    std::size_t shape;        ///< its index among every shape of the case
+    std::optional<bool> near; ///< read in parts: whether a point of it lies near another shape
 };
+
+/// Whether x lies within the kernel's support of the bounds of a shape but `self`.
+bool nearOtherShapes(const std::vector<Bounds>& shapes, std::size_t self, const Vec3& x,
+                     const ParticleProperties& pp) {
+    for (std::size_t k = 0; k < shapes.size(); ++k)
+        if (k != self && shapes[k].holds(x, pp.supportRadius, pp.dimension)) return true;
+    return false;
+}
 
 /// A surface's walls far from the rest of the case (further than the kernel's support from
 /// the fluid's bounds and from every other shape's) are legal but likely misplaced: a scale,
@@ -506,11 +521,10 @@ struct PlacedWalls {
 void warnFarSurfaces(const std::vector<Bounds>& shapes, const std::vector<PlacedWalls>& surfaces,
                      const ParticleProperties& pp, std::vector<std::string>& warnings) {
     for (const PlacedWalls& w : surfaces) {
-        const bool near = std::any_of(w.points.begin(), w.points.end(), [&](const Vec3& x) {
-            for (std::size_t k = 0; k < shapes.size(); ++k)
-                if (k != w.shape && shapes[k].holds(x, pp.supportRadius, pp.dimension)) return true;
-            return false;
-        });
+        const bool near =
+            w.near ? *w.near : std::any_of(w.points.begin(), w.points.end(), [&](const Vec3& x) {
+                return nearOtherShapes(shapes, w.shape, x, pp);
+            });
         if (!near)
             warnings.push_back(w.where +
                                ": these walls are further than the kernel's support from the "
@@ -641,6 +655,8 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
     std::vector<ParticleSetSpec> sets;
     std::vector<PlacedWalls> surfaceWalls;
     std::vector<Bounds> shapeBounds; // every shape's, in the order read
+    std::vector<Bounds> earlier;     // every shape's from the read before (ReadLimits)
+    for (const auto& [lo, hi] : limits.shapeBounds) earlier.push_back({lo, hi});
     for (const std::string& name : d.keys()) {
         checkName(d, name, "particle set");
         Dictionary s = d.subDict(name);
@@ -673,12 +689,7 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
         std::vector<std::pair<Vec3, Vec3>> boxes; // the solid boxes, while every shape is one
         bool allBoxes = true;
         std::vector<Dictionary> entries = s.subDictList("shapes");
-        if (spec.kind == ParticleKind::wall)
-            spec.readWhole = spec.motion || rigidBody ||
-                             std::any_of(entries.begin(), entries.end(), [](const Dictionary& e) {
-                                 const std::vector<std::string> k = e.keys();
-                                 return std::find(k.begin(), k.end(), "surface") != k.end();
-                             });
+        spec.readWhole = spec.kind == ParticleKind::wall && (spec.motion || rigidBody);
         // A process's part of a set (a parallel run): the indices it keeps, and what the whole
         // set counts and spans.
         const bool part = limits.keep && !spec.readWhole;
@@ -696,6 +707,13 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
                 shape.keep = [&](std::int64_t index, const Vec3& x) {
                     return limits.keep(spec, index, x);
                 };
+            // A surface's walls read in parts: each point tested against the case's other
+            // shapes' bounds, from the read before (none: the check is left to that read).
+            const std::size_t self = shapeBounds.size();
+            if (part && entry.has("surface") && !earlier.empty())
+                shape.nearOthers = [&, self](const Vec3& x) {
+                    return nearOtherShapes(earlier, self, x, pp);
+                };
             readShape(entry, spec.kind, pp, caseDir, warnings, budget, limits.why, solids, surfaces,
                       shape);
             std::vector<Vec3>& pts = shape.points;
@@ -709,12 +727,14 @@ std::vector<ParticleSetSpec> readParticleSets(const fs::path& file, const Partic
             if (entry.has("fill"))
                 if (Dictionary fill = entry.subDict("fill"); fill.has("level"))
                     spec.fillLevels.push_back({fill.getScalar("level"), fill.line("level")});
-            if (entry.has("surface"))
-                surfaceWalls.push_back({pts,
+            if (entry.has("surface") && (!part || shape.nearOthers))
+                surfaceWalls.push_back({part ? std::vector<Vec3>() : pts,
                                         entry.file() + ":" + std::to_string(entry.line("surface")) +
                                             ": '" + entry.prefix() + "surface'",
-                                        shapeBounds.size()});
+                                        self,
+                                        part ? std::optional<bool>(shape.near) : std::nullopt});
             shapeBounds.push_back(shape.bounds);
+            spec.shapeBounds.emplace_back(shape.bounds.lo, shape.bounds.hi);
             setBounds.add(shape.bounds.lo);
             setBounds.add(shape.bounds.hi);
             setCount += shape.count;

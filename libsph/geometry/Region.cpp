@@ -254,10 +254,17 @@ double regionVolume(const Region& region, const Lattice& lattice) {
 
 std::vector<Vec3> surfaceWalls(const Surface& surface, WallSide side, int layers,
                                const Lattice& lattice) {
+    std::vector<Vec3> walls;
+    forEachSurfaceWallPoint(surface, side, layers, lattice,
+                            [&](const Vec3& x) { walls.push_back(x); });
+    return walls;
+}
+
+void forEachSurfaceWallPoint(const Surface& surface, WallSide side, int layers,
+                             const Lattice& lattice, const std::function<void(const Vec3&)>& fn) {
     const double thickness = layers * lattice.dp;
     Vec3 lo, hi;
     wallBounds(surface, side, thickness, lo, hi);
-    std::vector<Vec3> walls;
     forEachSlab(lo, hi, lattice, [&](const std::vector<Vec3>& slab, std::size_t) {
         const std::vector<double> d = surface.distance(slab, thickness);
         std::vector<Vec3> near;
@@ -270,9 +277,8 @@ std::vector<Vec3> surfaceWalls(const Surface& surface, WallSide side, int layers
                 if ((in[i] != 0) == (side == WallSide::inside)) near[n++] = near[i];
             near.resize(n);
         }
-        walls.insert(walls.end(), near.begin(), near.end());
+        for (const Vec3& x : near) fn(x);
     });
-    return walls;
 }
 
 } // namespace sph

@@ -73,5 +73,8 @@ double regionVolume(const Region& region, const Lattice& lattice);
 /// cover as boxWalls' `layers` layers where the surface is a lattice-aligned box face.
 std::vector<Vec3> surfaceWalls(const Surface& surface, WallSide side, int layers,
                                const Lattice& lattice);
+/// The same points, in the same order, one at a time: fn(point), none kept beyond a slab.
+void forEachSurfaceWallPoint(const Surface& surface, WallSide side, int layers,
+                             const Lattice& lattice, const std::function<void(const Vec3&)>& fn);
 
 } // namespace sph
