@@ -69,9 +69,8 @@ LatticeCells::LatticeCells(const std::vector<Vec3>& centres, const Vec3& offset,
         n_[a] = static_cast<std::int64_t>(hi[a]) - lo_[a] + 1;
         count *= static_cast<double>(n_[a]);
     }
-    // Blocks of cells while they cost at most 64 bits a particle's cell of the box (a tank's
-    // walls: a few bits each), else the cells' keys (a wall of a few particles spread far
-    // apart).
+    // Blocks of cells while the box has at most 64 cells a particle (a tank's walls: a few),
+    // else the cells' keys (a wall of a few particles spread far apart).
     dense_ = count <= 64.0 * static_cast<double>(particles) + 4096.0;
     const auto relative = [&](const std::array<std::int64_t, 3>& c) {
         return std::array<std::int64_t, 3>{c[0] - lo_[0], c[1] - lo_[1], c[2] - lo_[2]};
