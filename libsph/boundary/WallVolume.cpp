@@ -30,39 +30,44 @@ Vec3 latticeOffset(const Vec3& x, double dp, int dim) {
 } // namespace
 
 LatticeCells::LatticeCells(const std::vector<Vec3>& centres, const Vec3& offset, double dp, int dim,
-                           const Communicator* comm)
+                           const Communicator* comm, const std::function<bool(std::size_t)>& take)
     : offset_(offset), dp_(dp), invDp_(1.0 / dp), dim_(dim) {
     const bool parts = comm && comm->parallel();
     if (centres.empty() && !parts) return;
+    // fn(cell) for each centre taken, its cell computed again each time (no copy of them).
+    const auto forEachCell = [&](auto&& fn) {
+        for (std::size_t q = 0; q < centres.size(); ++q) {
+            if (take && !take(q)) continue;
+            std::array<std::int64_t, 3> c{};
+            for (int a = 0; a < dim; ++a) {
+                const double f = cellCoordinate(centres[q], a);
+                if (!(std::abs(f) < maxCells))
+                    throw std::invalid_argument("a wall particle lies too far from the origin "
+                                                "for its cell to be counted (" +
+                                                std::to_string(centres[q][a]) + " m)");
+                c[a] = static_cast<std::int64_t>(f);
+            }
+            fn(c);
+        }
+    };
     // The cells' bounding box, as numbers (exact: below maxCells), over every process's.
     std::array<double, 3> lo, hi;
     lo.fill(std::numeric_limits<double>::infinity());
     hi.fill(-std::numeric_limits<double>::infinity());
-    std::vector<std::array<std::int64_t, 3>> cells;
-    cells.reserve(centres.size());
-    for (const Vec3& x : centres) {
-        std::array<std::int64_t, 3> c{};
-        for (int a = 0; a < dim; ++a) {
-            const double f = cellCoordinate(x, a);
-            if (!(std::abs(f) < maxCells))
-                throw std::invalid_argument("a wall particle lies too far from the origin for "
-                                            "its cell to be counted (" +
-                                            std::to_string(x[a]) + " m)");
-            c[a] = static_cast<std::int64_t>(f);
-        }
+    std::int64_t particles = 0;
+    forEachCell([&](const std::array<std::int64_t, 3>& c) {
         for (int a = 0; a < 3; ++a) {
             lo[a] = std::min(lo[a], static_cast<double>(c[a]));
             hi[a] = std::max(hi[a], static_cast<double>(c[a]));
         }
-        cells.push_back(c);
-    }
-    std::int64_t particles = static_cast<std::int64_t>(centres.size());
+        ++particles;
+    });
     if (parts) {
         comm->min(lo);
         comm->max(hi);
         particles = comm->sum(particles);
-        if (particles == 0) return;
     }
+    if (particles == 0) return;
     double count = 1.0;
     for (int a = 0; a < 3; ++a) {
         lo_[a] = static_cast<std::int64_t>(lo[a]);
@@ -80,10 +85,10 @@ LatticeCells::LatticeCells(const std::vector<Vec3>& centres, const Vec3& offset,
         for (int a = 0; a < 3; ++a) blocks_[a] = (n_[a] + blockSide - 1) / blockSide;
         const auto nBlocks = static_cast<std::size_t>(blocks_[0] * blocks_[1] * blocks_[2]);
         std::vector<std::uint64_t> used(nBlocks / 64 + 1, 0);
-        for (const auto& c : cells) {
+        forEachCell([&](const std::array<std::int64_t, 3>& c) {
             const std::size_t b = blockOf(relative(c));
             used[b / 64] |= std::uint64_t{1} << (b % 64);
-        }
+        });
         if (parts) comm->bitOr(used);
         block_.assign(nBlocks, 0);
         std::uint32_t held = 0;
@@ -91,20 +96,21 @@ LatticeCells::LatticeCells(const std::vector<Vec3>& centres, const Vec3& offset,
             if ((used[b / 64] >> (b % 64)) & 1u) block_[b] = ++held;
         wordsPerBlock_ = dim == 3 ? 8 : 1; // 8^3 or 8^2 cells, a bit each
         bits_.assign(static_cast<std::size_t>(held) * wordsPerBlock_, 0);
-    }
-    std::vector<std::int64_t> keys;
-    for (const auto& c : cells) {
-        if (dense_) {
+        forEachCell([&](const std::array<std::int64_t, 3>& c) {
             const auto [word, bit] = bitOf(relative(c));
             bits_[word] |= std::uint64_t{1} << bit;
-        } else if (parts) {
-            keys.push_back(key(c));
-        } else {
-            sparse_.insert(key(c));
-        }
+        });
+        if (parts) comm->bitOr(bits_);
+        return;
     }
-    if (parts && dense_) comm->bitOr(bits_);
-    if (parts && !dense_)
+    std::vector<std::int64_t> keys;
+    forEachCell([&](const std::array<std::int64_t, 3>& c) {
+        if (parts)
+            keys.push_back(key(c));
+        else
+            sparse_.insert(key(c));
+    });
+    if (parts)
         for (const std::int64_t k : comm->allGather(keys)) sparse_.insert(k);
 }
 
@@ -220,11 +226,11 @@ WallVolume::WallVolume(const std::vector<Vec3>& positions, const std::vector<Wal
                        double dp, int dim,
                        std::vector<std::shared_ptr<const SurfaceSolid>> surfaces)
     : solids_(solids), surfaces_(std::move(surfaces)), dp_(dp), dim_(dim) {
-    // The particles by lattice, in the order the lattices first appear.
+    // Each particle's lattice, in the order the lattices first appear.
     std::vector<Vec3> offsets;
-    std::vector<std::vector<Vec3>> members;
-    for (const Vec3& x : positions) {
-        const Vec3 o = latticeOffset(x, dp, dim);
+    std::vector<std::uint8_t> lattice(positions.size());
+    for (std::size_t q = 0; q < positions.size(); ++q) {
+        const Vec3 o = latticeOffset(positions[q], dp, dim);
         std::size_t g = 0;
         while (g < offsets.size() && offsets[g] != o) ++g;
         if (g == offsets.size()) {
@@ -234,40 +240,46 @@ WallVolume::WallVolume(const std::vector<Vec3>& positions, const std::vector<Wal
                 return;
             }
             offsets.push_back(o);
-            members.emplace_back();
         }
-        members[g].push_back(x);
+        lattice[q] = static_cast<std::uint8_t>(g);
     }
     for (std::size_t g = 0; g < offsets.size(); ++g)
-        cells_.emplace_back(members[g], offsets[g], dp, dim);
+        cells_.emplace_back(positions, offsets[g], dp, dim, nullptr,
+                            [&](std::size_t q) { return lattice[q] == g; });
 }
 
 WallVolume::WallVolume(const std::vector<Vec3>& positions, const std::vector<std::int64_t>& index,
+                       const std::function<bool(const Vec3&)>& own,
                        const std::vector<WallSolid>& solids, double dp, int dim,
                        std::vector<std::shared_ptr<const SurfaceSolid>> surfaces,
                        const Communicator& comm)
     : solids_(solids), surfaces_(std::move(surfaces)), dp_(dp), dim_(dim) {
-    // This process's lattices, each with the first index of its particles here (one more
-    // than maxLattices at most: then the wall is on none), gathered from every process: the
-    // lattices of the set in the order their first particles come in it, as the serial run's.
+    // This process's own particles' lattices, each with the first index of its particles
+    // here (one more than maxLattices at most: then the wall is on none), gathered from every
+    // process: the lattices of the set in the order their first particles come in it, as the
+    // serial run's.
+    std::vector<char> mine(positions.size());
+    std::vector<std::uint8_t> lattice(positions.size(), 0);
     std::vector<Vec3> offsets;
     std::vector<std::int64_t> first;
-    for (std::size_t q = 0; q < positions.size() && offsets.size() <= maxLattices; ++q) {
+    for (std::size_t q = 0; q < positions.size(); ++q) {
+        mine[q] = own(positions[q]);
+        if (!mine[q] || offsets.size() > maxLattices) continue;
         const Vec3 o = latticeOffset(positions[q], dp, dim);
-        const auto g = std::find(offsets.begin(), offsets.end(), o) - offsets.begin();
-        if (g == static_cast<std::ptrdiff_t>(offsets.size())) {
+        const auto g = static_cast<std::size_t>(std::find(offsets.begin(), offsets.end(), o) -
+                                                offsets.begin());
+        if (g == offsets.size()) {
             offsets.push_back(o);
             first.push_back(index[q]);
         } else {
-            first[static_cast<std::size_t>(g)] =
-                std::min(first[static_cast<std::size_t>(g)], index[q]);
+            first[g] = std::min(first[g], index[q]);
         }
     }
-    std::vector<double> mine;
+    std::vector<double> sent;
     for (std::size_t g = 0; g < offsets.size(); ++g)
-        mine.insert(mine.end(), {offsets[g].x(), offsets[g].y(), offsets[g].z(),
+        sent.insert(sent.end(), {offsets[g].x(), offsets[g].y(), offsets[g].z(),
                                  static_cast<double>(first[g])});
-    const std::vector<double> all = comm.allGather(mine);
+    const std::vector<double> all = comm.allGather(sent);
     std::vector<std::pair<std::int64_t, Vec3>> lattices; // (first index, offset)
     for (std::size_t k = 0; k + 3 < all.size(); k += 4) {
         const Vec3 o(all[k], all[k + 1], all[k + 2]);
@@ -280,17 +292,23 @@ WallVolume::WallVolume(const std::vector<Vec3>& positions, const std::vector<std
             it->first = std::min(it->first, at);
     }
     if (lattices.size() > maxLattices) { // every particle on the case's lattice
-        cells_.emplace_back(positions, Vec3::Zero(), dp, dim, &comm);
+        cells_.emplace_back(positions, Vec3::Zero(), dp, dim, &comm,
+                            [&](std::size_t q) { return mine[q] != 0; });
         return;
     }
     std::sort(lattices.begin(), lattices.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (const auto& [at, o] : lattices) {
-        std::vector<Vec3> members;
-        for (const Vec3& x : positions)
-            if (latticeOffset(x, dp, dim) == o) members.push_back(x);
-        cells_.emplace_back(members, o, dp, dim, &comm);
+    for (std::size_t q = 0; q < positions.size(); ++q) {
+        if (!mine[q]) continue;
+        const Vec3 o = latticeOffset(positions[q], dp, dim);
+        lattice[q] =
+            static_cast<std::uint8_t>(std::find_if(lattices.begin(), lattices.end(),
+                                                   [&](const auto& l) { return l.second == o; }) -
+                                      lattices.begin());
     }
+    for (std::size_t g = 0; g < lattices.size(); ++g)
+        cells_.emplace_back(positions, lattices[g].second, dp, dim, &comm,
+                            [&](std::size_t q) { return mine[q] != 0 && lattice[q] == g; });
 }
 
 bool WallVolume::contains(const Vec3& x) const {

@@ -40,6 +40,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <unordered_set>
@@ -52,11 +53,13 @@ namespace sph {
 /// axis, o the lattice's offset (0 for the case's lattice, whose points are at (i + 1/2) dp).
 class LatticeCells {
 public:
-    /// The cells centred on `centres`, all on the lattice of offset `offset` (in spacings).
-    /// `comm`: the wall's particles lie on several processes, `centres` this one's (each
-    /// particle on one): the cells of all of them, the same on every process (collective).
+    /// The cells centred on `centres` (those `take` takes, by index; none: all), all on the
+    /// lattice of offset `offset` (in spacings). `comm`: the wall's particles lie on several
+    /// processes, the centres taken this one's (each particle on one): the cells of all of
+    /// them, the same on every process (collective).
     LatticeCells(const std::vector<Vec3>& centres, const Vec3& offset, double dp, int dim,
-                 const Communicator* comm = nullptr);
+                 const Communicator* comm = nullptr,
+                 const std::function<bool(std::size_t)>& take = {});
 
     const Vec3& offset() const { return offset_; }
     bool contains(const Vec3& x) const;
@@ -106,13 +109,15 @@ class WallVolume {
 public:
     WallVolume(const std::vector<Vec3>& positions, const std::vector<WallSolid>& solids, double dp,
                int dim, std::vector<std::shared_ptr<const SurfaceSolid>> surfaces = {});
-    /// The volume of a wall read in parts (a parallel run): `positions` this process's
-    /// particles, each of the wall's on one process, and `index` each one's in the set. The
-    /// same volume on every process, and the serial run's, with the lattices in the order their
-    /// particles first appear in the set (collective).
+    /// The volume of a wall read in parts (a parallel run): `positions` what this process
+    /// read of it, `index` each one's in the set, `own` whether it is this process's (each of
+    /// the wall's particles one process's). The same volume on every process, and the serial
+    /// run's, with the lattices in the order their particles first appear in the set
+    /// (collective).
     WallVolume(const std::vector<Vec3>& positions, const std::vector<std::int64_t>& index,
-               const std::vector<WallSolid>& solids, double dp, int dim,
-               std::vector<std::shared_ptr<const SurfaceSolid>> surfaces, const Communicator& comm);
+               const std::function<bool(const Vec3&)>& own, const std::vector<WallSolid>& solids,
+               double dp, int dim, std::vector<std::shared_ptr<const SurfaceSolid>> surfaces,
+               const Communicator& comm);
 
     /// Whether the point (in the frame of t = 0) lies in one of the cubes or solids.
     bool contains(const Vec3& x) const;

@@ -3,7 +3,6 @@
 // default and its allowed values are documented in docs/caseFormat.md.
 
 #include "boundary/AdamiWall.hpp"
-#include "boundary/WallVolume.hpp"
 #include "core/Vector.hpp"
 #include "functionObjects/FunctionObjectConfig.hpp"
 #include "geometry/Shapes.hpp"
@@ -29,6 +28,8 @@
 #include <vector>
 
 namespace sph {
+
+class WallVolume; // boundary/WallVolume.hpp
 
 enum class StartFrom { startTime, latestTime };
 enum class WriteControl { timeStep, runTime, adjustableRunTime };

@@ -242,16 +242,11 @@ void Simulation::makeWallVolumes(CaseConfig& config, const Communicator& comm,
         if (!cuts)
             throw std::invalid_argument("set " + spec.name +
                                         ": a process's part of the case needs its cuts");
-        // Each particle on one process: its subdomain's.
-        std::vector<Vec3> own;
-        std::vector<std::int64_t> index;
-        for (std::size_t q = 0; q < spec.positions.size(); ++q)
-            if (cuts->subdomainOf(spec.positions[q]) == comm.rank()) {
-                own.push_back(spec.positions[q]);
-                index.push_back(spec.indexOf(q));
-            }
-        spec.volume = std::make_shared<const WallVolume>(own, index, spec.solids, dp, dim,
-                                                         spec.surfaceSolids, comm);
+        // Each particle one process's: its subdomain's.
+        spec.volume = std::make_shared<const WallVolume>(
+            spec.positions, spec.part->index,
+            [&](const Vec3& x) { return cuts->subdomainOf(x) == comm.rank(); }, spec.solids, dp,
+            dim, spec.surfaceSolids, comm);
     }
 }
 
